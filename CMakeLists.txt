@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(actformer_dds VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: benchmarks and the demo should not run a debug build by accident.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ACTFORMER_BUILD_TESTS "Build the tests" ON)
+option(ACTFORMER_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+# Warnings apply to project code only (generated code is compiled without them).
+set(ACTFORMER_WARNINGS -Wall -Wextra)
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(sim_harness)
+
+if(ACTFORMER_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(ACTFORMER_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

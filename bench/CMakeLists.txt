@@ -1,0 +1,6 @@
+# Google Benchmark drivers (not tests): run them by hand, compare ratios
+# measured side by side in one run.
+add_executable(bench_hit_set hit_set_bench.cc)
+target_include_directories(bench_hit_set PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(bench_hit_set PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(bench_hit_set PRIVATE actformer_common benchmark::benchmark)

@@ -1,0 +1,24 @@
+# Geometry, sampling, accounting and the pub/sub layer shared by all processes.
+add_library(actformer_common STATIC
+  core/status.cpp
+  geometry/rigid_transform.cpp
+  geometry/pinhole_camera.cpp
+  geometry/bev_grid.cpp
+  geometry/projection.cpp
+  geometry/hit_set.cpp
+  sampling/bilinear_sampler.cpp
+  accounting/wire_model.cpp
+  accounting/bandwidth_meter.cpp
+  pubsub/bus.cpp
+  pubsub/messages.cpp
+  pubsub/inproc/inproc_bus.cpp
+  pubsub/dds/transport_config.cpp
+  pubsub/dds/dds_profiles.cpp
+  pubsub/dds/dds_bus.cpp
+  process/child_process.cpp
+)
+target_include_directories(actformer_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(actformer_common PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_common
+  PUBLIC actformer_msgs Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads
+  PRIVATE fastrtps)

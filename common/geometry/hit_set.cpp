@@ -1,0 +1,108 @@
+#include "common/geometry/hit_set.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+
+namespace actformer::geometry {
+namespace {
+
+// The validity mask of one cell's pillar, by exact projection.
+uint8_t pillar_validity(const BevGridSpec& grid, const CameraProjector& projector, int cell) {
+  uint8_t mask = 0;
+  for (int ref = 0; ref < grid.n_ref; ++ref) {
+    if (projector.project(grid.pillar_point(cell, ref)).valid) mask |= static_cast<uint8_t>(1u << ref);
+  }
+  return mask;
+}
+
+void test_cell(const BevGridSpec& grid, const CameraProjector& projector, int cell, CameraHits& hits) {
+  ++hits.cells_tested;
+  if (const uint8_t mask = pillar_validity(grid, projector, cell)) {
+    hits.cells.push_back(static_cast<uint32_t>(cell));
+    hits.ref_valid.push_back(mask);
+  }
+}
+
+// The frustum as five half-planes  a . p + b > 0  in ego coordinates: depth,
+// then u > 0, u < width, v > 0, v < height (each multiplied by depth > 0).
+struct HalfPlane {
+  Eigen::Vector3d a;
+  double b;
+};
+
+std::array<HalfPlane, 5> frustum_half_planes(const CameraProjector& projector) {
+  const Mat4& m = projector.camera_T_ego();
+  const PinholeCamera& cam = projector.camera();
+  const Eigen::Vector4d row_x = m.row(0), row_y = m.row(1), row_z = m.row(2);
+  const std::array<Eigen::Vector4d, 5> rows = {
+      row_z - Eigen::Vector4d(0, 0, 0, kMinDepth),
+      cam.fx * row_x + cam.cx * row_z,
+      (cam.width - cam.cx) * row_z - cam.fx * row_x,
+      cam.fy * row_y + cam.cy * row_z,
+      (cam.height - cam.cy) * row_z - cam.fy * row_y,
+  };
+  std::array<HalfPlane, 5> planes;
+  for (size_t i = 0; i < rows.size(); ++i) planes[i] = {rows[i].head<3>(), rows[i][3]};
+  return planes;
+}
+
+// Interval of x (closed, possibly empty) on the line (., y, z) where every
+// half-plane holds, relaxed by a slack so the interval is a superset of the
+// exact test's. Starts from [lo, hi].
+bool row_interval(const std::array<HalfPlane, 5>& planes, double y, double z, double& lo, double& hi) {
+  for (const HalfPlane& plane : planes) {
+    const double constant = plane.a.y() * y + plane.a.z() * z + plane.b;
+    const double scale = plane.a.cwiseAbs().sum() * (std::abs(lo) + std::abs(hi) + std::abs(y) + std::abs(z)) +
+                         std::abs(plane.b) + 1.0;
+    const double slack = 1e-9 * scale;
+    const double ax = plane.a.x();
+    if (ax == 0.0) {
+      if (constant <= -slack) return false;
+      continue;
+    }
+    const double root = -(constant + slack) / ax;  // a_x x + constant > -slack
+    if (ax > 0) lo = std::max(lo, root);
+    else hi = std::min(hi, root);
+    if (lo > hi) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::size_t CameraHits::num_valid_points() const {
+  std::size_t n = 0;
+  for (uint8_t mask : ref_valid) n += static_cast<std::size_t>(std::popcount(mask));
+  return n;
+}
+
+Result<CameraHits> compute_camera_hits_brute_force(const BevGridSpec& grid, const CameraProjector& projector) {
+  if (Status s = grid.validate(); !s.is_ok()) return s;
+  CameraHits hits;
+  for (int cell = 0; cell < grid.num_cells(); ++cell) test_cell(grid, projector, cell, hits);
+  return hits;
+}
+
+Result<CameraHits> compute_camera_hits(const BevGridSpec& grid, const CameraProjector& projector) {
+  if (Status s = grid.validate(); !s.is_ok()) return s;
+  const auto planes = frustum_half_planes(projector);
+  const double first_x = grid.cell_center_x(0), last_x = grid.cell_center_x(grid.cols - 1);
+  CameraHits hits;
+  for (int h = 0; h < grid.rows; ++h) {
+    const double y = grid.cell_center_y(h);
+    int w_begin = grid.cols, w_end = -1;  // hull over the pillar heights, inclusive
+    for (int ref = 0; ref < grid.n_ref; ++ref) {
+      double lo = first_x, hi = last_x;
+      if (!row_interval(planes, y, grid.pillar_height(ref), lo, hi)) continue;
+      const double w_lo = (lo - grid.x_min) / grid.dx() - 0.5, w_hi = (hi - grid.x_min) / grid.dx() - 0.5;
+      w_begin = std::min(w_begin, std::max(0, static_cast<int>(std::floor(w_lo)) - 1));
+      w_end = std::max(w_end, std::min(grid.cols - 1, static_cast<int>(std::ceil(w_hi)) + 1));
+    }
+    for (int w = w_begin; w <= w_end; ++w) test_cell(grid, projector, h * grid.cols + w, hits);
+  }
+  return hits;
+}
+
+}  // namespace actformer::geometry

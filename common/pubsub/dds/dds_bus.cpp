@@ -1,0 +1,193 @@
+#include "common/pubsub/dds/dds_bus.h"
+
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "common/pubsub/dds/dds_profiles.h"
+
+namespace actformer::pubsub {
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+// A participant with one publisher, one subscriber, its registered types and
+// topics, and the names of the participants it discovered.
+class DdsParticipant : public dds::DomainParticipantListener {
+ public:
+  ~DdsParticipant() override {
+    if (participant_ == nullptr) return;
+    participant_->set_listener(nullptr);
+    participant_->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+
+  Status open(const std::string& node_name, const TransportConfig& config) {
+    participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
+        config.domain_id, dds_profiles::participant_qos(node_name, config), this, dds::StatusMask::none());
+    if (participant_ == nullptr) return Status::transport("Fast DDS refused the participant for '" + node_name + "'");
+    publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    if (publisher_ == nullptr || subscriber_ == nullptr) return Status::transport("Fast DDS refused publisher/subscriber");
+    return Status::ok();
+  }
+
+  Result<dds::Topic*> topic(const TopicSpec& spec) {
+    std::lock_guard lock(mutex_);
+    const std::string& type_name = spec.type->type_name();
+    if (participant_->find_type(type_name).empty()) {
+      dds::TypeSupport type(spec.type->new_dds_type());
+      if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+        return Status::transport("cannot register type " + type_name);
+      }
+    }
+    if (auto it = topics_.find(spec.name); it != topics_.end()) {
+      if (it->second->get_type_name() != type_name) {
+        return Status::invalid_argument("topic '" + spec.name + "' carries " + it->second->get_type_name() + ", not " +
+                                        type_name);
+      }
+      return it->second;
+    }
+    dds::Topic* topic = participant_->create_topic(spec.name, type_name, dds::TOPIC_QOS_DEFAULT);
+    if (topic == nullptr) return Status::transport("cannot create topic " + spec.name);
+    topics_[spec.name] = topic;
+    return topic;
+  }
+
+  std::string peer_name(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
+    std::lock_guard lock(mutex_);
+    if (auto it = peer_names_.find(prefix); it != peer_names_.end()) return it->second;
+    std::ostringstream unknown;
+    unknown << prefix;
+    return unknown.str();
+  }
+
+  void on_participant_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    std::lock_guard lock(mutex_);
+    peer_names_[info.info.m_guid.guidPrefix] = info.info.m_participantName.to_string();
+  }
+
+  dds::DomainParticipant* participant() { return participant_; }
+  dds::Publisher* publisher() { return publisher_; }
+  dds::Subscriber* subscriber() { return subscriber_; }
+
+ private:
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, dds::Topic*> topics_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> peer_names_;
+};
+
+namespace {
+
+class DdsWriter final : public RawWriter {
+ public:
+  DdsWriter(std::shared_ptr<DdsParticipant> owner, dds::DataWriter* writer) : owner_(std::move(owner)), writer_(writer) {}
+  ~DdsWriter() override { owner_->publisher()->delete_datawriter(writer_); }
+
+  Status write(const void* sample) override {
+    if (writer_->write(const_cast<void*>(sample))) return Status::ok();
+    return Status::transport("DataWriter::write failed on " + writer_->get_topic()->get_name());
+  }
+  std::size_t matched_readers() const override {
+    dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return static_cast<std::size_t>(status.current_count);
+  }
+  Status wait_for_acknowledgments(std::chrono::milliseconds timeout) override {
+    const auto ms = timeout.count();
+    const eprosima::fastrtps::Duration_t duration(static_cast<int32_t>(ms / 1000),
+                                                  static_cast<uint32_t>((ms % 1000) * 1'000'000));
+    if (writer_->wait_for_acknowledgments(duration) == ReturnCode_t::RETCODE_OK) return Status::ok();
+    return Status::timeout("samples on " + writer_->get_topic()->get_name() + " not acknowledged in time");
+  }
+
+ private:
+  std::shared_ptr<DdsParticipant> owner_;
+  dds::DataWriter* writer_;
+};
+
+class DdsReader final : public RawReader, public dds::DataReaderListener {
+ public:
+  DdsReader(std::shared_ptr<DdsParticipant> owner, const TopicSpec& spec, RawCallback callback)
+      : owner_(std::move(owner)), type_(spec.type), buffer_(type_->create()), callback_(std::move(callback)) {}
+  ~DdsReader() override {
+    if (reader_ == nullptr) return;
+    reader_->set_listener(nullptr);
+    std::lock_guard lock(take_mutex_);
+    owner_->subscriber()->delete_datareader(reader_);
+  }
+
+  void attach(dds::DataReader* reader) { reader_ = reader; }
+
+  void on_data_available(dds::DataReader* reader) override {
+    std::lock_guard lock(take_mutex_);
+    dds::SampleInfo info;
+    while (reader->take_next_sample(buffer_.get(), &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      callback_(buffer_.get(), SampleInfo{owner_->peer_name(info.sample_identity.writer_guid().guidPrefix)});
+    }
+  }
+
+  std::size_t matched_writers() const override {
+    dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return static_cast<std::size_t>(status.current_count);
+  }
+
+ private:
+  std::shared_ptr<DdsParticipant> owner_;
+  const TypeSupport* type_;
+  std::shared_ptr<void> buffer_;  // reused for every take
+  RawCallback callback_;
+  dds::DataReader* reader_ = nullptr;
+  std::mutex take_mutex_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<DdsBus>> DdsBus::create(const std::string& node_name, const TransportConfig& config) {
+  if (Status s = config.validate(); !s.is_ok()) return s;
+  auto participant = std::make_shared<DdsParticipant>();
+  if (Status s = participant->open(node_name, config); !s.is_ok()) return s;
+  return std::unique_ptr<DdsBus>(new DdsBus(node_name, config, std::move(participant)));
+}
+
+DdsBus::DdsBus(const std::string& node_name, const TransportConfig& config, std::shared_ptr<DdsParticipant> participant)
+    : Bus(node_name, dds_profiles::wire_model(config)), config_(config), participant_(std::move(participant)) {}
+
+DdsBus::~DdsBus() = default;
+
+Result<std::unique_ptr<RawWriter>> DdsBus::open_writer(const TopicSpec& spec) {
+  auto topic = participant_->topic(spec);
+  if (!topic.is_ok()) return topic.status();
+  dds::DataWriter* writer = participant_->publisher()->create_datawriter(*topic, dds_profiles::writer_qos(spec.qos));
+  if (writer == nullptr) return Status::transport("cannot create a writer on " + spec.name);
+  return std::unique_ptr<RawWriter>(std::make_unique<DdsWriter>(participant_, writer));
+}
+
+Result<std::unique_ptr<RawReader>> DdsBus::open_reader(const TopicSpec& spec, RawCallback callback) {
+  auto topic = participant_->topic(spec);
+  if (!topic.is_ok()) return topic.status();
+  auto reader = std::make_unique<DdsReader>(participant_, spec, std::move(callback));
+  dds::DataReader* dds_reader = participant_->subscriber()->create_datareader(
+      *topic, dds_profiles::reader_qos(spec.qos), reader.get(), dds::StatusMask::data_available());
+  if (dds_reader == nullptr) return Status::transport("cannot create a reader on " + spec.name);
+  reader->attach(dds_reader);
+  return std::unique_ptr<RawReader>(std::move(reader));
+}
+
+}  // namespace actformer::pubsub

@@ -1,0 +1,101 @@
+#include "common/pubsub/dds/dds_profiles.h"
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+namespace actformer::pubsub::dds_profiles {
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+
+constexpr uint32_t kUdpMaxMessage = 65500;
+
+struct Profile {
+  bool reliable;
+  bool transient_local;
+  int32_t depth;
+  bool liveliness;  // automatic liveliness with a short lease, so a dead writer is noticed
+};
+
+Profile profile_of(TopicQos qos) {
+  switch (qos) {
+    case TopicQos::kWorldState: return {true, false, 4, false};
+    case TopicQos::kAgentPose: return {true, true, 1, true};
+    case TopicQos::kQueryRequest: return {true, false, 16, false};
+    case TopicQos::kFeatureResponse: return {true, false, 16, false};
+    case TopicQos::kDetections: return {false, false, 1, false};
+    case TopicQos::kLinkStats: return {false, false, 1, false};
+  }
+  return {true, false, 1, false};
+}
+
+template <class EntityQos>
+void apply(const Profile& p, EntityQos& qos) {
+  qos.reliability().kind = p.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = p.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = p.depth;
+  if (p.liveliness) {
+    qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+    qos.liveliness().lease_duration = eprosima::fastrtps::Duration_t(2, 0);
+    qos.liveliness().announcement_period = eprosima::fastrtps::Duration_t(0, 500'000'000);
+  }
+  // Samples are unbounded sequences: size payloads per sample.
+  qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+}
+
+rtps::Locator_t udp_locator(const std::string& address) {
+  rtps::Locator_t locator;
+  rtps::IPLocator::setIPv4(locator, address);
+  return locator;
+}
+
+}  // namespace
+
+dds::DomainParticipantQos participant_qos(const std::string& node_name, const TransportConfig& config) {
+  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(node_name);
+  qos.transport().use_builtin_transports = false;
+  if (config.kind == TransportConfig::Kind::kSharedMemory) {
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->segment_size(config.shm_segment_bytes);
+    shm->max_message_size(config.shm_max_message_bytes);
+    qos.transport().user_transports.push_back(shm);
+    return qos;
+  }
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->sendBufferSize = config.udp_socket_buffer_bytes;
+  udp->receiveBufferSize = config.udp_socket_buffer_bytes;
+  udp->maxInitialPeersRange = config.max_participants_per_host;
+  for (const std::string& address : config.interfaces) udp->interfaceWhiteList.push_back(address);
+  qos.transport().user_transports.push_back(udp);
+  qos.transport().send_socket_buffer_size = config.udp_socket_buffer_bytes;
+  qos.transport().listen_socket_buffer_size = config.udp_socket_buffer_bytes;
+  for (const std::string& peer : config.initial_peers) {
+    qos.wire_protocol().builtin.initialPeersList.push_back(udp_locator(peer));
+  }
+  return qos;
+}
+
+dds::DataWriterQos writer_qos(TopicQos profile) {
+  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+  apply(profile_of(profile), qos);
+  return qos;
+}
+
+dds::DataReaderQos reader_qos(TopicQos profile) {
+  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+  apply(profile_of(profile), qos);
+  return qos;
+}
+
+accounting::WireModel wire_model(const TransportConfig& config) {
+  if (config.kind == TransportConfig::Kind::kSharedMemory) {
+    return accounting::WireModel::shared_memory(config.shm_max_message_bytes);
+  }
+  return accounting::WireModel{kUdpMaxMessage, 28};
+}
+
+}  // namespace actformer::pubsub::dds_profiles

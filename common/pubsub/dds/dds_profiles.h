@@ -1,0 +1,21 @@
+#pragma once
+// Fast DDS QoS for participants and for each TopicQos profile. Together
+// with TransportConfig this is the only place DDS settings are made.
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include "common/accounting/wire_model.h"
+#include "common/pubsub/dds/transport_config.h"
+#include "common/pubsub/topic.h"
+
+namespace actformer::pubsub::dds_profiles {
+
+eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& node_name, const TransportConfig& config);
+eprosima::fastdds::dds::DataWriterQos writer_qos(TopicQos profile);
+eprosima::fastdds::dds::DataReaderQos reader_qos(TopicQos profile);
+// What one sample costs on this transport (for the bandwidth meter).
+accounting::WireModel wire_model(const TransportConfig& config);
+
+}  // namespace actformer::pubsub::dds_profiles

@@ -1,0 +1,84 @@
+#include "common/pubsub/dds/transport_config.h"
+
+#include <arpa/inet.h>
+
+#include <cstdlib>
+#include <sstream>
+
+namespace actformer::pubsub {
+namespace {
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  for (std::string part; std::getline(stream, part, ',');) {
+    if (!part.empty()) parts.push_back(part);
+  }
+  return parts;
+}
+
+bool is_ipv4(const std::string& text) {
+  in_addr addr{};
+  return inet_pton(AF_INET, text.c_str(), &addr) == 1;
+}
+
+Result<uint32_t> parse_uint(const char* name, const std::string& text) {
+  char* end = nullptr;
+  const unsigned long value = std::strtoul(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || value > 0xffffffffUL) {
+    return Status::invalid_argument(std::string(name) + " must be a non-negative integer, got '" + text + "'");
+  }
+  return static_cast<uint32_t>(value);
+}
+
+}  // namespace
+
+const char* transport_kind_name(TransportConfig::Kind kind) {
+  return kind == TransportConfig::Kind::kSharedMemory ? "shm" : "udp";
+}
+
+Result<TransportConfig::Kind> TransportConfig::parse_kind(const std::string& name) {
+  if (name == "shm") return Kind::kSharedMemory;
+  if (name == "udp") return Kind::kUdp;
+  return Status::invalid_argument("transport must be 'shm' or 'udp', got '" + name + "'");
+}
+
+Status TransportConfig::validate() const {
+  if (domain_id > 232) return Status::invalid_argument("DDS domain id must be <= 232, got " + std::to_string(domain_id));
+  if (shm_max_message_bytes < 65536 || shm_segment_bytes < shm_max_message_bytes) {
+    return Status::invalid_argument("shared-memory segment must hold at least one max-size message (>= 64 KiB)");
+  }
+  for (const auto& list : {initial_peers, interfaces}) {
+    for (const std::string& address : list) {
+      if (!is_ipv4(address)) return Status::invalid_argument("not a dotted IPv4 address: '" + address + "'");
+    }
+  }
+  return Status::ok();
+}
+
+Result<TransportConfig> TransportConfig::from_env() {
+  TransportConfig config;
+  if (const char* kind = std::getenv("ACTFORMER_TRANSPORT")) {
+    auto parsed = parse_kind(kind);
+    if (!parsed.is_ok()) return parsed.status();
+    config.kind = *parsed;
+  }
+  if (const char* domain = std::getenv("ACTFORMER_DOMAIN")) {
+    auto parsed = parse_uint("ACTFORMER_DOMAIN", domain);
+    if (!parsed.is_ok()) return parsed.status();
+    config.domain_id = *parsed;
+  }
+  if (const char* segment = std::getenv("ACTFORMER_SHM_SEGMENT_MB")) {
+    auto parsed = parse_uint("ACTFORMER_SHM_SEGMENT_MB", segment);
+    if (!parsed.is_ok()) return parsed.status();
+    if (*parsed == 0 || *parsed > 2048) return Status::invalid_argument("ACTFORMER_SHM_SEGMENT_MB must be in [1, 2048]");
+    config.shm_segment_bytes = *parsed << 20;
+    config.shm_max_message_bytes = std::min(config.shm_max_message_bytes, config.shm_segment_bytes / 4);
+  }
+  if (const char* peers = std::getenv("ACTFORMER_PEERS")) config.initial_peers = split_commas(peers);
+  if (const char* interfaces = std::getenv("ACTFORMER_INTERFACES")) config.interfaces = split_commas(interfaces);
+  if (Status s = config.validate(); !s.is_ok()) return s;
+  return config;
+}
+
+}  // namespace actformer::pubsub

@@ -1,0 +1,44 @@
+#pragma once
+// How a node's DDS participant reaches its peers. This struct and
+// dds_profiles.cpp are the one place transport settings live.
+//
+//   kSharedMemory: one host. Builtin transports off; a shared-memory
+//     transport whose segment holds multi-MB samples unfragmented.
+//   kUdp: separate hosts (or UDP on purpose). UDPv4 only, unicast discovery
+//     to `initial_peers` (default 127.0.0.1), optionally restricted to
+//     `interfaces`.
+//
+// from_env() reads ACTFORMER_TRANSPORT (shm|udp), ACTFORMER_DOMAIN,
+// ACTFORMER_PEERS and ACTFORMER_INTERFACES (comma-separated IPv4),
+// ACTFORMER_SHM_SEGMENT_MB; unset variables keep the defaults.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/core/status.h"
+
+namespace actformer::pubsub {
+
+struct TransportConfig {
+  enum class Kind { kSharedMemory, kUdp };
+
+  Kind kind = Kind::kSharedMemory;
+  uint32_t domain_id = 0;
+  uint32_t shm_segment_bytes = 64u << 20;
+  uint32_t shm_max_message_bytes = 16u << 20;
+  uint32_t udp_socket_buffer_bytes = 4u << 20;
+  std::vector<std::string> initial_peers = {"127.0.0.1"};
+  std::vector<std::string> interfaces;  // empty: all
+  uint32_t max_participants_per_host = 64;  // unicast discovery probes this many ports per peer
+
+  // Ok iff domain_id <= 232 (the RTPS port formula's limit), the segment
+  // holds at least one max-size message, and addresses are dotted IPv4.
+  Status validate() const;
+  static Result<TransportConfig> from_env();
+  static Result<Kind> parse_kind(const std::string& name);
+};
+
+const char* transport_kind_name(TransportConfig::Kind kind);
+
+}  // namespace actformer::pubsub

@@ -1,0 +1,81 @@
+#include "common/pubsub/messages.h"
+
+#include <mutex>
+
+#include <fastdds/rtps/common/InstanceHandle.h>
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "actformer/msg/agent_posePubSubTypes.h"
+#include "actformer/msg/detectionsPubSubTypes.h"
+#include "actformer/msg/link_statsPubSubTypes.h"
+#include "actformer/msg/queryPubSubTypes.h"
+#include "actformer/msg/world_statePubSubTypes.h"
+#include "common/pubsub/type_support.h"
+
+namespace actformer::pubsub {
+namespace {
+
+template <class T, class DdsType>
+class GeneratedTypeSupport final : public TypeSupport {
+ public:
+  GeneratedTypeSupport() : name_(DdsType().getName()) {}
+
+  const std::string& type_name() const override { return name_; }
+
+  std::size_t serialized_size(const void* sample) const override {
+    return dds_type_.getSerializedSizeProvider(const_cast<void*>(sample))();
+  }
+
+  std::optional<uint64_t> frame_id(const void* sample) const override {
+    if constexpr (requires(const T& t) { t.frame_id(); }) return static_cast<const T*>(sample)->frame_id();
+    return std::nullopt;
+  }
+
+  std::optional<std::string> destination(const void* sample) const override {
+    const T& t = *static_cast<const T*>(sample);
+    if constexpr (requires { t.target_agent_id(); }) return "agent_" + std::to_string(t.target_agent_id());
+    if constexpr (requires { t.request_id(); t.ego_id(); }) return "ego_" + std::to_string(t.ego_id());
+    return std::nullopt;
+  }
+
+  std::optional<std::string> key(const void* sample) const override {
+    if (!dds_type_.m_isGetKeyDefined) return std::nullopt;
+    eprosima::fastrtps::rtps::InstanceHandle_t handle;
+    std::lock_guard lock(key_mutex_);  // the generated getKey uses a member buffer
+    dds_type_.getKey(const_cast<void*>(sample), &handle, false);
+    return std::string(reinterpret_cast<const char*>(&handle.value[0]), 16);
+  }
+
+  std::shared_ptr<void> create() const override { return std::make_shared<T>(); }
+  std::shared_ptr<void> clone(const void* sample) const override {
+    return std::make_shared<T>(*static_cast<const T*>(sample));
+  }
+  eprosima::fastdds::dds::TopicDataType* new_dds_type() const override { return new DdsType(); }
+
+ private:
+  std::string name_;
+  // getKey and getSerializedSizeProvider are non-const in the generated API
+  // but do not modify the type object.
+  mutable DdsType dds_type_;
+  mutable std::mutex key_mutex_;
+};
+
+}  // namespace
+
+#define ACTFORMER_TYPE_SUPPORT(Type)                                                 \
+  template <>                                                                        \
+  const TypeSupport& type_support<msg::Type>() {                                     \
+    static const GeneratedTypeSupport<msg::Type, msg::Type##PubSubType> instance;    \
+    return instance;                                                                 \
+  }
+
+ACTFORMER_TYPE_SUPPORT(WorldState)
+ACTFORMER_TYPE_SUPPORT(AgentPose)
+ACTFORMER_TYPE_SUPPORT(QueryRequest)
+ACTFORMER_TYPE_SUPPORT(FeatureResponse)
+ACTFORMER_TYPE_SUPPORT(Detections)
+ACTFORMER_TYPE_SUPPORT(LinkStats)
+
+#undef ACTFORMER_TYPE_SUPPORT
+
+}  // namespace actformer::pubsub

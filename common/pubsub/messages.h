@@ -1,0 +1,31 @@
+#pragma once
+// The DDS topic types (generated from idl/) and the topics of DESIGN.md
+// section 3, each bound to its message type and QoS profile.
+
+#include "actformer/msg/agent_pose.h"
+#include "actformer/msg/detections.h"
+#include "actformer/msg/link_stats.h"
+#include "actformer/msg/query.h"
+#include "actformer/msg/world_state.h"
+#include "common/pubsub/topic.h"
+#include "common/pubsub/type_support.h"
+
+namespace actformer::pubsub {
+
+namespace topics {
+inline const Topic<msg::WorldState> kWorldState{"WorldState", TopicQos::kWorldState};
+inline const Topic<msg::AgentPose> kAgentPose{"AgentPose", TopicQos::kAgentPose};
+inline const Topic<msg::QueryRequest> kQueryRequest{"QueryRequest", TopicQos::kQueryRequest};
+inline const Topic<msg::FeatureResponse> kFeatureResponse{"FeatureResponse", TopicQos::kFeatureResponse};
+inline const Topic<msg::Detections> kDetections{"Detections", TopicQos::kDetections};
+inline const Topic<msg::LinkStats> kLinkStats{"LinkStats", TopicQos::kLinkStats};
+}  // namespace topics
+
+template <> const TypeSupport& type_support<msg::WorldState>();
+template <> const TypeSupport& type_support<msg::AgentPose>();
+template <> const TypeSupport& type_support<msg::QueryRequest>();
+template <> const TypeSupport& type_support<msg::FeatureResponse>();
+template <> const TypeSupport& type_support<msg::Detections>();
+template <> const TypeSupport& type_support<msg::LinkStats>();
+
+}  // namespace actformer::pubsub

@@ -1,0 +1,25 @@
+#pragma once
+// A topic: a name bound to a message type and a QoS profile. The profiles
+// (reliability, durability, history, deadlines) are defined per backend in
+// one place; node code only names them.
+
+#include <string>
+
+namespace actformer::pubsub {
+
+enum class TopicQos {
+  kWorldState,       // reliable, keep-last 4
+  kAgentPose,        // reliable, transient-local, keep-last 1 per key, liveliness
+  kQueryRequest,     // reliable, keep-last 16
+  kFeatureResponse,  // reliable, keep-last 16, large samples
+  kDetections,       // best effort, keep-last 1
+  kLinkStats,        // best effort, keep-last 1
+};
+
+template <class T>
+struct Topic {
+  std::string name;
+  TopicQos qos;
+};
+
+}  // namespace actformer::pubsub

@@ -1,0 +1,43 @@
+#pragma once
+// What the pub/sub layer knows about one message type, independent of the
+// backend: its name, its serialized size (what the bandwidth meter counts),
+// its frame id and destination when it carries them, and how to copy it.
+// type_support<T>() returns the single instance for each topic type
+// (defined in messages.cpp for the generated IDL types).
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace eprosima::fastdds::dds {
+class TopicDataType;
+}
+
+namespace actformer::pubsub {
+
+class TypeSupport {
+ public:
+  virtual ~TypeSupport() = default;
+
+  virtual const std::string& type_name() const = 0;
+  // CDR serialized size including the 4-byte encapsulation, exactly what the
+  // DDS type support serializes for this sample.
+  virtual std::size_t serialized_size(const void* sample) const = 0;
+  virtual std::optional<uint64_t> frame_id(const void* sample) const = 0;
+  // For samples meant for one reader (QueryRequest -> "agent_<id>",
+  // FeatureResponse -> "ego_<id>"); nullopt for broadcasts.
+  virtual std::optional<std::string> destination(const void* sample) const = 0;
+  // The DDS instance key as bytes; nullopt for unkeyed types.
+  virtual std::optional<std::string> key(const void* sample) const = 0;
+  virtual std::shared_ptr<void> create() const = 0;
+  virtual std::shared_ptr<void> clone(const void* sample) const = 0;
+  // A new Fast DDS type support object; the caller takes ownership.
+  virtual eprosima::fastdds::dds::TopicDataType* new_dds_type() const = 0;
+};
+
+template <class T>
+const TypeSupport& type_support();
+
+}  // namespace actformer::pubsub

@@ -1,0 +1,32 @@
+# The DDS topic types. fastddsgen generates their C++ into the build tree at build
+# time; nothing generated is committed.
+set(ACTFORMER_IDLS common_types world_state agent_pose query detections link_stats)
+set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated/actformer/msg)
+
+set(GEN_SOURCES "")
+set(ALL_IDL_FILES "")
+foreach(idl ${ACTFORMER_IDLS})
+  list(APPEND ALL_IDL_FILES ${CMAKE_CURRENT_SOURCE_DIR}/${idl}.idl)
+endforeach()
+
+foreach(idl ${ACTFORMER_IDLS})
+  set(outputs ${GEN_DIR}/${idl}.h ${GEN_DIR}/${idl}.cxx
+              ${GEN_DIR}/${idl}PubSubTypes.h ${GEN_DIR}/${idl}PubSubTypes.cxx)
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${GEN_DIR}
+    COMMAND ${FASTDDSGEN} -replace -d ${GEN_DIR} -I ${CMAKE_CURRENT_SOURCE_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR}/${idl}.idl
+    DEPENDS ${ALL_IDL_FILES}
+    COMMENT "fastddsgen ${idl}.idl"
+    VERBATIM)
+  list(APPEND GEN_SOURCES ${GEN_DIR}/${idl}.cxx ${GEN_DIR}/${idl}PubSubTypes.cxx)
+endforeach()
+
+add_library(actformer_msgs STATIC ${GEN_SOURCES})
+# Consumers include "actformer/msg/query.h"; the generated files include each
+# other by bare name, hence both directories.
+target_include_directories(actformer_msgs SYSTEM PUBLIC
+  ${CMAKE_CURRENT_BINARY_DIR}/generated ${GEN_DIR})
+target_link_libraries(actformer_msgs PUBLIC fastcdr fastrtps)
+set_target_properties(actformer_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)

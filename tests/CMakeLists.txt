@@ -1,0 +1,26 @@
+include(GoogleTest)
+
+# Unit tests: geometry and sampling against OpenCV oracles, accounting, the
+# in-process bus.
+add_executable(actformer_unit_tests
+  unit/projection_test.cc
+  unit/hit_set_test.cc
+  unit/bilinear_sampler_test.cc
+  unit/geometry_validation_test.cc
+  unit/bandwidth_meter_test.cc
+  unit/inproc_bus_test.cc)
+target_include_directories(actformer_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(actformer_unit_tests PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_unit_tests PRIVATE actformer_common ${OpenCV_LIBS} GTest::gtest_main fastrtps)
+gtest_discover_tests(actformer_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Integration tests over real Fast DDS (several processes where it matters).
+add_executable(actformer_dds_tests
+  integration/dds_exchange_test.cc
+  integration/dds_bus_test.cc)
+target_include_directories(actformer_dds_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(actformer_dds_tests PRIVATE ${ACTFORMER_WARNINGS})
+target_compile_definitions(actformer_dds_tests PRIVATE ACTFORMER_LINK_CHECK="$<TARGET_FILE:actformer_link_check>")
+target_link_libraries(actformer_dds_tests PRIVATE actformer_link_check_lib GTest::gtest_main fastrtps)
+add_dependencies(actformer_dds_tests actformer_link_check)
+gtest_discover_tests(actformer_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)

@@ -1,0 +1,72 @@
+// DdsBus within one process over real Fast DDS: peer names come from
+// discovery, AgentPose is transient-local per key, types are checked.
+
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <map>
+#include <mutex>
+
+#include "common/pubsub/dds/dds_bus.h"
+#include "common/pubsub/messages.h"
+
+namespace actformer::pubsub {
+namespace {
+
+TransportConfig config(int domain) {
+  TransportConfig c;
+  c.domain_id = static_cast<uint32_t>(domain);
+  return c;
+}
+
+TEST(DdsBus, LateReaderGetsLastPosePerAgentWithPeerNames) {
+  auto agent = DdsBus::create("agent_4", config(43));
+  ASSERT_TRUE(agent.is_ok()) << agent.status().to_string();
+  auto pub = (*agent)->publisher(topics::kAgentPose);
+  ASSERT_TRUE(pub.is_ok());
+  for (uint64_t frame : {1, 2, 3}) {
+    msg::AgentPose pose;
+    pose.agent_id(4);
+    pose.frame_id(frame);
+    ASSERT_TRUE(pub->write(pose).is_ok());
+  }
+
+  auto ego = DdsBus::create("ego_0", config(43));
+  ASSERT_TRUE(ego.is_ok());
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::vector<std::pair<uint64_t, std::string>> seen;
+  auto sub = (*ego)->subscribe(topics::kAgentPose, [&](const msg::AgentPose& p, const SampleInfo& info) {
+    std::lock_guard lock(mutex);
+    seen.emplace_back(p.frame_id(), info.source);
+    cv.notify_all();
+  });
+  ASSERT_TRUE(sub.is_ok());
+  std::unique_lock lock(mutex);
+  ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(20), [&] { return !seen.empty(); }));
+  lock.unlock();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // nothing older should follow
+  lock.lock();
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].first, 3u);
+  EXPECT_EQ(seen[0].second, "agent_4");
+  EXPECT_EQ((*ego)->meter().snapshot().sum(accounting::Direction::kReceived, "AgentPose", "agent_4").samples, 1u);
+  EXPECT_EQ((*agent)->meter().snapshot().sum(accounting::Direction::kSent, "AgentPose").samples, 3u);
+}
+
+TEST(DdsBus, RejectsBadConfigAndTypeMismatch) {
+  TransportConfig bad = config(500);
+  EXPECT_EQ(DdsBus::create("x", bad).status().code(), ErrorCode::kInvalidArgument);
+  bad = config(1);
+  bad.initial_peers = {"not-an-ip"};
+  EXPECT_NE(DdsBus::create("x", bad).status().message().find("IPv4"), std::string::npos);
+
+  auto bus = DdsBus::create("node", config(44));
+  ASSERT_TRUE(bus.is_ok());
+  ASSERT_TRUE((*bus)->publisher(Topic<msg::Detections>{"Shared", TopicQos::kDetections}).is_ok());
+  auto wrong = (*bus)->publisher(Topic<msg::WorldState>{"Shared", TopicQos::kWorldState});
+  EXPECT_FALSE(wrong.is_ok());
+}
+
+}  // namespace
+}  // namespace actformer::pubsub
