@@ -17,11 +17,12 @@ option(ACTFORMER_BUILD_BENCH "Build the benchmarks" ON)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Protobuf REQUIRED)
 
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 

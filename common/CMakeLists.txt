@@ -22,3 +22,4 @@ target_compile_options(actformer_common PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_common
   PUBLIC actformer_msgs Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads
   PRIVATE fastrtps)
+add_subdirectory(config)

@@ -7,3 +7,36 @@ target_link_libraries(actformer_link_check_lib PUBLIC actformer_common)
 add_executable(actformer_link_check link_check/link_check_main.cpp)
 target_compile_options(actformer_link_check PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_link_check PRIVATE actformer_link_check_lib CLI11::CLI11)
+
+# The built-in scenarios, embedded into the binaries at build time.
+file(GLOB SCENARIO_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.pbtxt)
+set(SCENARIO_DATA ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_scenarios_data.cpp)
+add_custom_command(
+  OUTPUT ${SCENARIO_DATA}
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${SCENARIO_FILES}" -DOUTPUT=${SCENARIO_DATA}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/embed_scenarios.cmake
+  DEPENDS ${SCENARIO_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/embed_scenarios.cmake
+  COMMENT "embedding built-in scenarios"
+  VERBATIM)
+
+# The simulated world and its renderer (used by the world server, the agents
+# and the tools).
+add_library(actformer_sim STATIC
+  scenarios/builtin_scenarios.cpp
+  ${SCENARIO_DATA}
+  world/polyline.cpp
+  world/town.cpp
+  world/world.cpp
+  render/rasterizer.cpp
+  render/scene_renderer.cpp
+  render/frame_view.cpp)
+target_compile_options(actformer_sim PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_sim PUBLIC actformer_config actformer_common ${OpenCV_LIBS})
+
+add_executable(actformer_world world_server/world_server_main.cpp)
+target_compile_options(actformer_world PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_world PRIVATE actformer_sim CLI11::CLI11)
+
+add_executable(actformer_render_frame tools/render_frame_main.cpp)
+target_compile_options(actformer_render_frame PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_render_frame PRIVATE actformer_sim CLI11::CLI11)

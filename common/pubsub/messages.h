@@ -19,6 +19,7 @@ inline const Topic<msg::QueryRequest> kQueryRequest{"QueryRequest", TopicQos::kQ
 inline const Topic<msg::FeatureResponse> kFeatureResponse{"FeatureResponse", TopicQos::kFeatureResponse};
 inline const Topic<msg::Detections> kDetections{"Detections", TopicQos::kDetections};
 inline const Topic<msg::LinkStats> kLinkStats{"LinkStats", TopicQos::kLinkStats};
+inline const Topic<msg::FrameDone> kFrameDone{"FrameDone", TopicQos::kFrameDone};
 }  // namespace topics
 
 template <> const TypeSupport& type_support<msg::WorldState>();
@@ -27,5 +28,6 @@ template <> const TypeSupport& type_support<msg::QueryRequest>();
 template <> const TypeSupport& type_support<msg::FeatureResponse>();
 template <> const TypeSupport& type_support<msg::Detections>();
 template <> const TypeSupport& type_support<msg::LinkStats>();
+template <> const TypeSupport& type_support<msg::FrameDone>();
 
 }  // namespace actformer::pubsub

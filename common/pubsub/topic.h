@@ -14,6 +14,7 @@ enum class TopicQos {
   kFeatureResponse,  // reliable, keep-last 16, large samples
   kDetections,       // best effort, keep-last 1
   kLinkStats,        // best effort, keep-last 1
+  kFrameDone,        // reliable, keep-last 16
 };
 
 template <class T>

@@ -27,6 +27,7 @@ Profile profile_of(TopicQos qos) {
     case TopicQos::kFeatureResponse: return {true, false, 16, false};
     case TopicQos::kDetections: return {false, false, 1, false};
     case TopicQos::kLinkStats: return {false, false, 1, false};
+    case TopicQos::kFrameDone: return {true, false, 16, false};
   }
   return {true, false, 1, false};
 }

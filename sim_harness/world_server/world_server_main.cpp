@@ -1,0 +1,129 @@
+// actformer_world: owns the simulated clock. Publishes WorldState at the
+// scenario rate, or in lockstep (a frame advances only when the ego reports
+// it done on FrameDone). Exits after the last frame or on SIGINT/SIGTERM.
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <mutex>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "common/pubsub/dds/dds_bus.h"
+#include "common/pubsub/messages.h"
+#include "sim_harness/scenarios/builtin_scenarios.h"
+#include "sim_harness/world/world.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+using Clock = std::chrono::steady_clock;
+
+// The newest frame the ego reported done.
+class DoneTracker {
+ public:
+  void report(uint64_t frame) {
+    std::lock_guard lock(mutex_);
+    if (!done_ || frame > *done_) done_ = frame;
+    cv_.notify_all();
+  }
+  // True once `frame` is done; false on timeout or stop.
+  bool wait(uint64_t frame, double timeout_s) {
+    std::unique_lock lock(mutex_);
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+    while (!(done_ && *done_ >= frame)) {
+      if (g_stop || Clock::now() >= deadline) return false;
+      cv_.wait_until(lock, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
+    }
+    return true;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::optional<uint64_t> done_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace actformer;
+  CLI::App app{"Simulated world server: publishes WorldState frames"};
+  std::string scenario_name = sim::kDefaultScenario, transport = "shm";
+  int frames = 0;
+  double rate = 0, lockstep_timeout = 10, start_timeout = 30;
+  bool lockstep = false;
+  std::size_t wait_readers = 0;
+  pubsub::TransportConfig transport_config;
+  app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
+  app.add_option("--frames", frames, "override the scenario's frame count")->check(CLI::NonNegativeNumber);
+  app.add_option("--rate", rate, "override the scenario's rate (Hz)")->check(CLI::NonNegativeNumber);
+  app.add_flag("--lockstep", lockstep, "advance only when the ego reports each frame done");
+  app.add_option("--lockstep-timeout", lockstep_timeout, "seconds to wait for FrameDone before moving on");
+  app.add_option("--wait-readers", wait_readers, "WorldState readers to wait for before frame 0 (lockstep: 1)");
+  app.add_option("--start-timeout", start_timeout, "seconds to wait for those readers");
+  app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
+  app.add_option("--domain", transport_config.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  CLI11_PARSE(app, argc, argv);
+
+  auto scenario = sim::load_scenario(scenario_name);
+  if (!scenario.is_ok()) {
+    spdlog::error("{}", scenario.status().message());
+    return 2;
+  }
+  if (frames > 0) scenario->set_frames(frames);
+  if (rate > 0) scenario->set_rate_hz(rate);
+  auto world = sim::World::create(*scenario);
+  if (!world.is_ok()) {
+    spdlog::error("{}", world.status().message());
+    return 2;
+  }
+  transport_config.kind = *pubsub::TransportConfig::parse_kind(transport);
+  auto bus = pubsub::DdsBus::create("world", transport_config);
+  if (!bus.is_ok()) {
+    spdlog::error("{}", bus.status().to_string());
+    return 2;
+  }
+  auto publisher = (*bus)->publisher(pubsub::topics::kWorldState);
+  if (!publisher.is_ok()) return 2;
+  DoneTracker done;
+  auto done_sub = (*bus)->subscribe(pubsub::topics::kFrameDone,
+                                    [&](const msg::FrameDone& d, const pubsub::SampleInfo&) { done.report(d.frame_id()); });
+  if (!done_sub.is_ok()) return 2;
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (lockstep && wait_readers == 0) wait_readers = 1;
+  const auto start_deadline = Clock::now() + std::chrono::duration<double>(start_timeout);
+  while (!g_stop && publisher->matched_readers() < wait_readers && Clock::now() < start_deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  spdlog::info("scenario '{}': {} frames at {} Hz, {} actors, {}", scenario->name(), scenario->frames(),
+               scenario->rate_hz(), world->actors().size(), lockstep ? "lockstep" : "real time");
+
+  const auto period = std::chrono::duration<double>(1.0 / scenario->rate_hz());
+  auto next = Clock::now();
+  int missed = 0;
+  for (int f = 0; f < scenario->frames() && !g_stop; ++f) {
+    if (Status s = publisher->write(world->to_message()); !s.is_ok()) spdlog::warn("{}", s.to_string());
+    if (lockstep) {
+      if (!done.wait(world->frame_id(), lockstep_timeout) && !g_stop) {
+        ++missed;
+        spdlog::warn("frame {}: no FrameDone within {} s, moving on", world->frame_id(), lockstep_timeout);
+      }
+    } else {
+      next += std::chrono::duration_cast<Clock::duration>(period);
+      std::this_thread::sleep_until(next);
+    }
+    if ((f + 1) % 10 == 0) spdlog::info("frame {}/{}", f + 1, scenario->frames());
+    world->step();
+  }
+  (void)publisher->wait_for_acknowledgments(std::chrono::seconds(2));
+  spdlog::info("{} after frame {} ({} lockstep timeouts)", g_stop ? "stopped" : "done", world->frame_id(), missed);
+  return 0;
+}
