@@ -4,3 +4,7 @@ add_executable(bench_hit_set hit_set_bench.cc)
 target_include_directories(bench_hit_set PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(bench_hit_set PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(bench_hit_set PRIVATE actformer_common benchmark::benchmark)
+
+add_executable(bench_render render_bench.cc)
+target_compile_options(bench_render PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(bench_render PRIVATE actformer_sim benchmark::benchmark)

@@ -24,3 +24,16 @@ target_compile_definitions(actformer_dds_tests PRIVATE ACTFORMER_LINK_CHECK="$<T
 target_link_libraries(actformer_dds_tests PRIVATE actformer_link_check_lib GTest::gtest_main fastrtps)
 add_dependencies(actformer_dds_tests actformer_link_check)
 gtest_discover_tests(actformer_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)
+
+# The simulated world: scenarios, kinematics, renderer, world server.
+add_executable(actformer_sim_tests
+  sim/scenario_config_test.cc
+  sim/world_test.cc
+  sim/render_test.cc
+  sim/world_server_test.cc)
+target_include_directories(actformer_sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(actformer_sim_tests PRIVATE ${ACTFORMER_WARNINGS})
+target_compile_definitions(actformer_sim_tests PRIVATE ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>")
+target_link_libraries(actformer_sim_tests PRIVATE actformer_sim GTest::gtest_main fastrtps)
+add_dependencies(actformer_sim_tests actformer_world)
+gtest_discover_tests(actformer_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)

@@ -80,7 +80,7 @@ void check_speeds(double lo, double hi, const std::string& group, Checker& c) {
 void check_rig(const CameraRig& rig, Checker& c) {
   c.range(rig.image_width(), 16, 4096, "rig.image_width");
   c.range(rig.image_height(), 16, 4096, "rig.image_height");
-  c.range(rig.camera_size(), 1, 12, "rig.camera (count)");
+  c.require(rig.camera_size() >= 1 && rig.camera_size() <= 12, "rig.camera", "needs 1 to 12 cameras");
   std::set<std::string> names;
   for (int i = 0; i < rig.camera_size(); ++i) {
     const CameraSpec& cam = rig.camera(i);
@@ -127,7 +127,9 @@ Status validate_scenario(const Scenario& s, const std::string& source) {
   check_town(s.town(), c);
   c.range(s.connected().count(), 1, 64, "connected.count");
   check_speeds(s.connected().speed_min_mps(), s.connected().speed_max_mps(), "connected", c);
-  c.range(s.connected().spawn_size(), 0, s.connected().count(), "connected.spawn (count)");
+  c.require(s.connected().spawn_size() <= s.connected().count(), "connected.spawn",
+            "has " + std::to_string(s.connected().spawn_size()) + " entries for " +
+                std::to_string(s.connected().count()) + " connected vehicles");
   c.range(s.traffic().count(), 0, 1000, "traffic.count");
   check_speeds(s.traffic().speed_min_mps(), s.traffic().speed_max_mps(), "traffic", c);
   c.range(s.traffic().truck_fraction(), 0.0, 1.0, "traffic.truck_fraction");

@@ -1,0 +1,86 @@
+// The world server process over real Fast DDS: lockstep frames arrive in
+// order and only after FrameDone; SIGTERM stops it cleanly.
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <mutex>
+#include <thread>
+
+#include "common/process/child_process.h"
+#include "common/pubsub/dds/dds_bus.h"
+#include "common/pubsub/messages.h"
+
+namespace actformer {
+namespace {
+
+pubsub::TransportConfig transport(int domain) {
+  pubsub::TransportConfig c;
+  c.domain_id = static_cast<uint32_t>(domain);
+  return c;
+}
+
+TEST(WorldServer, LockstepAdvancesOnlyOnFrameDone) {
+  const int domain = 51;
+  auto bus = pubsub::DdsBus::create("ego_0", transport(domain));
+  ASSERT_TRUE(bus.is_ok());
+  auto done = (*bus)->publisher(pubsub::topics::kFrameDone);
+  ASSERT_TRUE(done.is_ok());
+  std::mutex mutex;
+  std::vector<uint64_t> frames;
+  std::vector<bool> last;
+  auto sub = (*bus)->subscribe(pubsub::topics::kWorldState, [&](const msg::WorldState& s, const pubsub::SampleInfo& info) {
+    std::lock_guard lock(mutex);
+    frames.push_back(s.frame_id());
+    last.push_back(s.last_frame());
+    EXPECT_EQ(info.source, "world");
+    EXPECT_GT(s.actors().size(), 5u);
+  });
+  ASSERT_TRUE(sub.is_ok());
+  const std::string log = ::testing::TempDir() + "/world_lockstep.log";
+  auto world = process::ChildProcess::spawn({ACTFORMER_WORLD, "--scenario", "intersection", "--frames", "4", "--lockstep",
+                                             "--domain", std::to_string(domain), "--lockstep-timeout", "20"},
+                                            log);
+  ASSERT_TRUE(world.is_ok());
+  auto frames_seen = [&] {
+    std::lock_guard lock(mutex);
+    return frames.size();
+  };
+  for (uint64_t f = 0; f < 4; ++f) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (frames_seen() < f + 1 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_EQ(frames_seen(), f + 1) << "frame " << f << " (log: " << log << ")";
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    EXPECT_EQ(frames_seen(), f + 1) << "the world advanced without FrameDone";
+    msg::FrameDone d;
+    d.frame_id(f);
+    ASSERT_TRUE(done->write(d).is_ok());
+  }
+  EXPECT_EQ(world->wait_for(std::chrono::seconds(10)), 0);
+  std::lock_guard lock(mutex);
+  EXPECT_EQ(frames, (std::vector<uint64_t>{0, 1, 2, 3}));
+  EXPECT_EQ(last, (std::vector<bool>{false, false, false, true}));
+}
+
+TEST(WorldServer, SigtermStopsItCleanly) {
+  const int domain = 52;
+  auto world = process::ChildProcess::spawn(
+      {ACTFORMER_WORLD, "--frames", "100000", "--rate", "20", "--domain", std::to_string(domain)},
+      ::testing::TempDir() + "/world_sigterm.log");
+  ASSERT_TRUE(world.is_ok());
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  world->signal(SIGTERM);
+  EXPECT_EQ(world->wait_for(std::chrono::seconds(5)), 0);
+}
+
+TEST(WorldServer, BadScenarioExitsWithTheReason) {
+  auto world = process::ChildProcess::spawn({ACTFORMER_WORLD, "--scenario", "/nonexistent.pbtxt"},
+                                            ::testing::TempDir() + "/world_bad.log");
+  ASSERT_TRUE(world.is_ok());
+  EXPECT_EQ(world->wait_for(std::chrono::seconds(10)), 2);
+}
+
+}  // namespace
+}  // namespace actformer
