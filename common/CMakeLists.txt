@@ -7,6 +7,10 @@ add_library(actformer_common STATIC
   geometry/projection.cpp
   geometry/hit_set.cpp
   sampling/bilinear_sampler.cpp
+  sampling/pillar_samples.cpp
+  codec/mask_codec.cpp
+  codec/feature_codec.cpp
+  protocol/messages_io.cpp
   accounting/wire_model.cpp
   accounting/bandwidth_meter.cpp
   pubsub/bus.cpp

@@ -37,3 +37,13 @@ target_compile_definitions(actformer_sim_tests PRIVATE ACTFORMER_WORLD="$<TARGET
 target_link_libraries(actformer_sim_tests PRIVATE actformer_sim GTest::gtest_main fastrtps)
 add_dependencies(actformer_sim_tests actformer_world)
 gtest_discover_tests(actformer_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)
+
+# The agent: codecs, request serving over the in-process bus, backbones,
+# and the agent process over real Fast DDS.
+add_executable(actformer_agent_tests
+  agent/codec_test.cc
+  agent/request_server_test.cc)
+target_include_directories(actformer_agent_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(actformer_agent_tests PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_agent_tests PRIVATE actformer_agent GTest::gtest_main)
+gtest_discover_tests(actformer_agent_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)

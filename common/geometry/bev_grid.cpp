@@ -7,9 +7,9 @@
 namespace actformer::geometry {
 
 Status BevGridSpec::validate() const {
-  if (rows <= 0 || cols <= 0) {
-    return Status::invalid_argument("BEV grid must have positive size, got " + std::to_string(rows) + "x" +
-                                    std::to_string(cols));
+  if (rows <= 0 || cols <= 0 || rows > kMaxGridSide || cols > kMaxGridSide) {
+    return Status::invalid_argument("BEV grid must have positive size of at most " + std::to_string(kMaxGridSide) +
+                                    " per side, got " + std::to_string(rows) + "x" + std::to_string(cols));
   }
   for (double bound : {x_min, x_max, y_min, y_max, z_min, z_max}) {
     if (!std::isfinite(bound)) return Status::invalid_argument("BEV grid bound is not finite");

@@ -15,6 +15,8 @@ namespace actformer::geometry {
 
 // The most pillar points a query may have (a pillar's validity fits one byte).
 inline constexpr int kMaxRefPoints = 8;
+// The largest grid side accepted (keeps rows * cols far from overflow).
+inline constexpr int kMaxGridSide = 4096;
 
 struct BevGridSpec {
   int rows = 50;  // H
@@ -24,7 +26,7 @@ struct BevGridSpec {
   double z_min = 0.0, z_max = 3.0;
   int n_ref = 4;
 
-  // Ok iff rows, cols > 0, all bounds finite, x_min < x_max, y_min < y_max,
+  // Ok iff 0 < rows, cols <= kMaxGridSide, all bounds finite, x_min < x_max, y_min < y_max,
   // z_max - z_min >= 1 (room for the 0.5 m insets) and 1 <= n_ref <= kMaxRefPoints.
   Status validate() const;
 

@@ -17,19 +17,23 @@ Result<BilinearSampler> BilinearSampler::create(const FeatureMapView& map, int s
 }
 
 BilinearTaps BilinearSampler::taps(double u, double v) const {
+  return bilinear_taps(u, v, stride_, map_.width, map_.height);
+}
+
+BilinearTaps bilinear_taps(double u, double v, int stride, int width, int height) {
   BilinearTaps t;
-  const double fx = u / stride_ - 0.5, fy = v / stride_ - 0.5;
+  const double fx = u / stride - 0.5, fy = v / stride - 0.5;
   if (!std::isfinite(fx) || !std::isfinite(fy)) return t;
   const double x0 = std::floor(fx), y0 = std::floor(fy);
   const double ax = fx - x0, ay = fy - y0;
   // Clamp before the int cast so far-away points cannot overflow.
-  const int ix = static_cast<int>(std::clamp(x0, -2.0, static_cast<double>(map_.width)));
-  const int iy = static_cast<int>(std::clamp(y0, -2.0, static_cast<double>(map_.height)));
+  const int ix = static_cast<int>(std::clamp(x0, -2.0, static_cast<double>(width)));
+  const int iy = static_cast<int>(std::clamp(y0, -2.0, static_cast<double>(height)));
   const std::array<double, 4> weights = {(1 - ax) * (1 - ay), ax * (1 - ay), (1 - ax) * ay, ax * ay};
   for (int k = 0; k < 4; ++k) {
     t.x[k] = ix + (k & 1);
     t.y[k] = iy + (k >> 1);
-    t.inside[k] = t.x[k] >= 0 && t.x[k] < map_.width && t.y[k] >= 0 && t.y[k] < map_.height;
+    t.inside[k] = t.x[k] >= 0 && t.x[k] < width && t.y[k] >= 0 && t.y[k] < height;
     t.weight[k] = t.inside[k] ? static_cast<float>(weights[k]) : 0.f;
   }
   return t;

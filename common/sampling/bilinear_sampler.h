@@ -21,6 +21,10 @@ struct BilinearTaps {
   std::array<bool, 4> inside{};
 };
 
+// The taps for image point (u, v) on a width x height feature map of
+// `stride` (stride > 0). Depends on geometry only, not on feature values.
+BilinearTaps bilinear_taps(double u, double v, int stride, int width, int height);
+
 class BilinearSampler {
  public:
   // Fails on a null or empty map, non-positive channel count or a

@@ -189,7 +189,10 @@ std::vector<ActorBox> World::actors() const {
 }
 
 geometry::Mat4 World::vehicle_pose(int connected_index) const {
-  const ActorBox& box = movers_.at(static_cast<std::size_t>(connected_index)).box;
+  return vehicle_pose_of(movers_.at(static_cast<std::size_t>(connected_index)).box);
+}
+
+geometry::Mat4 vehicle_pose_of(const ActorBox& box) {
   return geometry::make_transform({box.center.x(), box.center.y(), 0.0}, box.yaw);
 }
 

@@ -80,6 +80,9 @@ class World {
   uint64_t frame_ = 0;
 };
 
+// world_T_vehicle of a vehicle: on the ground under its box centre, x along its heading.
+geometry::Mat4 vehicle_pose_of(const ActorBox& box);
+
 // Converts between ActorBox and the message's Actor.
 msg::Actor to_message(const ActorBox& box);
 ActorBox from_message(const msg::Actor& actor);

@@ -1,0 +1,25 @@
+#include "agent/frame_ring.h"
+
+namespace actformer::agent {
+
+void FrameRing::push(std::shared_ptr<const FrameFeatures> frame) {
+  std::lock_guard lock(mutex_);
+  frames_.push_back(std::move(frame));
+  while (frames_.size() > capacity_) frames_.pop_front();
+}
+
+std::shared_ptr<const FrameFeatures> FrameRing::find(uint64_t frame_id) const {
+  std::lock_guard lock(mutex_);
+  for (const auto& frame : frames_) {
+    if (frame->frame_id == frame_id) return frame;
+  }
+  return nullptr;
+}
+
+std::optional<std::pair<uint64_t, uint64_t>> FrameRing::span() const {
+  std::lock_guard lock(mutex_);
+  if (frames_.empty()) return std::nullopt;
+  return std::pair{frames_.front()->frame_id, frames_.back()->frame_id};
+}
+
+}  // namespace actformer::agent

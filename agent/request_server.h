@@ -1,0 +1,38 @@
+#pragma once
+// Answers QueryRequests from the frames in a FrameRing (DESIGN.md section 5):
+// decode each camera's mask, reproject the requested pillars with the
+// request's world_T_ego and the agent's own pose at that frame,
+// bilinear-sample the valid points, quantize, and reply. Per camera it sends
+// the support pixels instead of per-point samples when those are fewer.
+//
+// Every request gets a response. A bad one gets an error status and a
+// reason instead of features, and is counted by status.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+
+#include "actformer/msg/query.h"
+#include "agent/frame_ring.h"
+
+namespace actformer::agent {
+
+inline constexpr int kNumResponseStatus = msg::RESPONSE_BAD_REQUEST + 1;
+
+const char* response_status_name(msg::ResponseStatus status);
+
+class RequestServer {
+ public:
+  explicit RequestServer(uint32_t agent_id) : agent_id_(agent_id) {}
+
+  msg::FeatureResponse serve(const msg::QueryRequest& request, const FrameRing& ring);
+  uint64_t count(msg::ResponseStatus status) const { return counts_[status].load(); }
+
+ private:
+  msg::FeatureResponse error(const msg::QueryRequest& request, msg::ResponseStatus status, const std::string& reason);
+
+  uint32_t agent_id_;
+  std::array<std::atomic<uint64_t>, kNumResponseStatus> counts_{};
+};
+
+}  // namespace actformer::agent

@@ -1,0 +1,37 @@
+#pragma once
+// Conversions between geometry types and their wire messages, and the
+// construction of a QueryRequest, shared by ego, agent and tests.
+
+#include <map>
+#include <vector>
+
+#include "actformer/msg/agent_pose.h"
+#include "actformer/msg/query.h"
+#include "common/geometry/bev_grid.h"
+#include "common/geometry/pinhole_camera.h"
+
+namespace actformer::protocol {
+
+msg::BevSpec to_msg(const geometry::BevGridSpec& grid);
+geometry::BevGridSpec from_msg(const msg::BevSpec& spec);
+msg::Mat4 to_msg(const geometry::Mat4& transform);
+geometry::Mat4 from_msg(const msg::Mat4& transform);
+// The pinhole camera of a CameraInfo (not validated).
+geometry::PinholeCamera camera_of(const msg::CameraInfo& info);
+
+struct RequestHeader {
+  uint32_t ego_id = 0;
+  uint32_t target_agent_id = 0;
+  uint64_t frame_id = 0;
+  uint64_t request_id = 0;
+  geometry::Mat4 world_T_ego = geometry::Mat4::Identity();
+  msg::FeatureCodec codec = msg::CODEC_FP16;
+  bool whole_maps = false;
+};
+
+// One mask per camera (ascending cells each), each encoded as the smaller of
+// bitset and run-length.
+msg::QueryRequest make_query_request(const RequestHeader& header, const geometry::BevGridSpec& grid,
+                                     const std::map<uint32_t, std::vector<uint32_t>>& cells_by_camera);
+
+}  // namespace actformer::protocol
