@@ -8,3 +8,7 @@ target_link_libraries(bench_hit_set PRIVATE actformer_common benchmark::benchmar
 add_executable(bench_render render_bench.cc)
 target_compile_options(bench_render PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(bench_render PRIVATE actformer_sim benchmark::benchmark)
+
+add_executable(bench_request_serving request_serving_bench.cc)
+target_compile_options(bench_request_serving PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(bench_request_serving PRIVATE actformer_agent benchmark::benchmark)

@@ -42,8 +42,13 @@ gtest_discover_tests(actformer_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT
 # and the agent process over real Fast DDS.
 add_executable(actformer_agent_tests
   agent/codec_test.cc
-  agent/request_server_test.cc)
+  agent/request_server_test.cc
+  agent/onnx_backbone_test.cc
+  agent/agent_process_test.cc)
 target_include_directories(actformer_agent_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(actformer_agent_tests PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(actformer_agent_tests PRIVATE actformer_agent GTest::gtest_main)
+target_compile_definitions(actformer_agent_tests PRIVATE ACTFORMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ACTFORMER_AGENT="$<TARGET_FILE:actformer_agent_bin>" ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>")
+target_link_libraries(actformer_agent_tests PRIVATE actformer_agent GTest::gtest_main fastrtps)
+add_dependencies(actformer_agent_tests actformer_agent_bin actformer_world)
 gtest_discover_tests(actformer_agent_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)

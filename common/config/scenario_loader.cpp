@@ -162,7 +162,10 @@ Result<Scenario> load_scenario_file(const std::string& path) {
   return parse_scenario(text.str(), path);
 }
 
-uint64_t scenario_digest(const Scenario& scenario) {
+uint64_t scenario_digest(const Scenario& full) {
+  Scenario scenario = full;  // the clock does not change what peers compute
+  scenario.clear_frames();
+  scenario.clear_rate_hz();
   std::string bytes;
   {
     google::protobuf::io::StringOutputStream stream(&bytes);

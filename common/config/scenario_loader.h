@@ -21,8 +21,9 @@ Result<Scenario> load_scenario_file(const std::string& path);
 // Ok iff every field is in range; the message names the field.
 Status validate_scenario(const Scenario& scenario, const std::string& source);
 
-// A 64-bit digest of the scenario (deterministic serialization), carried in
-// WorldState so peers loaded from another scenario are noticed.
+// A 64-bit digest of the scenario without its clock (frames, rate_hz), by
+// deterministic serialization, carried in WorldState so peers loaded from
+// another scenario are noticed.
 uint64_t scenario_digest(const Scenario& scenario);
 
 // The scenario's BEV grid and camera rig as geometry types.

@@ -95,6 +95,9 @@ TEST(ScenarioConfig, FileErrorsNameThePath) {
 TEST(ScenarioConfig, DigestSeparatesScenarios) {
   auto a = sim::load_scenario("intersection"), b = sim::load_scenario("intersection");
   EXPECT_EQ(scenario_digest(*a), scenario_digest(*b));
+  b->set_frames(7);
+  b->set_rate_hz(10);
+  EXPECT_EQ(scenario_digest(*a), scenario_digest(*b)) << "the clock is not part of the digest";
   b->set_seed(2);
   EXPECT_NE(scenario_digest(*a), scenario_digest(*b));
 }

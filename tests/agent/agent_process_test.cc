@@ -1,0 +1,121 @@
+// The agent process over real Fast DDS: it answers a hand-built request from
+// a test client, and rejects a bad one with its reason.
+
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <csignal>
+#include <map>
+#include <mutex>
+
+#include "common/config/scenario_loader.h"
+#include "common/geometry/hit_set.h"
+#include "common/process/child_process.h"
+#include "common/protocol/messages_io.h"
+#include "common/pubsub/dds/dds_bus.h"
+#include "common/pubsub/messages.h"
+#include "common/sampling/pillar_samples.h"
+#include "sim_harness/scenarios/builtin_scenarios.h"
+#include "sim_harness/world/world.h"
+
+namespace actformer {
+namespace {
+
+template <class T>
+class Inbox {
+ public:
+  void put(uint64_t key, const T& value) {
+    std::lock_guard lock(mutex_);
+    items_[key] = value;
+    cv_.notify_all();
+  }
+  std::optional<T> wait_any(std::chrono::seconds timeout) {
+    std::unique_lock lock(mutex_);
+    if (!cv_.wait_for(lock, timeout, [&] { return !items_.empty(); })) return std::nullopt;
+    return items_.rbegin()->second;
+  }
+  std::optional<T> wait_for(uint64_t key, std::chrono::seconds timeout) {
+    std::unique_lock lock(mutex_);
+    if (!cv_.wait_for(lock, timeout, [&] { return items_.count(key) > 0; })) return std::nullopt;
+    return items_.at(key);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::map<uint64_t, T> items_;
+};
+
+TEST(AgentProcess, AnswersAHandBuiltRequestOverDds) {
+  const int domain = 61;
+  pubsub::TransportConfig transport;
+  transport.domain_id = domain;
+  auto bus = pubsub::DdsBus::create("ego_0", transport);
+  ASSERT_TRUE(bus.is_ok());
+  Inbox<msg::AgentPose> poses;
+  Inbox<msg::WorldState> states;
+  Inbox<msg::FeatureResponse> responses;
+  auto pose_sub = (*bus)->subscribe(pubsub::topics::kAgentPose, [&](const msg::AgentPose& p, const pubsub::SampleInfo&) { poses.put(p.frame_id(), p); });
+  auto world_sub = (*bus)->subscribe(pubsub::topics::kWorldState, [&](const msg::WorldState& s, const pubsub::SampleInfo&) { states.put(s.frame_id(), s); });
+  auto response_sub = (*bus)->subscribe(pubsub::topics::feature_response_for(0),
+                                        [&](const msg::FeatureResponse& r, const pubsub::SampleInfo&) { responses.put(r.request_id(), r); });
+  auto requests = (*bus)->publisher(pubsub::topics::query_request_for(1));
+  ASSERT_TRUE(pose_sub.is_ok() && world_sub.is_ok() && response_sub.is_ok() && requests.is_ok());
+
+  const std::string dir = ::testing::TempDir();
+  auto agent = process::ChildProcess::spawn({ACTFORMER_AGENT, "--id", "1", "--domain", std::to_string(domain)}, dir + "/agent_1.log");
+  auto world = process::ChildProcess::spawn({ACTFORMER_WORLD, "--frames", "60", "--rate", "5", "--domain", std::to_string(domain),
+                                             "--wait-readers", "2"},
+                                            dir + "/agent_test_world.log");
+  ASSERT_TRUE(agent.is_ok() && world.is_ok());
+
+  auto pose = poses.wait_any(std::chrono::seconds(30));
+  ASSERT_TRUE(pose.has_value()) << "no AgentPose; see " << dir << "/agent_1.log";
+  auto state = states.wait_for(pose->frame_id(), std::chrono::seconds(10));
+  ASSERT_TRUE(state.has_value());
+  EXPECT_EQ(pose->cameras().size(), 6u);
+  EXPECT_EQ(pose->cameras()[0].feature_dim(), 256u);
+
+  // Ask for every cell of the ego's grid that agent camera 0 sees.
+  auto scenario = sim::load_scenario("intersection");
+  const geometry::BevGridSpec grid = config::bev_grid_of(*scenario);
+  const geometry::Mat4 world_T_ego = sim::vehicle_pose_of(sim::from_message(state->actors()[0]));
+  uint32_t camera = 0;
+  std::vector<uint32_t> cells;
+  for (; camera < 6 && cells.empty(); ++camera) {
+    auto projector = geometry::CameraProjector::create(protocol::camera_of(pose->cameras()[camera]),
+                                                       protocol::from_msg(pose->world_T_vehicle()), world_T_ego);
+    cells = geometry::compute_camera_hits(grid, *projector)->cells;
+  }
+  --camera;
+  ASSERT_FALSE(cells.empty());
+  protocol::RequestHeader h;
+  h.target_agent_id = 1;
+  h.frame_id = pose->frame_id();
+  h.request_id = 7;
+  h.world_T_ego = world_T_ego;
+  ASSERT_TRUE(requests->write(protocol::make_query_request(h, grid, {{camera, cells}})).is_ok());
+  auto response = responses.wait_for(7, std::chrono::seconds(10));
+  ASSERT_TRUE(response.has_value()) << "no response; see " << dir << "/agent_1.log";
+  EXPECT_EQ(response->status(), msg::RESPONSE_OK) << response->reason();
+  ASSERT_EQ(response->cameras().size(), 1u);
+  const msg::CameraFeatures& got = response->cameras()[0];
+  auto valid = sampling::count_valid(got.validity(), cells.size() * grid.n_ref);
+  ASSERT_TRUE(valid.is_ok());
+  EXPECT_GT(*valid, 0u);
+  EXPECT_EQ(got.payload().size() % (256 * 2), 0u) << "fp16 vectors of 256 channels";
+
+  h.request_id = 8;
+  ASSERT_TRUE(requests->write(protocol::make_query_request(h, grid, {{17, cells}})).is_ok());
+  auto rejected = responses.wait_for(8, std::chrono::seconds(10));
+  ASSERT_TRUE(rejected.has_value());
+  EXPECT_EQ(rejected->status(), msg::RESPONSE_UNKNOWN_CAMERA);
+
+  world->signal(SIGTERM);
+  agent->signal(SIGTERM);
+  EXPECT_EQ(world->wait_for(std::chrono::seconds(10)), 0);
+  EXPECT_EQ(agent->wait_for(std::chrono::seconds(10)), 0);
+}
+
+}  // namespace
+}  // namespace actformer
