@@ -33,6 +33,7 @@ add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(sim_harness)
 add_subdirectory(agent)
+add_subdirectory(ego)
 
 if(ACTFORMER_BUILD_TESTS)
   find_package(GTest REQUIRED)

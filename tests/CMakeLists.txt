@@ -52,3 +52,13 @@ target_compile_definitions(actformer_agent_tests PRIVATE ACTFORMER_SOURCE_DIR="$
 target_link_libraries(actformer_agent_tests PRIVATE actformer_agent GTest::gtest_main fastrtps)
 add_dependencies(actformer_agent_tests actformer_agent_bin actformer_world)
 gtest_discover_tests(actformer_agent_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)
+
+# The ego: selection, fusion, evaluation, and the protocol over the in-process bus.
+add_executable(actformer_ego_tests
+  ego/selection_test.cc
+  ego/fusion_eval_test.cc
+  ego/ego_protocol_test.cc)
+target_include_directories(actformer_ego_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(actformer_ego_tests PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_ego_tests PRIVATE actformer_ego GTest::gtest_main)
+gtest_discover_tests(actformer_ego_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)

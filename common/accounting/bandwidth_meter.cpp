@@ -69,6 +69,12 @@ void BandwidthMeter::record(Direction direction, const std::string& topic, const
   while (counts_.per_frame.size() > frame_window_) counts_.per_frame.erase(counts_.per_frame.begin());
 }
 
+std::map<TrafficKey, TrafficCount> BandwidthMeter::frame_counts(uint64_t frame_id) const {
+  std::lock_guard lock(mutex_);
+  const auto it = counts_.per_frame.find(frame_id);
+  return it == counts_.per_frame.end() ? std::map<TrafficKey, TrafficCount>{} : it->second;
+}
+
 TrafficSnapshot BandwidthMeter::snapshot() const {
   std::lock_guard lock(mutex_);
   return counts_;

@@ -57,6 +57,8 @@ class BandwidthMeter {
   void record(Direction direction, const std::string& topic, const std::string& peer,
               std::optional<uint64_t> frame_id, std::size_t payload_bytes);
   TrafficSnapshot snapshot() const;
+  // The counts of one frame id only (empty if not retained).
+  std::map<TrafficKey, TrafficCount> frame_counts(uint64_t frame_id) const;
   const WireModel& wire() const { return wire_; }
 
  private:

@@ -2,7 +2,7 @@
 set(PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated/actformer/config)
 file(MAKE_DIRECTORY ${PROTO_OUT})
 set(PROTO_SOURCES "")
-foreach(proto scenario model)
+foreach(proto scenario model selector record)
   add_custom_command(
     OUTPUT ${PROTO_OUT}/${proto}.pb.h ${PROTO_OUT}/${proto}.pb.cc
     COMMAND protobuf::protoc --cpp_out=${PROTO_OUT} -I ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${proto}.proto
@@ -11,7 +11,7 @@ foreach(proto scenario model)
   list(APPEND PROTO_SOURCES ${PROTO_OUT}/${proto}.pb.cc)
 endforeach()
 
-add_library(actformer_config STATIC ${PROTO_SOURCES} scenario_loader.cpp ../features/feature_model.cpp)
+add_library(actformer_config STATIC ${PROTO_SOURCES} scenario_loader.cpp ../features/feature_model.cpp ../selection/active_mlp.cpp)
 target_include_directories(actformer_config SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(actformer_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(actformer_config PUBLIC protobuf::libprotobuf actformer_common)

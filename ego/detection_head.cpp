@@ -1,0 +1,47 @@
+#include "ego/detection_head.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace actformer::ego {
+
+std::vector<BevBox> detect(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& fused, const HeadOptions& options) {
+  std::vector<BevBox> candidates;
+  for (int h = 0; h < grid.rows; ++h) {
+    for (int w = 0; w < grid.cols; ++w) {
+      const FusedCell& cell = fused[h * grid.cols + w];
+      const float score = cell.total_objectness();
+      if (score < options.min_score) continue;
+      bool peak = true;
+      for (int dh = -1; dh <= 1 && peak; ++dh) {
+        for (int dw = -1; dw <= 1; ++dw) {
+          const int hh = h + dh, ww = w + dw;
+          if ((dh || dw) && hh >= 0 && ww >= 0 && hh < grid.rows && ww < grid.cols &&
+              fused[hh * grid.cols + ww].total_objectness() > score) {
+            peak = false;
+            break;
+          }
+        }
+      }
+      if (!peak || cell.size.minCoeff() <= 0.05f) continue;
+      BevBox box;
+      box.object_class = static_cast<int>(std::max_element(cell.objectness.begin(), cell.objectness.end()) - cell.objectness.begin());
+      box.center = {cell.center.x(), cell.center.y(), 0.5f * cell.size.z()};
+      box.size = cell.size;
+      box.yaw = std::atan2(cell.heading.y(), cell.heading.x());
+      box.score = std::min(1.f, score);
+      candidates.push_back(box);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const BevBox& a, const BevBox& b) { return a.score > b.score; });
+  std::vector<BevBox> kept;
+  for (const BevBox& c : candidates) {
+    const bool overlaps = std::any_of(kept.begin(), kept.end(), [&](const BevBox& k) {
+      return k.object_class == c.object_class && bev_iou(k, c) > options.nms_iou;
+    });
+    if (!overlaps) kept.push_back(c);
+  }
+  return kept;
+}
+
+}  // namespace actformer::ego

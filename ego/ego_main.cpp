@@ -1,0 +1,134 @@
+// actformer_ego: the ego vehicle. Selects, requests, fuses, detects and
+// writes per-frame records; prints AP and bytes at the end.
+//
+//   actformer_ego --mode active --records run/records.pb --pictures run/png
+
+#include <atomic>
+#include <csignal>
+#include <fstream>
+#include <future>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <google/protobuf/util/json_util.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "agent/simulated_backbone.h"
+#include "common/core/worker.h"
+#include "common/pubsub/dds/dds_bus.h"
+#include "ego/ego_node.h"
+#include "sim_harness/scenarios/builtin_scenarios.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace actformer;
+  CLI::App app{"ActFormer-DDS ego"};
+  ego::EgoOptions options;
+  std::string scenario_name = sim::kDefaultScenario, model_path, weights_path, mode = "active", codec = "fp16", transport = "shm";
+  std::string stats_path;
+  double idle_exit_s = 0;
+  pubsub::TransportConfig transport_config;
+  app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
+  app.add_option("--model", model_path, "feature model file (default: built-in model)");
+  app.add_option("--mode", mode, "single, all_hit, active or feature_map");
+  app.add_option("--eps", options.eps, "selection threshold on I")->check(CLI::Range(1e-6, 0.999999));
+  app.add_option("--codec", codec, "fp32, fp16 or int8")->check(CLI::IsMember({"fp32", "fp16", "int8"}));
+  app.add_option("--selector-weights", weights_path, "trained SelectorWeights (Protobuf); default: the geometric prior");
+  app.add_option("--pose-deadline-ms", options.pose_deadline_ms, "wait this long for partners' poses");
+  app.add_option("--frame-deadline-ms", options.frame_deadline_ms, "wait this long for responses after the requests");
+  app.add_option("--records", options.record_path, "length-delimited FrameRecord file");
+  app.add_option("--pictures", options.picture_dir, "folder for PNGs");
+  app.add_option("--picture-every", options.picture_every, "frames between pictures");
+  app.add_option("--stats", stats_path, "write final counters and AP as JSON here");
+  app.add_option("--idle-exit", idle_exit_s, "exit after this many seconds without a frame (0: never)");
+  app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
+  app.add_option("--domain", transport_config.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  CLI11_PARSE(app, argc, argv);
+
+  auto parsed_mode = ego::parse_mode(mode);
+  auto scenario = sim::load_scenario(scenario_name);
+  auto model = features::load_feature_model(model_path);
+  for (const Status* s : {&parsed_mode.status(), &scenario.status(), &model.status()}) {
+    if (!s->is_ok()) {
+      spdlog::error("{}", s->message());
+      return 2;
+    }
+  }
+  options.mode = *parsed_mode;
+  options.scenario = *scenario;
+  options.model = *model;
+  options.codec = codec == "fp32" ? msg::CODEC_FP32 : codec == "int8" ? msg::CODEC_INT8 : msg::CODEC_FP16;
+  if (!weights_path.empty()) {
+    config::SelectorWeights weights;
+    std::ifstream in(weights_path, std::ios::binary);
+    if (!in || !weights.ParseFromIstream(&in)) {
+      spdlog::error("{}: cannot read SelectorWeights", weights_path);
+      return 2;
+    }
+    auto mlp = selection::ActiveMlp::create(weights);
+    if (!mlp.is_ok()) {
+      spdlog::error("{}: {}", weights_path, mlp.status().message());
+      return 2;
+    }
+    options.mlp = std::move(mlp).value();
+  }
+  transport_config.kind = *pubsub::TransportConfig::parse_kind(transport);
+  auto bus = pubsub::DdsBus::create("ego_" + std::to_string(options.ego_id), transport_config);
+  if (!bus.is_ok()) {
+    spdlog::error("{}", bus.status().to_string());
+    return 2;
+  }
+  // Every event and tick runs on one worker thread: the node is single-threaded.
+  auto worker = std::make_shared<Worker>();
+  options.dispatch = [worker](std::function<void()> f) { worker->post(std::move(f)); };
+  auto node = ego::EgoNode::create(**bus, options, std::make_unique<agent::SimulatedBackbone>(*model));
+  if (!node.is_ok()) {
+    spdlog::error("{}", node.status().message());
+    return 2;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  spdlog::info("ego up: mode {}, scenario '{}'", mode, scenario->name());
+  ego::EgoNode* ego = node->get();
+  std::atomic<bool> finished{false};
+  uint64_t last_frames = 0;
+  auto last_progress = std::chrono::steady_clock::now();
+  while (!g_stop && !finished) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    worker->post([ego, &finished] {
+      ego->tick();
+      if (ego->saw_last_frame() && ego->idle()) finished = true;
+    });
+    const uint64_t frames = ego->counters().frames;  // read racily for progress only
+    if (frames != last_frames) {
+      last_frames = frames;
+      last_progress = std::chrono::steady_clock::now();
+    } else if (idle_exit_s > 0 && std::chrono::steady_clock::now() - last_progress > std::chrono::duration<double>(idle_exit_s)) {
+      spdlog::warn("ego: no frame for {} s, exiting", idle_exit_s);
+      break;
+    }
+  }
+  std::promise<void> drained;
+  worker->post([&drained] { drained.set_value(); });
+  drained.get_future().wait();
+  const ego::ApEvaluator& eval = ego->evaluator();
+  nlohmann::json stats = {{"mode", mode},
+                          {"frames", ego->counters().frames},
+                          {"ap50", eval.average_precision(0, ego::Category::kVehicle, false)},
+                          {"ap70", eval.average_precision(1, ego::Category::kVehicle, false)},
+                          {"ap50_visible", eval.average_precision(0, ego::Category::kVehicle, true)},
+                          {"ap70_visible", eval.average_precision(1, ego::Category::kVehicle, true)},
+                          {"ap50_pedestrian", eval.average_precision(0, ego::Category::kPedestrian, false)},
+                          {"gt_vehicles", eval.ground_truth_count(ego::Category::kVehicle, false)},
+                          {"gt_vehicles_visible", eval.ground_truth_count(ego::Category::kVehicle, true)},
+                          {"partner_outcomes", ego->counters().partner_outcomes},
+                          {"stray_responses", ego->counters().stray_responses}};
+  spdlog::info("ego done: {}", stats.dump());
+  if (!stats_path.empty()) std::ofstream(stats_path) << stats.dump(2) << "\n";
+  return 0;
+}

@@ -1,0 +1,88 @@
+#pragma once
+// Active selection over the partner cameras (DESIGN.md sections 4, 5): R_hit
+// by frustum rasterization, an interest score I per (cell, camera) pair of
+// R_hit only, and the kept pairs (I > eps). Two selectors:
+//   GeometricPrior (default until trained weights exist): a partner camera
+//     is asked about a cell only where the ego does not see the cell well
+//     (outside its cameras, beyond reliable_range_m, or behind an occluder
+//     according to its own depth features) and the partner camera sees it;
+//     I falls off linearly with the partner camera's distance to the cell.
+//   MlpSelector: ActFormer's head (ActiveMlp) on the ego's query features and
+//     the pose embedding of each camera's ego-to-image matrix.
+
+#include <memory>
+#include <vector>
+
+#include "agent/camera_features.h"
+#include "common/geometry/hit_set.h"
+#include "common/selection/active_mlp.h"
+
+namespace actformer::ego {
+
+struct PartnerCamera {
+  int car = 0;  // index among the cars of this frame (0 = ego)
+  uint32_t agent_id = 0;
+  uint32_t camera_id = 0;
+  geometry::PinholeCamera camera;
+  geometry::Mat4 world_T_vehicle;
+};
+
+struct CameraSelection {
+  PartnerCamera camera;
+  geometry::CameraHits hits;
+  std::vector<float> scores;         // I per hit cell
+  std::vector<uint32_t> kept_cells;  // ascending
+  std::vector<float> kept_scores;
+  std::vector<uint8_t> kept_ref_valid;
+};
+
+class Selector {
+ public:
+  virtual ~Selector() = default;
+  // I for every hit cell of the camera (sel.hits filled by the caller).
+  virtual void score(const geometry::CameraProjector& projector, CameraSelection& sel) const = 0;
+};
+
+// What the ego's own cameras tell about each cell: seen well or not.
+std::vector<uint8_t> ego_sees_well(const geometry::BevGridSpec& grid, const agent::FrameFeatures& own,
+                                   double reliable_range_m, double occlusion_margin_m);
+
+class GeometricPrior final : public Selector {
+ public:
+  GeometricPrior(const geometry::BevGridSpec& grid, std::vector<uint8_t> seen_well, double max_range_m = 80.0)
+      : grid_(grid), seen_well_(std::move(seen_well)), max_range_m_(max_range_m) {}
+  void score(const geometry::CameraProjector& projector, CameraSelection& sel) const override;
+
+ private:
+  geometry::BevGridSpec grid_;
+  std::vector<uint8_t> seen_well_;
+  double max_range_m_;
+};
+
+class MlpSelector final : public Selector {
+ public:
+  // queries: query_dim x cells. Pairs whose logit is at or below
+  // log(eps / (1 - eps)) score 0 without evaluating the sigmoid.
+  MlpSelector(const selection::ActiveMlp& mlp, const Eigen::MatrixXf& queries, double eps)
+      : mlp_(mlp), query_terms_(mlp.query_terms(queries)), threshold_(selection::logit_threshold(eps)) {}
+  void score(const geometry::CameraProjector& projector, CameraSelection& sel) const override;
+
+ private:
+  const selection::ActiveMlp& mlp_;
+  Eigen::MatrixXf query_terms_;
+  float threshold_;
+};
+
+// The 4x4 ego-to-image matrix of a camera (intrinsics times camera_T_ego).
+Eigen::Matrix4d ego_to_image(const geometry::CameraProjector& projector);
+
+// Hits and scores of one camera (selector null: every hit scores 1).
+CameraSelection score_camera(const geometry::BevGridSpec& grid, const PartnerCamera& camera,
+                             const geometry::Mat4& world_T_ego, const Selector* selector);
+// Per cell, zeroes the scores of all but the `k` best-scoring cameras
+// (ties keep the earlier camera), so a cell is asked of at most k partners.
+void keep_best_per_cell(std::vector<CameraSelection>& selections, int k, int num_cells);
+// Fills the kept lists: pairs with score > eps (eps <= 0 keeps every hit).
+void apply_threshold(CameraSelection& sel, double eps);
+
+}  // namespace actformer::ego

@@ -1,0 +1,146 @@
+// PSA fusion's normaliser, and the AP evaluator on hand-made cases.
+
+#include <gtest/gtest.h>
+
+#include "ego/evaluation.h"
+#include "ego/psa_fusion.h"
+
+namespace actformer::ego {
+namespace {
+
+using features::SemanticChannel;
+
+// A sample that sees a car of objectness `o` centred at `center` (camera frame = ego frame here).
+std::vector<float> car_sample(float o, const Eigen::Vector3f& center) {
+  std::vector<float> s(features::kSemanticChannels, 0.f);
+  s[features::kObjCar] = o;
+  for (int k = 0; k < 3; ++k) s[features::kCenterX + k] = o * center[k] / features::kPositionScale;
+  s[features::kHeadingX] = o;
+  s[features::kLength] = o * 4.5f / features::kSizeScale;
+  s[features::kWidth] = o * 1.9f / features::kSizeScale;
+  s[features::kHeight] = o * 1.6f / features::kSizeScale;
+  s[features::kBias] = 1.f;
+  return s;
+}
+
+// Car 1 has two cameras hitting the cell but only one kept (it sees the car);
+// car 2 keeps one camera that sees nothing there. Normalised over kept cameras:
+// car 1 weighs 1/1 and car 2 1/1, so objectness = (1 * 1 + 0) / 2 = 0.5. Over the
+// hit set car 1 would weigh 1/2, giving 0.5 / 1.5 = 1/3.
+TEST(PsaFusion, NormalisesOverKeptCamerasOnly) {
+  geometry::BevGridSpec grid;
+  grid.rows = grid.cols = 4;
+  grid.n_ref = 1;
+  const uint32_t cell = 5;
+  const Eigen::Vector3f center(float(grid.cell_center_x(1)), float(grid.cell_center_y(1)), 0.8f);
+  PsaFusion fusion(grid);
+  fusion.add({1, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, car_sample(1.f, center)});
+  fusion.add({2, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, std::vector<float>(features::kSemanticChannels, 0.f)});
+  const auto counts = fusion.kept_counts();
+  EXPECT_EQ(counts[1][cell], 1);
+  EXPECT_EQ(counts[2][cell], 1);
+  const auto fused = fusion.fuse();
+  EXPECT_NEAR(fused[cell].objectness[0], 0.5f, 1e-6);
+  EXPECT_NEAR(fused[cell].center.x(), center.x(), 1e-4);
+  EXPECT_NEAR(fused[cell].size.x(), 4.5f, 1e-4);
+  EXPECT_EQ(fused[0].weight, 0.f);
+}
+
+TEST(PsaFusion, TwoKeptCamerasOfOneCarShareItsWeight) {
+  geometry::BevGridSpec grid;
+  grid.rows = grid.cols = 4;
+  grid.n_ref = 1;
+  const uint32_t cell = 5;
+  const Eigen::Vector3f center(float(grid.cell_center_x(1)), float(grid.cell_center_y(1)), 0.8f);
+  PsaFusion fusion(grid);
+  fusion.add({1, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, car_sample(1.f, center)});
+  fusion.add({1, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, car_sample(1.f, center)});
+  fusion.add({2, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, std::vector<float>(features::kSemanticChannels, 0.f)});
+  // Car 1: 2 kept cameras of weight 1/2 each, both see it: 1; car 2: 0. -> 1 / 2.
+  EXPECT_NEAR(fusion.fuse()[cell].objectness[0], 0.5f, 1e-6);
+}
+
+TEST(PsaFusion, EvidenceFarFromTheCellIsGatedOut) {
+  geometry::BevGridSpec grid;
+  grid.rows = grid.cols = 4;
+  grid.n_ref = 1;
+  PsaFusion fusion(grid, 2.0f);
+  // The sample says the car is 20 m from the cell: attention ~ exp(-50).
+  const Eigen::Vector3f far(float(grid.cell_center_x(1)) + 20, float(grid.cell_center_y(1)), 0.8f);
+  fusion.add({1, geometry::Mat4::Identity(), {5}, {1.f}, {1}, car_sample(1.f, far)});
+  EXPECT_LT(fusion.fuse()[5].objectness[0], 1e-6);
+}
+
+BevBox car(float x, float y, float score = 1, float yaw = 0) {
+  BevBox b;
+  b.center = {x, y, 0.8f};
+  b.size = {4, 2, 1.6f};
+  b.yaw = yaw;
+  b.score = score;
+  return b;
+}
+
+double ap(const std::vector<BevBox>& d, const std::vector<BevBox>& g, std::size_t t = 0) {
+  ApEvaluator eval;
+  std::vector<GroundTruthBox> truth;
+  for (const BevBox& b : g) truth.push_back({b, true});
+  eval.add_frame(d, truth);
+  return eval.average_precision(t, Category::kVehicle, false);
+}
+
+TEST(ApEvaluator, PerfectDetectionsGiveOne) {
+  const std::vector<BevBox> g = {car(0, 0), car(10, 5, 1, 0.7f)};
+  EXPECT_DOUBLE_EQ(ap(g, g, 0), 1.0);
+  EXPECT_DOUBLE_EQ(ap(g, g, 1), 1.0);
+}
+
+TEST(ApEvaluator, ShiftedBoxHasKnownIou) {
+  // 4 x 2 box shifted 1 m along its length: overlap 3 x 2 = 6, union 10, IoU 0.6.
+  EXPECT_NEAR(bev_iou(car(0, 0), car(1, 0)), 0.6, 1e-6);
+  EXPECT_DOUBLE_EQ(ap({car(1, 0)}, {car(0, 0)}, 0), 1.0);  // TP at 0.5
+  EXPECT_DOUBLE_EQ(ap({car(1, 0)}, {car(0, 0)}, 1), 0.0);  // FP at 0.7
+  // Rotated by 90 degrees about the same centre: overlap 2 x 2 = 4, union 12.
+  EXPECT_NEAR(bev_iou(car(0, 0), car(0, 0, 1, 1.5707963f)), 1.0 / 3.0, 1e-5);
+}
+
+TEST(ApEvaluator, DuplicatesAreFalsePositives) {
+  // One ground truth, two detections on it: precision 1 at recall 1 first,
+  // the duplicate adds a false positive after full recall: AP stays 1.
+  EXPECT_DOUBLE_EQ(ap({car(0, 0, 0.9f), car(0, 0, 0.8f)}, {car(0, 0)}), 1.0);
+  // A duplicate scored above the only true positive costs precision: 1/2 at recall 1.
+  ApEvaluator eval;
+  eval.add_frame({car(0, 0, 0.9f)}, {{car(0, 0), true}});
+  eval.add_frame({car(0, 0, 0.95f), car(0, 0, 0.97f)}, {{car(0, 0), true}});
+  // Sorted: 0.97 TP (frame 2), 0.95 FP (dup), 0.9 TP (frame 1): P/R = 1/.5, .5/.5, .667/1 -> AP = .5 + .5 * .667.
+  EXPECT_NEAR(eval.average_precision(0, Category::kVehicle, false), 0.5 + 0.5 * 2.0 / 3.0, 1e-9);
+}
+
+TEST(ApEvaluator, MissesCapRecall) {
+  EXPECT_DOUBLE_EQ(ap({car(0, 0)}, {car(0, 0), car(20, 0)}), 0.5);
+  EXPECT_DOUBLE_EQ(ap({}, {car(0, 0)}), 0.0);
+}
+
+TEST(ApEvaluator, ScoreOrderingMatters) {
+  // FP 0.9, TP 0.8, TP 0.7 over 2 GT: P = 0, 1/2, 2/3 at R = 0, 1/2, 1;
+  // envelope 2/3 everywhere -> AP = 2/3. With the FP scored last, AP = 1.
+  const std::vector<BevBox> g = {car(0, 0), car(20, 0)};
+  EXPECT_NEAR(ap({car(50, 50, 0.9f), car(0, 0, 0.8f), car(20, 0, 0.7f)}, g), 2.0 / 3.0, 1e-9);
+  EXPECT_DOUBLE_EQ(ap({car(50, 50, 0.1f), car(0, 0, 0.8f), car(20, 0, 0.7f)}, g), 1.0);
+}
+
+TEST(ApEvaluator, InvisibleGroundTruthIsDroppedWhenAsked) {
+  ApEvaluator eval;
+  eval.add_frame({car(0, 0)}, {{car(0, 0), true}, {car(20, 0), false}});
+  EXPECT_DOUBLE_EQ(eval.average_precision(0, Category::kVehicle, false), 0.5);
+  EXPECT_DOUBLE_EQ(eval.average_precision(0, Category::kVehicle, true), 1.0);
+  EXPECT_EQ(eval.ground_truth_count(Category::kVehicle, true), 1u);
+}
+
+TEST(ApEvaluator, ClassesMustMatch) {
+  BevBox pedestrian = car(0, 0);
+  pedestrian.object_class = 2;
+  EXPECT_DOUBLE_EQ(ap({pedestrian}, {car(0, 0)}), 0.0);
+}
+
+}  // namespace
+}  // namespace actformer::ego

@@ -1,0 +1,109 @@
+// Selection: the split MLP equals the naive concat MLP; N_ori and N_act
+// from frustum-rasterized, split evaluation equal a brute-force count.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "common/geometry/hit_set.h"
+#include "ego/selection.h"
+#include "tests/support/random_rig.h"
+
+namespace actformer::ego {
+namespace {
+
+TEST(ActiveMlp, SplitEqualsNaiveConcat) {
+  for (bool relu : {false, true}) {
+    const auto mlp = selection::ActiveMlp::random(64, 48, 32, relu, relu ? 5 : 6);
+    std::mt19937_64 rng(7);
+    std::normal_distribution<float> normal(0.f, 1.f);
+    Eigen::MatrixXf queries(64, 40);
+    for (Eigen::Index i = 0; i < queries.size(); ++i) queries.data()[i] = normal(rng);
+    const Eigen::MatrixXf terms = mlp.query_terms(queries);
+    for (int cam = 0; cam < 10; ++cam) {
+      Eigen::Matrix4d t = Eigen::Matrix4d::Random() * 100;
+      const Eigen::VectorXf pe = mlp.pose_embedding(t);
+      EXPECT_NEAR(pe.norm(), 10.f, 1e-4);
+      const Eigen::VectorXf camera_terms = mlp.camera_terms(pe);
+      EXPECT_EQ(camera_terms.size(), relu ? 32 : 1);
+      for (Eigen::Index q = 0; q < queries.cols(); ++q) {
+        ASSERT_NEAR(mlp.pair_logit(terms, q, camera_terms), mlp.naive_logit(queries.col(q), pe), 1e-5)
+            << (relu ? "relu" : "linear") << " q " << q;
+      }
+    }
+  }
+}
+
+TEST(ActiveMlp, WeightsAreValidated) {
+  config::SelectorWeights w;
+  w.set_query_dim(4);
+  w.set_pose_dim(4);
+  w.set_hidden_dim(2);
+  for (int i = 0; i < 15; ++i) w.add_w1(0.1f);  // needs 16
+  auto mlp = selection::ActiveMlp::create(w);
+  ASSERT_FALSE(mlp.is_ok());
+  EXPECT_NE(mlp.status().message().find("w1 needs 16"), std::string::npos) << mlp.status().message();
+}
+
+TEST(ActiveMlp, LogitThresholdMatchesSigmoid) {
+  const float t = selection::logit_threshold(0.01);
+  EXPECT_NEAR(1.0 / (1.0 + std::exp(-t)), 0.01, 1e-7);
+}
+
+// Counts over random rigs: the protocol path (frustum hits, split MLP,
+// logit threshold) against brute force (every cell tested, naive MLP).
+TEST(Selection, CountsEqualBruteForce) {
+  const auto mlp = selection::ActiveMlp::random(32, 32, 16, true, 11);
+  const double eps = 0.3;
+  std::mt19937_64 rng(12);
+  std::normal_distribution<float> normal(0.f, 1.f);
+  geometry::BevGridSpec grid;
+  grid.rows = grid.cols = 60;
+  Eigen::MatrixXf queries(32, grid.num_cells());
+  for (Eigen::Index i = 0; i < queries.size(); ++i) queries.data()[i] = normal(rng);
+  const MlpSelector selector(mlp, queries, eps);
+  const float threshold = selection::logit_threshold(eps);
+  std::size_t n_ori = 0, n_act = 0, brute_ori = 0, brute_act = 0, borderline = 0;
+  for (int r = 0; r < 40; ++r) {
+    const testing::RandomRig rig = testing::make_random_rig(rng);
+    const PartnerCamera camera{1, 1, 0, rig.camera, rig.world_T_vehicle};
+    CameraSelection sel = score_camera(grid, camera, rig.world_T_ego, &selector);
+    apply_threshold(sel, eps);
+    n_ori += sel.hits.cells.size();
+    n_act += sel.kept_cells.size();
+    auto projector = geometry::CameraProjector::create(rig.camera, rig.world_T_vehicle, rig.world_T_ego);
+    const Eigen::VectorXf pe = mlp.pose_embedding(ego_to_image(*projector));
+    const auto brute = geometry::compute_camera_hits_brute_force(grid, *projector);
+    for (uint32_t cell : brute->cells) {
+      ++brute_ori;
+      const float logit = mlp.naive_logit(queries.col(cell), pe);
+      brute_act += logit > threshold;
+      borderline += std::abs(logit - threshold) < 1e-4f;
+    }
+  }
+  EXPECT_GT(n_ori, 1000u);
+  EXPECT_EQ(n_ori, brute_ori);
+  EXPECT_EQ(borderline, 0u) << "a pair this close to the threshold could legitimately differ";
+  EXPECT_EQ(n_act, brute_act);
+  EXPECT_GT(n_act, 0u);
+  EXPECT_LT(n_act, n_ori);
+}
+
+TEST(Selection, KeepBestPerCellLimitsCameras) {
+  std::vector<CameraSelection> sels(3);
+  for (int s = 0; s < 3; ++s) {
+    sels[s].hits.cells = {4, 9};
+    sels[s].hits.ref_valid = {1, 1};
+    sels[s].scores = {0.1f * (s + 1), 0.5f};
+  }
+  keep_best_per_cell(sels, 2, 10);
+  EXPECT_EQ(sels[0].scores[0], 0.f);  // cell 4: cameras 2 and 1 are better
+  EXPECT_GT(sels[1].scores[0], 0.f);
+  EXPECT_GT(sels[2].scores[0], 0.f);
+  EXPECT_GT(sels[0].scores[1], 0.f);  // cell 9: a tie keeps the earlier cameras
+  EXPECT_GT(sels[1].scores[1], 0.f);
+  EXPECT_EQ(sels[2].scores[1], 0.f);
+}
+
+}  // namespace
+}  // namespace actformer::ego
