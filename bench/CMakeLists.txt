@@ -12,3 +12,7 @@ target_link_libraries(bench_render PRIVATE actformer_sim benchmark::benchmark)
 add_executable(bench_request_serving request_serving_bench.cc)
 target_compile_options(bench_request_serving PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(bench_request_serving PRIVATE actformer_agent benchmark::benchmark)
+
+add_executable(bench_selection selection_bench.cc)
+target_compile_options(bench_selection PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(bench_selection PRIVATE actformer_ego benchmark::benchmark)

@@ -40,3 +40,9 @@ target_link_libraries(actformer_world PRIVATE actformer_sim CLI11::CLI11)
 add_executable(actformer_render_frame tools/render_frame_main.cpp)
 target_compile_options(actformer_render_frame PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_render_frame PRIVATE actformer_sim CLI11::CLI11)
+
+# The launcher: the main job (world + ego + agents on localhost, all modes, summary).
+add_executable(actformer_launch launcher/launcher_main.cpp launcher/launcher.cpp launcher/run_summary.cpp launcher/sweep_report.cpp)
+target_compile_options(actformer_launch PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_launch PRIVATE actformer_sim CLI11::CLI11)
+add_dependencies(actformer_launch actformer_world actformer_agent_bin actformer_ego_bin)

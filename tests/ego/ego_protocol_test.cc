@@ -152,18 +152,18 @@ TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
   auto poses_public = *agent2_public.publisher(pubsub::topics::kAgentPose);
   auto responses_public = *agent2_public.publisher(pubsub::topics::feature_response_for(0));
   std::function<void(msg::FeatureResponse&)> corrupt;
-  auto pose_tap = *tap.subscribe(pubsub::topics::kAgentPose, [&](const msg::AgentPose& p, const pubsub::SampleInfo&) { poses_public.write(p); });
+  auto pose_tap = *tap.subscribe(pubsub::topics::kAgentPose, [&](const msg::AgentPose& p, const pubsub::SampleInfo&) { (void)poses_public.write(p); });
   auto response_tap = *tap.subscribe(pubsub::topics::feature_response_for(0), [&](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
     msg::FeatureResponse bad = r;
     corrupt(bad);
-    responses_public.write(bad);
+    (void)responses_public.write(bad);
   });
   auto request_tap = *agent2_public.subscribe(pubsub::topics::query_request_for(2), [&](const msg::QueryRequest& q, const pubsub::SampleInfo&) {
-    requests_private.write(q);
+    (void)requests_private.write(q);
     private_hub_ptr->drain();
   });
   auto world_tap = *agent2_public.subscribe(pubsub::topics::kWorldState, [&](const msg::WorldState& s, const pubsub::SampleInfo&) {
-    world_private.write(s);
+    (void)world_private.write(s);
     private_hub_ptr->drain();
   });
 
@@ -206,7 +206,9 @@ TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
     const double ms = run_frame();
     EXPECT_EQ(outcome_of(1), "ok");
     EXPECT_EQ(outcome_of(2), c.outcome);
-    if (c.outcome != "timeout") EXPECT_LE(ms, 1.0) << c.outcome << ": the frame should not wait for the deadline";
+    if (c.outcome != "timeout") {
+      EXPECT_LE(ms, 1.0) << c.outcome << ": the frame should not wait for the deadline";
+    }
   }
   EXPECT_EQ(ego_->counters().stray_responses, 1u);
 }

@@ -83,6 +83,9 @@ dds::DomainParticipantQos participant_qos(const std::string& node_name, const Tr
 dds::DataWriterQos writer_qos(TopicQos profile) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   apply(profile_of(profile), qos);
+  // Frames last 200 ms: a lost fragment must be repaired well within a frame,
+  // not after the default 3 s heartbeat.
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);
   return qos;
 }
 

@@ -1,0 +1,101 @@
+// Selection for 5 cars x 6 cameras at BEV 50x50 and 200x200: the split MLP
+// evaluated only inside the frustum-rasterized R_hit, against the reference
+// code's way (the naive Linear(512,128) -> Linear(128,1) concat MLP on every
+// (query, camera) pair). With and without the optional ReLU. Same run, so
+// compare the ratios.
+//
+//   build/bench/bench_selection --benchmark_counters_tabular=true
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "common/geometry/hit_set.h"
+#include "ego/selection.h"
+
+namespace actformer::ego {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::vector<PartnerCamera> five_cars() {
+  const double poses[5][3] = {{0, 0, 0}, {25, 4, kPi}, {-20, -3, 0}, {6, 30, -kPi / 2}, {-4, -35, kPi / 2}};
+  const double yaws[] = {0, 55, -55, 180, 110, -110};
+  std::vector<PartnerCamera> cams;
+  for (int car = 0; car < 5; ++car) {
+    for (int i = 0; i < 6; ++i) {
+      PartnerCamera c;
+      c.car = car;
+      c.camera_id = static_cast<uint32_t>(i);
+      c.camera.width = 800;
+      c.camera.height = 450;
+      c.camera.fx = c.camera.fy = geometry::focal_for_fov(70 * kPi / 180, 800);
+      c.camera.cx = 400;
+      c.camera.cy = 225;
+      c.camera.vehicle_T_camera = geometry::camera_mount({1, 0, 1.6}, yaws[i] * kPi / 180);
+      c.world_T_vehicle = geometry::make_transform({poses[car][0], poses[car][1], 0}, poses[car][2]);
+      cams.push_back(c);
+    }
+  }
+  return cams;
+}
+
+struct Fixture {
+  geometry::BevGridSpec grid;
+  selection::ActiveMlp mlp;
+  Eigen::MatrixXf queries;
+  std::vector<PartnerCamera> cameras = five_cars();
+
+  Fixture(int side, bool relu) : mlp(selection::ActiveMlp::random(256, 256, 128, relu, 3)) {
+    grid.rows = grid.cols = side;
+    queries = Eigen::MatrixXf::Random(256, grid.num_cells());
+  }
+};
+
+void BM_SelectSplitFrustum(benchmark::State& state) {
+  Fixture f(static_cast<int>(state.range(0)), state.range(1) != 0);
+  std::size_t kept = 0, pairs = 0;
+  for (auto _ : state) {
+    const MlpSelector selector(f.mlp, f.queries, 0.01);  // query terms: once per frame
+    kept = pairs = 0;
+    for (const PartnerCamera& cam : f.cameras) {
+      CameraSelection sel = score_camera(f.grid, cam, geometry::Mat4::Identity(), &selector);
+      apply_threshold(sel, 0.01);
+      pairs += sel.hits.cells.size();
+      kept += sel.kept_cells.size();
+    }
+  }
+  state.counters["N_ori"] = static_cast<double>(pairs);
+  state.counters["N_act"] = static_cast<double>(kept);
+}
+
+void BM_SelectNaiveDense(benchmark::State& state) {
+  Fixture f(static_cast<int>(state.range(0)), state.range(1) != 0);
+  const float threshold = selection::logit_threshold(0.01);
+  std::size_t kept = 0, pairs = 0;
+  for (auto _ : state) {
+    kept = pairs = 0;
+    for (const PartnerCamera& cam : f.cameras) {
+      auto projector = geometry::CameraProjector::create(cam.camera, cam.world_T_vehicle, geometry::Mat4::Identity());
+      const Eigen::VectorXf pe = f.mlp.pose_embedding(ego_to_image(*projector));
+      const auto hits = geometry::compute_camera_hits_brute_force(f.grid, *projector);
+      std::vector<uint8_t> hit(f.grid.num_cells(), 0);
+      for (uint32_t c : hits->cells) hit[c] = 1;
+      for (int q = 0; q < f.grid.num_cells(); ++q) {
+        const bool keep = f.mlp.naive_logit(f.queries.col(q), pe) > threshold;  // every pair, as the reference does
+        pairs += hit[q];
+        kept += hit[q] && keep;
+      }
+    }
+  }
+  state.counters["N_ori"] = static_cast<double>(pairs);
+  state.counters["N_act"] = static_cast<double>(kept);
+}
+
+BENCHMARK(BM_SelectSplitFrustum)->ArgsProduct({{50, 200}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelectNaiveDense)->ArgsProduct({{50, 200}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+}  // namespace actformer::ego
+
+BENCHMARK_MAIN();

@@ -1,0 +1,44 @@
+#pragma once
+// Runs one scenario in one mode on localhost: the world server, the ego and
+// N - 1 agents as child processes, in lockstep by default. Watches them:
+// a child that dies early, SIGINT or SIGTERM stops all of them (SIGTERM,
+// then SIGKILL after a grace period). Shows progress (frames done, frames
+// per second, ETA) from the FrameDone topic. Writes into `out_dir`: the
+// scenario used, every process's log, the ego's records and pictures, and
+// summary.json.
+
+#include <atomic>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "actformer/config/scenario.pb.h"
+#include "common/core/status.h"
+#include "common/pubsub/dds/transport_config.h"
+
+namespace actformer::launcher {
+
+struct RunSpec {
+  config::Scenario scenario;  // connected().count() = number of cars, ego included
+  std::string mode = "active";
+  std::string out_dir;
+  std::string bin_dir;  // where actformer_world, actformer_agent, actformer_ego are
+  pubsub::TransportConfig transport;
+  bool lockstep = true;
+  double eps = 0.01;
+  std::string codec = "fp16";
+  double pose_deadline_ms = 0;   // 0: 2000 in lockstep, 100 in real time
+  double frame_deadline_ms = 0;  // 0: 2000 in lockstep, 80 in real time
+  int picture_every = 10;
+};
+
+// The scenario with `cars` connected vehicles (spawns beyond that dropped).
+config::Scenario with_cars(config::Scenario scenario, int cars);
+
+// Runs to the end; the summary, or why the run failed.
+Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop);
+
+// The folder holding the project's binaries, found from the running executable.
+std::string default_bin_dir();
+
+}  // namespace actformer::launcher

@@ -1,0 +1,118 @@
+// actformer_launch: the main job. Runs the world, the ego and N - 1 agents on
+// localhost for each mode, shows progress, and prints AP and bytes per frame
+// against the baselines. With no arguments: the default intersection, 5 cars,
+// the four modes, 25 lockstep frames each.
+//
+//   actformer_launch
+//   actformer_launch --modes active,all_hit --cars 3 --frames 50 --out runs/x
+//   actformer_launch --sweep-cars 1,2,3,4,5 --out runs/sweep   (CSV + Markdown tables)
+
+#include <atomic>
+#include <csignal>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "sim_harness/launcher/launcher.h"
+#include "sim_harness/launcher/sweep_report.h"
+#include "sim_harness/scenarios/builtin_scenarios.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  for (std::string part; std::getline(stream, part, ',');) {
+    if (!part.empty()) parts.push_back(part);
+  }
+  return parts;
+}
+
+std::string timestamp() {
+  char buffer[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(buffer, sizeof buffer, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return buffer;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace actformer;
+  CLI::App app{"Run ActFormer-DDS end to end on localhost and compare the modes"};
+  std::string scenario_name = sim::kDefaultScenario, modes = "single,all_hit,active,feature_map", out, transport = "shm";
+  std::string sweep_cars, scale_scenario = "scale";
+  int cars = 0, frames = 25;
+  bool realtime = false;
+  launcher::RunSpec spec;
+  spec.transport.domain_id = 50 + static_cast<uint32_t>(getpid() % 150);
+  app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
+  app.add_option("--modes", modes, "comma-separated: single, all_hit, active, feature_map");
+  app.add_option("--cars", cars, "connected vehicles, ego included (default: the scenario's)")->check(CLI::Range(1, 64));
+  app.add_option("--frames", frames, "frames per run")->check(CLI::Range(1, 1000000));
+  app.add_option("--out", out, "run folder (default: runs/<timestamp>)");
+  app.add_flag("--realtime", realtime, "real-time world at the scenario rate instead of lockstep");
+  app.add_option("--eps", spec.eps, "selection threshold");
+  app.add_option("--codec", spec.codec, "fp32, fp16 or int8")->check(CLI::IsMember({"fp32", "fp16", "int8"}));
+  app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
+  app.add_option("--domain", spec.transport.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--sweep-cars", sweep_cars, "run every mode for each of these car counts, write sweep.csv and tables.md");
+  app.add_option("--sweep-scenario", scale_scenario, "scenario for sweep points above the main scenario's spawns (default: scale)");
+  CLI11_PARSE(app, argc, argv);
+
+  auto scenario = sim::load_scenario(scenario_name);
+  if (!scenario.is_ok()) {
+    spdlog::error("{}", scenario.status().message());
+    return 2;
+  }
+  scenario->set_frames(frames);
+  spec.transport.kind = *pubsub::TransportConfig::parse_kind(transport);
+  spec.lockstep = !realtime;
+  spec.bin_dir = launcher::default_bin_dir();
+  if (out.empty()) out = "runs/" + timestamp();
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+
+  std::vector<int> car_counts = {cars > 0 ? cars : scenario->connected().count()};
+  if (!sweep_cars.empty()) {
+    car_counts.clear();
+    for (const std::string& c : split(sweep_cars)) car_counts.push_back(std::stoi(c));
+  }
+  std::vector<nlohmann::json> summaries;
+  for (int n : car_counts) {
+    config::Scenario base = *scenario;
+    if (n > base.connected().count() && !sweep_cars.empty()) {
+      auto scale = sim::load_scenario(scale_scenario);
+      if (!scale.is_ok()) {
+        spdlog::error("{}", scale.status().message());
+        return 2;
+      }
+      base = *scale;
+      base.set_frames(frames);
+    }
+    for (const std::string& mode : split(modes)) {
+      if (mode != "single" && n == 1 && mode != "active") continue;  // one car: only the ego's own view
+      spec.mode = mode;
+      spec.scenario = launcher::with_cars(base, mode == "single" ? std::max(1, n) : n);
+      spec.out_dir = out + "/" + std::to_string(n) + "cars_" + mode;
+      auto summary = launcher::run(spec, g_stop);
+      if (!summary.is_ok()) {
+        spdlog::error("{} with {} cars: {}", mode, n, summary.status().message());
+        return 1;
+      }
+      (*summary)["scenario"] = spec.scenario.name();
+      summaries.push_back(*summary);
+      if (g_stop) return 130;
+    }
+  }
+  launcher::write_reports(out, summaries);
+  std::printf("%s", launcher::summary_table(summaries).c_str());
+  std::printf("run folder: %s (summary.json, per-run records, logs and PNGs)\n", std::filesystem::absolute(out).c_str());
+  return 0;
+}

@@ -1,0 +1,110 @@
+#include "sim_harness/launcher/sweep_report.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+namespace actformer::launcher {
+namespace {
+
+std::string format(const char* pattern, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, value);
+  return buffer;
+}
+
+std::string human_bytes(double bytes) {
+  if (bytes >= 1e6) return format("%.2f MB", bytes / 1e6);
+  if (bytes >= 1e3) return format("%.1f kB", bytes / 1e3);
+  return format("%.0f B", bytes);
+}
+
+}  // namespace
+
+std::string summary_table(const std::vector<nlohmann::json>& runs) {
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line, "\n%-12s %4s %7s %7s %7s %8s %8s %11s %11s %11s %8s %8s\n", "mode", "cars", "frames", "AP@0.5",
+                "AP@0.7", "N_ori", "N_act", "request/f", "response/f", "total/f", "p50 ms", "p99 ms");
+  out += line;
+  for (const nlohmann::json& r : runs) {
+    std::snprintf(line, sizeof line, "%-12s %4d %3d/%-3d %7.3f %7.3f %8.0f %8.0f %11s %11s %11s %8.1f %8.1f\n",
+                  r["mode"].get<std::string>().c_str(), r["n_cars"].get<int>(), r["frames_complete"].get<int>(), r["frames"].get<int>(),
+                  r["ap50"].get<double>(), r["ap70"].get<double>(), r["n_ori_per_frame"].get<double>(), r["n_act_per_frame"].get<double>(),
+                  human_bytes(r["bytes_per_frame"]["request"]).c_str(), human_bytes(r["bytes_per_frame"]["response"]).c_str(),
+                  human_bytes(r["bytes_per_frame"]["total"]).c_str(), r["latency_ms"]["p50"].get<double>(),
+                  r["latency_ms"]["p99"].get<double>());
+    out += line;
+  }
+  return out;
+}
+
+void write_reports(const std::string& out_dir, const std::vector<nlohmann::json>& runs) {
+  std::filesystem::create_directories(out_dir);
+  nlohmann::json top = nlohmann::json::object();
+  for (const nlohmann::json& r : runs) {
+    if (r["mode"] == "active") top = r;
+  }
+  if (top.empty() && !runs.empty()) top = runs.back();
+  top["runs"] = runs;
+  std::ofstream(out_dir + "/summary.json") << top.dump(2) << "\n";
+
+  std::ofstream csv(out_dir + "/sweep.csv");
+  csv << "mode,n_cars,frames,frames_complete,ap50,ap70,ap50_visible,ap70_visible,n_ori,n_act,bytes_pose,bytes_request,"
+         "bytes_response,bytes_total,latency_p50_ms,latency_p99_ms\n";
+  for (const nlohmann::json& r : runs) {
+    csv << r["mode"].get<std::string>() << ',' << r["n_cars"] << ',' << r["frames"] << ',' << r["frames_complete"] << ','
+        << r["ap50"] << ',' << r["ap70"] << ',' << r["ap50_visible"] << ',' << r["ap70_visible"] << ',' << r["n_ori_per_frame"] << ','
+        << r["n_act_per_frame"] << ',' << r["bytes_per_frame"]["pose"] << ',' << r["bytes_per_frame"]["request"] << ','
+        << r["bytes_per_frame"]["response"] << ',' << r["bytes_per_frame"]["total"] << ',' << r["latency_ms"]["p50"] << ','
+        << r["latency_ms"]["p99"] << '\n';
+  }
+
+  std::map<std::string, std::map<int, const nlohmann::json*>> by_mode;
+  std::set<int> cars;
+  for (const nlohmann::json& r : runs) {
+    by_mode[r["mode"].get<std::string>()][r["n_cars"].get<int>()] = &r;
+    cars.insert(r["n_cars"].get<int>());
+  }
+  std::ofstream md(out_dir + "/tables.md");
+  md << "## AP@0.5 / AP@0.7 (vehicles) per number of cars (cf. the paper's Table 2)\n\n| mode |";
+  for (int n : cars) md << " N_car=" << n << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < cars.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& [mode, runs_by_cars] : by_mode) {
+    md << "| " << mode << " |";
+    for (int n : cars) {
+      const auto it = runs_by_cars.find(n);
+      md << (it == runs_by_cars.end() ? std::string(" - ")
+                                       : format(" %.3f", (*it->second)["ap50"].get<double>()) + " / " + format("%.3f", (*it->second)["ap70"].get<double>()))
+         << " |";
+    }
+    md << "\n";
+  }
+  md << "\n## Query-camera pairs per frame (cf. the paper's Table 5)\n\n| N_car | N_ori | N_act | P = N_act / N_ori |\n|---|---|---|---|\n";
+  const auto active = by_mode.find("active");
+  if (active != by_mode.end()) {
+    for (const auto& [n, r] : active->second) {
+      const double ori = (*r)["n_ori_per_frame"], act = (*r)["n_act_per_frame"];
+      md << "| " << n << " | " << format("%.0f", ori) << " | " << format("%.0f", act) << " | " << format("%.1f%%", 100 * act / std::max(ori, 1.0)) << " |\n";
+    }
+  }
+  md << "\n## Bytes per frame (pose + request + response, payload and RTPS overhead)\n\n| mode |";
+  for (int n : cars) md << " N_car=" << n << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < cars.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& [mode, runs_by_cars] : by_mode) {
+    md << "| " << mode << " |";
+    for (int n : cars) {
+      const auto it = runs_by_cars.find(n);
+      md << " " << (it == runs_by_cars.end() ? "-" : human_bytes((*it->second)["bytes_per_frame"]["total"])) << " |";
+    }
+    md << "\n";
+  }
+}
+
+}  // namespace actformer::launcher

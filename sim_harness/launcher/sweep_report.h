@@ -1,0 +1,18 @@
+#pragma once
+// Reports over several runs: a plain-text table for the terminal, and in
+// the run folder summary.json (the active run's keys at the top level, when
+// there is one, plus every run under "runs"), sweep.csv, and tables.md
+// shaped like the paper's Table 2 (AP@0.5 / AP@0.7 per N_car) and Table 5
+// (N_ori, N_act, P = N_act / N_ori).
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace actformer::launcher {
+
+std::string summary_table(const std::vector<nlohmann::json>& runs);
+void write_reports(const std::string& out_dir, const std::vector<nlohmann::json>& runs);
+
+}  // namespace actformer::launcher
