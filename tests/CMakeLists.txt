@@ -62,3 +62,13 @@ target_include_directories(actformer_ego_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(actformer_ego_tests PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_ego_tests PRIVATE actformer_ego GTest::gtest_main)
 gtest_discover_tests(actformer_ego_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)
+
+# End to end: the launcher over real Fast DDS.
+add_executable(actformer_e2e_tests e2e/end_to_end_test.cc)
+target_include_directories(actformer_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(actformer_e2e_tests PRIVATE ${ACTFORMER_WARNINGS})
+target_compile_definitions(actformer_e2e_tests PRIVATE ACTFORMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>")
+target_link_libraries(actformer_e2e_tests PRIVATE actformer_common GTest::gtest_main)
+add_dependencies(actformer_e2e_tests actformer_launch)
+gtest_discover_tests(actformer_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 400)

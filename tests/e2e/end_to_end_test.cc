@@ -1,0 +1,59 @@
+// End to end over real Fast DDS: the launcher runs the world, the ego and two
+// agents (3 cars, 20 lockstep frames, small images) in all four modes.
+// Every frame completes, every partner answers, bytes per frame order as
+// active < all_hit < feature_map, and AP@0.5 with partners beats single.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "common/process/child_process.h"
+
+namespace actformer {
+namespace {
+
+TEST(EndToEnd, ThreeCarsAllModesOverDds) {
+  const std::string out = ::testing::TempDir() + "/e2e_run";
+  std::filesystem::remove_all(out);
+  auto launch = process::ChildProcess::spawn({ACTFORMER_LAUNCH, "--scenario", std::string(ACTFORMER_SOURCE_DIR) + "/tests/e2e/small_intersection.pbtxt",
+                                              "--cars", "3", "--frames", "20", "--out", out, "--domain", "71"},
+                                             ::testing::TempDir() + "/e2e_launch.log");
+  ASSERT_TRUE(launch.is_ok());
+  ASSERT_EQ(launch->wait_for(std::chrono::seconds(300)), 0) << "see " << ::testing::TempDir() << "/e2e_launch.log";
+
+  std::ifstream in(out + "/summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  for (const char* key : {"mode", "n_cars", "frames", "frames_complete", "ap50", "ap70", "n_ori_per_frame", "n_act_per_frame",
+                          "bytes_per_frame", "latency_ms"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  std::map<std::string, nlohmann::json> by_mode;
+  for (const nlohmann::json& run : summary["runs"]) by_mode[run["mode"]] = run;
+  ASSERT_EQ(by_mode.size(), 4u);
+  for (const auto& [mode, run] : by_mode) {
+    EXPECT_EQ(run["frames_complete"], 20) << mode;
+    EXPECT_EQ(run["frames_recorded"], 20) << mode;
+    for (const auto& [outcome, count] : run["partner_outcomes"].items()) {
+      EXPECT_TRUE(outcome == "ok" || outcome == "not_asked") << mode << ": " << count << " x " << outcome;
+    }
+  }
+  EXPECT_EQ(by_mode["active"]["partner_outcomes"]["ok"], 40) << "two partners answered every frame";
+  auto bytes = [&](const char* mode) { return by_mode[mode]["bytes_per_frame"]["total"].get<double>(); };
+  EXPECT_LT(bytes("active"), bytes("all_hit"));
+  EXPECT_LT(bytes("all_hit"), bytes("feature_map"));
+  EXPECT_EQ(bytes("single"), 0.0);
+  EXPECT_LT(by_mode["active"]["n_act_per_frame"].get<double>(), by_mode["active"]["n_ori_per_frame"].get<double>());
+  const double single = by_mode["single"]["ap50"];
+  EXPECT_GT(by_mode["active"]["ap50"].get<double>(), single);
+  EXPECT_GT(by_mode["all_hit"]["ap50"].get<double>(), single);
+  EXPECT_TRUE(std::filesystem::exists(out + "/3cars_active/png/frame_00000_bev.png"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/3cars_active/ego.log"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/tables.md"));
+}
+
+}  // namespace
+}  // namespace actformer
