@@ -13,6 +13,7 @@
 #include "agent/agent_node.h"
 #include "agent/onnx_backbone.h"
 #include "agent/simulated_backbone.h"
+#include "common/accounting/traffic_report.h"
 #include "common/pubsub/dds/dds_bus.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 
@@ -36,6 +37,8 @@ int main(int argc, char** argv) {
   app.add_option("--ring", options.ring_frames, "frames of features to keep")->check(CLI::Range(1, 64));
   app.add_option("--egos", options.egos, "ego ids to open response topics for up front");
   app.add_option("--linger", linger_s, "seconds to keep serving after the last frame");
+  std::string traffic_path;
+  app.add_option("--traffic-json", traffic_path, "write this process's traffic totals here at exit");
   app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
   app.add_option("--domain", transport_config.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
   CLI11_PARSE(app, argc, argv);
@@ -90,5 +93,6 @@ int main(int argc, char** argv) {
   spdlog::info("{} done: {} frames, {} skipped, {} bad world states, {} requests ({} ok)", name, c.frames.load(),
                c.frames_skipped.load(), c.bad_world_states.load(), c.requests.load(),
                (*node)->server().count(msg::RESPONSE_OK));
+  if (!traffic_path.empty()) (void)accounting::write_traffic_json((*bus)->meter(), name, traffic_path);
   return 0;
 }

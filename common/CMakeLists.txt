@@ -13,6 +13,7 @@ add_library(actformer_common STATIC
   protocol/messages_io.cpp
   accounting/wire_model.cpp
   accounting/bandwidth_meter.cpp
+  accounting/traffic_report.cpp
   pubsub/bus.cpp
   pubsub/messages.cpp
   pubsub/inproc/inproc_bus.cpp

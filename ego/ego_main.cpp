@@ -15,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include "agent/simulated_backbone.h"
+#include "common/accounting/traffic_report.h"
 #include "common/core/worker.h"
 #include "common/pubsub/dds/dds_bus.h"
 #include "ego/ego_node.h"
@@ -46,6 +47,8 @@ int main(int argc, char** argv) {
   app.add_option("--picture-every", options.picture_every, "frames between pictures");
   app.add_option("--stats", stats_path, "write final counters and AP as JSON here");
   app.add_option("--idle-exit", idle_exit_s, "exit after this many seconds without a frame (0: never)");
+  std::string traffic_path;
+  app.add_option("--traffic-json", traffic_path, "write this process's traffic totals here at exit");
   app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
   app.add_option("--domain", transport_config.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
   CLI11_PARSE(app, argc, argv);
@@ -130,5 +133,6 @@ int main(int argc, char** argv) {
                           {"stray_responses", ego->counters().stray_responses}};
   spdlog::info("ego done: {}", stats.dump());
   if (!stats_path.empty()) std::ofstream(stats_path) << stats.dump(2) << "\n";
+  if (!traffic_path.empty()) (void)accounting::write_traffic_json((*bus)->meter(), "ego_0", traffic_path);
   return 0;
 }

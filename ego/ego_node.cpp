@@ -58,7 +58,8 @@ struct EgoNode::Frame {
   std::map<uint32_t, Pending> pending;  // by agent
   std::map<uint32_t, std::string> outcome;
   std::map<uint32_t, double> latency_ms;
-  std::vector<CameraSamples> samples;
+  std::vector<CameraSamples> samples;      // accepted partner samples
+  std::vector<CameraSamples> own_samples;  // the ego's own cameras at every own hit
 };
 
 namespace {
@@ -132,6 +133,9 @@ Result<std::unique_ptr<EgoNode>> EgoNode::create(pubsub::Bus& bus, EgoOptions op
     return Status::invalid_argument("ego id is not a connected vehicle of the scenario");
   }
   if (!options.model.embedding) return Status::invalid_argument("the ego needs a feature model");
+  if (options.mlp && options.mlp->query_dim() != options.model.channels()) {
+    return Status::invalid_argument("selector weights: query_dim must equal the feature model's channels");
+  }
   sim::Town town = sim::build_town(options.scenario.town(), options.scenario.seed());
   std::unique_ptr<EgoNode> node(new EgoNode(bus, std::move(options), std::move(backbone), std::move(town)));
   if (Status s = node->open(); !s.is_ok()) return s;
@@ -264,12 +268,13 @@ void EgoNode::select_and_request() {
     apply_threshold(sel, 0);
     f.own_selections.push_back(std::move(sel));
   }
+  f.own_samples = own_samples(f);
   std::unique_ptr<Selector> selector;
   if (options_.mode == Mode::kActive) {
     if (options_.mlp) {
-      // Query features: zeros until trained weights and their query encoder exist (see the issue note).
-      Eigen::MatrixXf queries = Eigen::MatrixXf::Zero(options_.mlp->query_dim(), grid_.num_cells());
-      selector = std::make_unique<MlpSelector>(*options_.mlp, queries, options_.eps);
+      PsaFusion own(grid_);
+      for (const CameraSamples& s : f.own_samples) own.add(s);
+      selector = std::make_unique<MlpSelector>(*options_.mlp, query_features(grid_, own.fuse(), *options_.model.embedding), options_.eps);
     } else {
       selector = std::make_unique<GeometricPrior>(grid_, ego_sees_well(grid_, f.own, options_.reliable_range_m, 2.0));
     }
@@ -423,6 +428,26 @@ Status EgoNode::use_response(const msg::FeatureResponse& response) {
   return Status::ok();
 }
 
+std::vector<CameraSamples> EgoNode::own_samples(const Frame& f) const {
+  std::vector<CameraSamples> out;
+  for (std::size_t i = 0; i < f.own_selections.size(); ++i) {
+    const CameraSelection& sel = f.own_selections[i];
+    const agent::CameraFeatures& cam = f.own.cameras[i];
+    auto projector = geometry::CameraProjector::create(cam.camera, f.world_T_ego, f.world_T_ego);
+    auto sampler = sampling::BilinearSampler::create(cam.map.view(), cam.stride);
+    if (!projector.is_ok() || !sampler.is_ok() || sel.hits.cells.empty()) continue;
+    const sampling::PillarSamples points = sampling::project_pillars(grid_, *projector, sel.hits.cells);
+    CameraSamples samples{0, geometry::inverse_rigid(projector->camera_T_ego()), sel.hits.cells,
+                          std::vector<float>(sel.hits.cells.size(), 1.f), sel.hits.ref_valid, {}};
+    samples.semantic.resize(points.points.size() * features::kSemanticChannels);
+    for (std::size_t p = 0; p < points.points.size(); ++p) {
+      sampler->sample(points.points[p].x(), points.points[p].y(), &samples.semantic[p * features::kSemanticChannels]);
+    }
+    out.push_back(std::move(samples));
+  }
+  return out;
+}
+
 std::vector<GroundTruthBox> EgoNode::ground_truth(const Frame& f) const {
   // Visibility: some camera of some connected vehicle sees >= 3 pixels of the box at quarter resolution.
   std::set<uint32_t> visible;
@@ -474,23 +499,8 @@ void EgoNode::finish() {
     if (!f.outcome.count(agent)) f.outcome[agent] = "timeout";
   }
   const int64_t t_fuse = now();
-  // The ego's own cameras: sample its semantic maps at every own hit.
   PsaFusion fusion(grid_);
-  for (std::size_t i = 0; i < f.own_selections.size(); ++i) {
-    const CameraSelection& sel = f.own_selections[i];
-    const agent::CameraFeatures& cam = f.own.cameras[i];
-    auto projector = geometry::CameraProjector::create(cam.camera, f.world_T_ego, f.world_T_ego);
-    auto sampler = sampling::BilinearSampler::create(cam.map.view(), cam.stride);
-    if (!projector.is_ok() || !sampler.is_ok() || sel.hits.cells.empty()) continue;
-    const sampling::PillarSamples points = sampling::project_pillars(grid_, *projector, sel.hits.cells);
-    CameraSamples samples{0, geometry::inverse_rigid(projector->camera_T_ego()), sel.hits.cells,
-                          std::vector<float>(sel.hits.cells.size(), 1.f), sel.hits.ref_valid, {}};
-    samples.semantic.resize(points.points.size() * features::kSemanticChannels);
-    for (std::size_t p = 0; p < points.points.size(); ++p) {
-      sampler->sample(points.points[p].x(), points.points[p].y(), &samples.semantic[p * features::kSemanticChannels]);
-    }
-    fusion.add(std::move(samples));
-  }
+  for (const CameraSamples& s : f.own_samples) fusion.add(s);
   for (CameraSamples& s : f.samples) fusion.add(std::move(s));
   const std::vector<FusedCell> fused = fusion.fuse();
   const std::vector<BevBox> boxes = detect(grid_, fused);

@@ -93,6 +93,7 @@ class EgoNode {
   Status use_response(const msg::FeatureResponse& response);
   pubsub::Publisher<msg::QueryRequest>* request_writer(uint32_t agent);
   std::vector<GroundTruthBox> ground_truth(const Frame& frame) const;
+  std::vector<CameraSamples> own_samples(const Frame& frame) const;
   void write_pictures(const Frame& frame, const std::vector<FusedCell>& fused, const std::vector<BevBox>& boxes,
                       const std::vector<GroundTruthBox>& truth) const;
 

@@ -5,6 +5,7 @@
 
 #include "common/features/semantic_layout.h"
 #include "common/sampling/bilinear_sampler.h"
+#include "ego/psa_fusion.h"
 
 namespace actformer::ego {
 
@@ -49,6 +50,38 @@ void GeometricPrior::score(const geometry::CameraProjector& projector, CameraSel
     const double distance = (xy - camera_in_ego.head<2>()).norm();
     sel.scores[i] = static_cast<float>(std::clamp(1.0 - distance / max_range_m_, 0.05, 1.0));
   }
+}
+
+Eigen::MatrixXf query_features(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& own,
+                               const Eigen::MatrixXf& embedding) {
+  const Eigen::Index dim = embedding.rows();
+  Eigen::MatrixXf semantic = Eigen::MatrixXf::Zero(features::kSemanticChannels, grid.num_cells());
+  for (int q = 0; q < grid.num_cells(); ++q) {
+    const FusedCell& c = own[q];
+    for (int k = 0; k < features::kNumClasses; ++k) semantic(k, q) = c.objectness[k];
+    semantic(features::kSurfaceDepth, q) = c.weight;
+    semantic(features::kCenterX, q) = c.center.x() / features::kPositionScale;
+    semantic(features::kCenterY, q) = c.center.y() / features::kPositionScale;
+    semantic(features::kHeadingX, q) = c.heading.x();
+    semantic(features::kHeadingY, q) = c.heading.y();
+    for (int k = 0; k < 3; ++k) semantic(features::kLength + k, q) = c.size[k] / features::kSizeScale;
+    semantic(features::kBias, q) = 1.f;
+  }
+  Eigen::MatrixXf queries = embedding * semantic;
+  // bev_pos: sin/cos of the normalised cell centre at geometric frequencies, x in the first half, y in the second.
+  const Eigen::Index half = dim / 2;
+  for (int q = 0; q < grid.num_cells(); ++q) {
+    const double u = (grid.cell_center_x(q % grid.cols) - grid.x_min) / (grid.x_max - grid.x_min);
+    const double v = (grid.cell_center_y(q / grid.cols) - grid.y_min) / (grid.y_max - grid.y_min);
+    for (Eigen::Index i = 0; i + 1 < half; i += 2) {
+      const double frequency = 2.0 * 3.14159265358979323846 * std::pow(64.0, double(i) / half);
+      queries(i, q) += static_cast<float>(std::sin(frequency * u));
+      queries(i + 1, q) += static_cast<float>(std::cos(frequency * u));
+      queries(half + i, q) += static_cast<float>(std::sin(frequency * v));
+      queries(half + i + 1, q) += static_cast<float>(std::cos(frequency * v));
+    }
+  }
+  return queries;
 }
 
 Eigen::Matrix4d ego_to_image(const geometry::CameraProjector& projector) {

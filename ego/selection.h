@@ -16,6 +16,7 @@
 #include "agent/camera_features.h"
 #include "common/geometry/hit_set.h"
 #include "common/selection/active_mlp.h"
+#include "ego/psa_fusion.h"
 
 namespace actformer::ego {
 
@@ -72,6 +73,13 @@ class MlpSelector final : public Selector {
   Eigen::MatrixXf query_terms_;
   float threshold_;
 };
+
+// The ego's query features for the MLP selector (query_dim x cells): its own
+// BEV state after its own cameras (the fused semantic cell, embedded with the
+// feature model's embedding) plus a sinusoidal positional encoding of the
+// cell centre, as the reference's `query + bev_pos`.
+Eigen::MatrixXf query_features(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& own,
+                               const Eigen::MatrixXf& embedding);
 
 // The 4x4 ego-to-image matrix of a camera (intrinsics times camera_T_ego).
 Eigen::Matrix4d ego_to_image(const geometry::CameraProjector& projector);

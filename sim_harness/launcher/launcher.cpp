@@ -5,11 +5,13 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <thread>
 
 #include <google/protobuf/text_format.h>
 
+#include "common/accounting/traffic_report.h"
 #include "common/config/record_io.h"
 #include "common/process/child_process.h"
 #include "common/pubsub/dds/dds_bus.h"
@@ -81,7 +83,8 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
   if (!progress.is_ok()) return progress.status();
 
   std::vector<std::pair<std::string, process::ChildProcess>> children;
-  auto start = [&](const std::string& name, const std::vector<std::string>& args) -> Status {
+  auto start = [&](const std::string& name, std::vector<std::string> args) -> Status {
+    args.insert(args.end(), {"--traffic-json", spec.out_dir + "/" + name + ".traffic.json"});
     auto child = process::ChildProcess::spawn(args, spec.out_dir + "/" + name + ".log");
     if (!child.is_ok()) return child.status();
     children.emplace_back(name, std::move(child).value());
@@ -114,6 +117,7 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
   std::string failure;
   const std::size_t ego_index = static_cast<std::size_t>(agents), world_index = ego_index + 1;
   const bool tty = isatty(fileno(stderr));
+  std::optional<Clock::time_point> early_exit;
   uint64_t shown = ~0ull;
   bool world_done = false;
   while (failure.empty()) {
@@ -130,14 +134,17 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
       std::fprintf(stderr, "%s[%-11s %2d cars] frame %4llu/%d  %5.1f fps  ETA %5.0f s%s", tty ? "\r" : "", spec.mode.c_str(), cars,
                    static_cast<unsigned long long>(now_done), frames, fps, fps > 0 ? (frames - now_done) / fps : 0.0, tty ? " " : "\n");
     }
-    for (std::size_t i = 0; i < children.size(); ++i) {
+    // The world first: the others may end just before it does.
+    if (!world_done && children[world_index].second.wait_for(std::chrono::milliseconds(0)) == 0) world_done = true;
+    for (std::size_t i = 0; i < children.size() && failure.empty(); ++i) {
       const auto code = children[i].second.wait_for(std::chrono::milliseconds(0));
       if (!code) continue;
-      if (i == world_index && *code == 0) world_done = true;
       if (*code != 0) {
         failure = children[i].first + " exited with " + std::to_string(*code);
       } else if (!world_done && done < static_cast<uint64_t>(frames)) {
-        failure = children[i].first + " exited before the last frame";
+        // Ending just before the world is fine; give the world a few seconds to follow.
+        if (!early_exit) early_exit = Clock::now();
+        if (Clock::now() - *early_exit > std::chrono::seconds(5)) failure = children[i].first + " exited before the last frame";
       }
       if (!failure.empty()) failure += " (see " + spec.out_dir + "/" + children[i].first + ".log)";
     }
@@ -145,6 +152,7 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
   }
   if (tty) std::fprintf(stderr, "\n");
   stop_all(children);
+  (void)accounting::write_traffic_json((*bus)->meter(), "launcher", spec.out_dir + "/launcher.traffic.json");
   if (!failure.empty()) return Status::io(failure);
 
   auto records = config::read_records(spec.out_dir + "/records.pb");

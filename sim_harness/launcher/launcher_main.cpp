@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   using namespace actformer;
   CLI::App app{"Run ActFormer-DDS end to end on localhost and compare the modes"};
   std::string scenario_name = sim::kDefaultScenario, modes = "single,all_hit,active,feature_map", out, transport = "shm";
-  std::string sweep_cars, scale_scenario = "scale";
+  std::string sweep_cars, sweep_eps, scale_scenario = "scale";
   int cars = 0, frames = 25;
   bool realtime = false;
   launcher::RunSpec spec;
@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
   app.add_option("--domain", spec.transport.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--sweep-cars", sweep_cars, "run every mode for each of these car counts, write sweep.csv and tables.md");
+  app.add_option("--sweep-eps", sweep_eps, "also run active mode for each of these eps (at --cars), write eps_sweep.csv");
   app.add_option("--sweep-scenario", scale_scenario, "scenario for sweep points above the main scenario's spawns (default: scale)");
   CLI11_PARSE(app, argc, argv);
 
@@ -111,6 +112,22 @@ int main(int argc, char** argv) {
       if (g_stop) return 130;
     }
   }
+  std::vector<nlohmann::json> eps_runs;
+  for (const std::string& eps : split(sweep_eps)) {
+    spec.mode = "active";
+    spec.eps = std::stod(eps);
+    spec.scenario = launcher::with_cars(*scenario, car_counts.front());
+    spec.out_dir = out + "/eps_" + eps;
+    auto summary = launcher::run(spec, g_stop);
+    if (!summary.is_ok()) {
+      spdlog::error("eps {}: {}", eps, summary.status().message());
+      return 1;
+    }
+    (*summary)["eps"] = spec.eps;
+    eps_runs.push_back(*summary);
+    if (g_stop) return 130;
+  }
+  if (!eps_runs.empty()) launcher::write_eps_sweep(out, eps_runs);
   launcher::write_reports(out, summaries);
   std::printf("%s", launcher::summary_table(summaries).c_str());
   std::printf("run folder: %s (summary.json, per-run records, logs and PNGs)\n", std::filesystem::absolute(out).c_str());

@@ -107,4 +107,13 @@ void write_reports(const std::string& out_dir, const std::vector<nlohmann::json>
   }
 }
 
+void write_eps_sweep(const std::string& out_dir, const std::vector<nlohmann::json>& runs) {
+  std::ofstream csv(out_dir + "/eps_sweep.csv");
+  csv << "eps,n_cars,ap50,ap70,n_ori,n_act,bytes_total\n";
+  for (const nlohmann::json& r : runs) {
+    csv << r["eps"] << ',' << r["n_cars"] << ',' << r["ap50"] << ',' << r["ap70"] << ',' << r["n_ori_per_frame"] << ','
+        << r["n_act_per_frame"] << ',' << r["bytes_per_frame"]["total"] << '\n';
+  }
+}
+
 }  // namespace actformer::launcher

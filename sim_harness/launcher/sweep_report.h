@@ -14,5 +14,7 @@ namespace actformer::launcher {
 
 std::string summary_table(const std::vector<nlohmann::json>& runs);
 void write_reports(const std::string& out_dir, const std::vector<nlohmann::json>& runs);
+// eps_sweep.csv: eps, AP and bytes of active-mode runs at several thresholds.
+void write_eps_sweep(const std::string& out_dir, const std::vector<nlohmann::json>& runs);
 
 }  // namespace actformer::launcher

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/accounting/traffic_report.h"
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
@@ -67,6 +68,8 @@ int main(int argc, char** argv) {
   app.add_option("--lockstep-timeout", lockstep_timeout, "seconds to wait for FrameDone before moving on");
   app.add_option("--wait-readers", wait_readers, "WorldState readers to wait for before frame 0 (lockstep: 1)");
   app.add_option("--start-timeout", start_timeout, "seconds to wait for those readers");
+  std::string traffic_path;
+  app.add_option("--traffic-json", traffic_path, "write this process's traffic totals here at exit");
   app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
   app.add_option("--domain", transport_config.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
   CLI11_PARSE(app, argc, argv);
@@ -125,5 +128,6 @@ int main(int argc, char** argv) {
   }
   (void)publisher->wait_for_acknowledgments(std::chrono::seconds(2));
   spdlog::info("{} after frame {} ({} lockstep timeouts)", g_stop ? "stopped" : "done", world->frame_id(), missed);
+  if (!traffic_path.empty()) (void)accounting::write_traffic_json((*bus)->meter(), "world", traffic_path);
   return 0;
 }

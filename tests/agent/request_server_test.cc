@@ -242,3 +242,27 @@ TEST_F(RequestServing, WorldStatesFromAnotherScenarioAreIgnored) {
 
 }  // namespace
 }  // namespace actformer::testing
+
+namespace actformer::testing {
+namespace {
+
+TEST_F(RequestServing, OneAgentServesSeveralEgos) {
+  pubsub::InProcessBus ego1_bus{"ego_1", hub_};
+  std::vector<uint64_t> ego1_ids;
+  auto sub = ego1_bus.subscribe(pubsub::topics::feature_response_for(1), [&](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
+    ego1_ids.push_back(r.request_id());
+  });
+  auto ego1_requests = ego1_bus.publisher(pubsub::topics::query_request_for(1));
+  ASSERT_TRUE(sub.is_ok() && ego1_requests.is_ok());
+  const geometry::BevGridSpec grid = config::bev_grid_of(scenario_);
+  protocol::RequestHeader h = header(41);
+  h.ego_id = 1;
+  ASSERT_TRUE(ego1_requests->write(protocol::make_query_request(h, grid, {{0, {1, 2, 3}}})).is_ok());
+  const msg::FeatureResponse& r0 = ask(protocol::make_query_request(header(42), grid, {{0, {1, 2, 3}}}));
+  EXPECT_EQ(r0.status(), msg::RESPONSE_OK);
+  EXPECT_EQ(ego1_ids, (std::vector<uint64_t>{41})) << "ego 1 gets its own response on its own topic";
+  EXPECT_EQ(responses_.count(41), 0u) << "ego 0 does not see ego 1's response";
+}
+
+}  // namespace
+}  // namespace actformer::testing

@@ -83,6 +83,34 @@ class EgoProtocol : public ::testing::Test {
   std::optional<pubsub::Publisher<msg::WorldState>> world_pub_;
 };
 
+TEST_F(EgoProtocol, MlpSelectorDrivesActiveRequests) {
+  EgoOptions options;
+  options.scenario = scenario_;
+  options.model = model_;
+  options.mode = Mode::kActive;
+  options.eps = 0.5;
+  options.mlp = selection::ActiveMlp::random(model_.channels(), 64, 32, true, 21);
+  options.now_ns = [this] { return now_ns_; };
+  pubsub::InProcessBus mlp_ego_bus{"ego_0", hub_};
+  ego_.reset();  // one ego on the hub
+  auto ego = EgoNode::create(mlp_ego_bus, options, std::make_unique<agent::SimulatedBackbone>(model_));
+  ASSERT_TRUE(ego.is_ok()) << ego.status().message();
+  ego_ = std::move(ego).value();
+  pubsub::InProcessBus agent2_bus{"agent_2", hub_};
+  auto a1 = make_agent(agent1_bus_, 1);
+  auto a2 = make_agent(agent2_bus, 2);
+  run_frame();
+  const config::FrameRecord& r = ego_->last_record();
+  EXPECT_EQ(r.mode(), "active");
+  EXPECT_GT(r.n_act_partners(), 0u);
+  EXPECT_LT(r.n_act_partners(), r.n_ori_partners()) << "random weights at eps 0.5 should drop some pairs";
+  for (const auto& p : r.partners()) EXPECT_TRUE(p.outcome() == "ok" || p.outcome() == "not_asked") << p.outcome();
+
+  options.mlp = selection::ActiveMlp::random(100, 64, 32, true, 21);  // query_dim must equal the model's channels
+  EXPECT_FALSE(EgoNode::create(mlp_ego_bus, options, std::make_unique<agent::SimulatedBackbone>(model_)).is_ok());
+  ego_.reset();  // before mlp_ego_bus goes
+}
+
 TEST_F(EgoProtocol, BothPartnersAnswerWithoutWaitingForDeadlines) {
   pubsub::InProcessBus agent2_bus{"agent_2", hub_};
   auto a1 = make_agent(agent1_bus_, 1);
