@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode, "single, all_hit, active or feature_map");
   app.add_option("--eps", options.eps, "selection threshold on I")->check(CLI::Range(1e-6, 0.999999));
   app.add_option("--codec", codec, "fp32, fp16 or int8")->check(CLI::IsMember({"fp32", "fp16", "int8"}));
+  app.add_option("--reliable-range-m", options.reliable_range_m, "geometric prior: the ego trusts its own view up to this range");
+  app.add_option("--max-cameras-per-cell", options.max_partner_cameras_per_cell, "active: ask at most this many partner cameras per cell")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--selector-weights", weights_path, "trained SelectorWeights (Protobuf); default: the geometric prior");
   app.add_option("--pose-deadline-ms", options.pose_deadline_ms, "wait this long for partners' poses");
   app.add_option("--frame-deadline-ms", options.frame_deadline_ms, "wait this long for responses after the requests");

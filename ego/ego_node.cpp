@@ -527,7 +527,7 @@ void EgoNode::finish() {
 
   config::FrameRecord record;
   record.set_mode(mode_name(options_.mode));
-  record.set_n_cars(static_cast<uint32_t>(options_.mode == Mode::kSingle ? 1 : partners_.size() + 1));
+  record.set_n_cars(static_cast<uint32_t>(partners_.size() + 1));  // the scenario's cars, whatever the mode uses
   record.set_frame_id(f.state.frame_id());
   uint64_t own_pairs = 0, ori = 0, act = 0;
   for (const CameraSelection& s : f.own_selections) own_pairs += s.hits.cells.size();

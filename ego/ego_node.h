@@ -48,7 +48,7 @@ struct EgoOptions {
   double pose_deadline_ms = 150;
   double frame_deadline_ms = 150;
   std::optional<selection::ActiveMlp> mlp;  // trained weights; the geometric prior otherwise
-  double reliable_range_m = 35;
+  double reliable_range_m = 15;  // beyond this the ego's own centre estimates are too coarse (see the sweep in the issue note)
   int max_partner_cameras_per_cell = 2;  // active mode: ask at most this many partner cameras per cell
   std::string record_path;   // empty: no records
   std::string picture_dir;   // empty: no pictures

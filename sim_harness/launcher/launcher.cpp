@@ -96,11 +96,13 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
     started = start("agent_" + std::to_string(k), with_common({find_binary(spec.bin_dir, "actformer_agent"), "--id", std::to_string(k)}));
   }
   if (started.is_ok()) {
-    started = start("ego", with_common({find_binary(spec.bin_dir, "actformer_ego"), "--mode", spec.mode, "--eps", std::to_string(spec.eps),
+    std::vector<std::string> ego_args = with_common({find_binary(spec.bin_dir, "actformer_ego"), "--mode", spec.mode, "--eps", std::to_string(spec.eps),
                                         "--codec", spec.codec, "--pose-deadline-ms", pose_deadline, "--frame-deadline-ms", frame_deadline,
                                         "--records", spec.out_dir + "/records.pb", "--pictures", spec.out_dir + "/png",
                                         "--picture-every", std::to_string(spec.picture_every), "--stats", spec.out_dir + "/ego_stats.json",
-                                        "--idle-exit", "60"}));
+                                        "--idle-exit", "60"});
+    ego_args.insert(ego_args.end(), spec.ego_args.begin(), spec.ego_args.end());
+    started = start("ego", ego_args);
   }
   if (started.is_ok()) {
     std::vector<std::string> world = with_common({find_binary(spec.bin_dir, "actformer_world"), "--wait-readers", std::to_string(agents + 1),

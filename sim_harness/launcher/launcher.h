@@ -30,6 +30,7 @@ struct RunSpec {
   double pose_deadline_ms = 0;   // 0: 2000 in lockstep, 100 in real time
   double frame_deadline_ms = 0;  // 0: 2000 in lockstep, 80 in real time
   int picture_every = 10;
+  std::vector<std::string> ego_args;  // passed through to actformer_ego
 };
 
 // The scenario with `cars` connected vehicles (spawns beyond that dropped).

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   app.add_flag("--realtime", realtime, "real-time world at the scenario rate instead of lockstep");
   app.add_option("--eps", spec.eps, "selection threshold");
   app.add_option("--codec", spec.codec, "fp32, fp16 or int8")->check(CLI::IsMember({"fp32", "fp16", "int8"}));
+  app.add_option("--ego-arg", spec.ego_args, "an extra argument for actformer_ego (repeatable), e.g. --ego-arg=--reliable-range-m=20");
   app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
   app.add_option("--domain", spec.transport.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--sweep-cars", sweep_cars, "run every mode for each of these car counts, write sweep.csv and tables.md");
