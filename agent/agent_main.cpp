@@ -4,7 +4,6 @@
 //   actformer_agent --id 1 --scenario intersection
 
 #include <atomic>
-#include <csignal>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -15,20 +14,15 @@
 #include "agent/simulated_backbone.h"
 #include "common/accounting/traffic_report.h"
 #include "common/pubsub/dds/dds_bus.h"
+#include "common/pubsub/dds/transport_cli.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
-
-namespace {
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace actformer;
   CLI::App app{"ActFormer-DDS partner agent"};
   agent::AgentOptions options;
-  std::string scenario_name = sim::kDefaultScenario, model_path, backbone_kind = "sim", onnx_path, transport = "shm";
+  std::string scenario_name = sim::kDefaultScenario, model_path, backbone_kind = "sim", onnx_path;
   double linger_s = 3.0;
-  pubsub::TransportConfig transport_config;
   app.add_option("--id", options.agent_id, "connected vehicle index of this agent (1..N-1; 0 is the ego)")->required();
   app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
   app.add_option("--model", model_path, "feature model file (default: built-in model)");
@@ -37,10 +31,8 @@ int main(int argc, char** argv) {
   app.add_option("--ring", options.ring_frames, "frames of features to keep")->check(CLI::Range(1, 64));
   app.add_option("--egos", options.egos, "ego ids to open response topics for up front");
   app.add_option("--linger", linger_s, "seconds to keep serving after the last frame");
-  std::string traffic_path;
-  app.add_option("--traffic-json", traffic_path, "write this process's traffic totals here at exit");
-  app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
-  app.add_option("--domain", transport_config.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  pubsub::TransportOptions transport;
+  transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
 
   auto scenario = sim::load_scenario(scenario_name);
@@ -66,9 +58,13 @@ int main(int argc, char** argv) {
   } else {
     backbone = std::make_unique<agent::SimulatedBackbone>(*model);
   }
-  transport_config.kind = *pubsub::TransportConfig::parse_kind(transport);
+  auto transport_config = transport.resolve();
+  if (!transport_config.is_ok()) {
+    spdlog::error("{}", transport_config.status().message());
+    return 2;
+  }
   const std::string name = "agent_" + std::to_string(options.agent_id);
-  auto bus = pubsub::DdsBus::create(name, transport_config);
+  auto bus = pubsub::DdsBus::create(name, *transport_config);
   if (!bus.is_ok()) {
     spdlog::error("{}", bus.status().to_string());
     return 2;
@@ -78,11 +74,10 @@ int main(int argc, char** argv) {
     spdlog::error("{}", node.status().message());
     return 2;
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  pubsub::install_stop_handlers();
   spdlog::info("{} up: scenario '{}', {} cameras", name, scenario->name(), scenario->rig().camera_size());
   auto last_frame_at = std::chrono::steady_clock::time_point::max();
-  while (!g_stop) {
+  while (!pubsub::stop_requested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if ((*node)->saw_last_frame() && last_frame_at == std::chrono::steady_clock::time_point::max()) {
       last_frame_at = std::chrono::steady_clock::now();
@@ -93,6 +88,6 @@ int main(int argc, char** argv) {
   spdlog::info("{} done: {} frames, {} skipped, {} bad world states, {} requests ({} ok)", name, c.frames.load(),
                c.frames_skipped.load(), c.bad_world_states.load(), c.requests.load(),
                (*node)->server().count(msg::RESPONSE_OK));
-  if (!traffic_path.empty()) (void)accounting::write_traffic_json((*bus)->meter(), name, traffic_path);
+  if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), name, transport.traffic_json);
   return 0;
 }

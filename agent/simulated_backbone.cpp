@@ -40,11 +40,9 @@ uint64_t stream_of(uint32_t agent, uint64_t frame, uint32_t camera, uint64_t act
 }
 
 double outline_area(const sim::ActorBox& a, const geometry::PinholeCamera& cam, const geometry::Mat4& camera_T_world) {
-  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(a.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   std::vector<cv::Point2f> pixels;
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d s((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
-    const Eigen::Vector3d p = (camera_T_world * (a.center + yaw * s.cwiseProduct(a.size)).homogeneous()).head<3>();
+  for (const Eigen::Vector3d& corner : sim::box_corners(a)) {
+    const Eigen::Vector3d p = (camera_T_world * corner.homogeneous()).head<3>();
     if (p.z() < 0.1) return -1;  // partly behind the camera: treat as fully visible
     pixels.emplace_back(float(std::clamp(cam.fx * p.x() / p.z() + cam.cx, -1e5, 1e5)),
                         float(std::clamp(cam.fy * p.y() / p.z() + cam.cy, -1e5, 1e5)));

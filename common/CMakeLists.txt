@@ -20,11 +20,12 @@ add_library(actformer_common STATIC
   pubsub/dds/transport_config.cpp
   pubsub/dds/dds_profiles.cpp
   pubsub/dds/dds_bus.cpp
+  pubsub/dds/transport_cli.cpp
   process/child_process.cpp
 )
 target_include_directories(actformer_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(actformer_common PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_common
-  PUBLIC actformer_msgs Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads
+  PUBLIC actformer_msgs Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog CLI11::CLI11 Threads::Threads
   PRIVATE fastrtps)
 add_subdirectory(config)

@@ -4,7 +4,6 @@
 //   actformer_ego --mode active --records run/records.pb --pictures run/png
 
 #include <atomic>
-#include <csignal>
 #include <fstream>
 #include <future>
 #include <thread>
@@ -18,22 +17,17 @@
 #include "common/accounting/traffic_report.h"
 #include "common/core/worker.h"
 #include "common/pubsub/dds/dds_bus.h"
+#include "common/pubsub/dds/transport_cli.h"
 #include "ego/ego_node.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
-
-namespace {
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace actformer;
   CLI::App app{"ActFormer-DDS ego"};
   ego::EgoOptions options;
-  std::string scenario_name = sim::kDefaultScenario, model_path, weights_path, mode = "active", codec = "fp16", transport = "shm";
+  std::string scenario_name = sim::kDefaultScenario, model_path, weights_path, mode = "active", codec = "fp16";
   std::string stats_path;
   double idle_exit_s = 0;
-  pubsub::TransportConfig transport_config;
   app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
   app.add_option("--model", model_path, "feature model file (default: built-in model)");
   app.add_option("--mode", mode, "single, all_hit, active or feature_map");
@@ -50,10 +44,8 @@ int main(int argc, char** argv) {
   app.add_option("--picture-every", options.picture_every, "frames between pictures");
   app.add_option("--stats", stats_path, "write final counters and AP as JSON here");
   app.add_option("--idle-exit", idle_exit_s, "exit after this many seconds without a frame (0: never)");
-  std::string traffic_path;
-  app.add_option("--traffic-json", traffic_path, "write this process's traffic totals here at exit");
-  app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
-  app.add_option("--domain", transport_config.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  pubsub::TransportOptions transport;
+  transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
 
   auto parsed_mode = ego::parse_mode(mode);
@@ -83,8 +75,12 @@ int main(int argc, char** argv) {
     }
     options.mlp = std::move(mlp).value();
   }
-  transport_config.kind = *pubsub::TransportConfig::parse_kind(transport);
-  auto bus = pubsub::DdsBus::create("ego_" + std::to_string(options.ego_id), transport_config);
+  auto transport_config = transport.resolve();
+  if (!transport_config.is_ok()) {
+    spdlog::error("{}", transport_config.status().message());
+    return 2;
+  }
+  auto bus = pubsub::DdsBus::create("ego_" + std::to_string(options.ego_id), *transport_config);
   if (!bus.is_ok()) {
     spdlog::error("{}", bus.status().to_string());
     return 2;
@@ -97,14 +93,13 @@ int main(int argc, char** argv) {
     spdlog::error("{}", node.status().message());
     return 2;
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  pubsub::install_stop_handlers();
   spdlog::info("ego up: mode {}, scenario '{}'", mode, scenario->name());
   ego::EgoNode* ego = node->get();
   std::atomic<bool> finished{false};
   uint64_t last_frames = 0;
   auto last_progress = std::chrono::steady_clock::now();
-  while (!g_stop && !finished) {
+  while (!pubsub::stop_requested() && !finished) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     worker->post([ego, &finished] {
       ego->tick();
@@ -136,6 +131,6 @@ int main(int argc, char** argv) {
                           {"stray_responses", ego->counters().stray_responses}};
   spdlog::info("ego done: {}", stats.dump());
   if (!stats_path.empty()) std::ofstream(stats_path) << stats.dump(2) << "\n";
-  if (!traffic_path.empty()) (void)accounting::write_traffic_json((*bus)->meter(), "ego_0", traffic_path);
+  if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), "ego_0", transport.traffic_json);
   return 0;
 }

@@ -51,7 +51,15 @@ int main(int argc, char** argv) {
   int cars = 0, frames = 25;
   bool realtime = false;
   launcher::RunSpec spec;
-  spec.transport.domain_id = 50 + static_cast<uint32_t>(getpid() % 150);
+  auto env = pubsub::TransportConfig::from_env();
+  if (!env.is_ok()) {
+    spdlog::error("{}", env.status().message());
+    return 2;
+  }
+  spec.transport = *env;
+  // A run of its own: a domain nobody else on the host is likely to use, unless told.
+  if (std::getenv("ACTFORMER_DOMAIN") == nullptr) spec.transport.domain_id = 50 + static_cast<uint32_t>(getpid() % 150);
+  transport = pubsub::transport_kind_name(spec.transport.kind);
   app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
   app.add_option("--modes", modes, "comma-separated: single, all_hit, active, feature_map");
   app.add_option("--cars", cars, "connected vehicles, ego included (default: the scenario's)")->check(CLI::Range(1, 64));

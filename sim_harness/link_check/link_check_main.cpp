@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/pubsub/dds/transport_cli.h"
 #include "sim_harness/link_check/link_check.h"
 
 int main(int argc, char** argv) {
@@ -15,19 +16,11 @@ int main(int argc, char** argv) {
   CLI::App app{"Exchange one large FeatureResponse between two processes over Fast DDS"};
   app.require_subcommand(1);
   Options options;
-  auto env = actformer::pubsub::TransportConfig::from_env();
-  if (!env.is_ok()) {
-    spdlog::error("{}", env.status().to_string());
-    return 2;
-  }
-  options.transport = *env;
-  std::string transport = actformer::pubsub::transport_kind_name(options.transport.kind);
+  actformer::pubsub::TransportOptions transport;
   std::string out_dir = "link_check_out";
 
   auto add_common = [&](CLI::App* cmd) {
-    cmd->add_option("--transport", transport, "shm (one host) or udp")->check(CLI::IsMember({"shm", "udp"}));
-    cmd->add_option("--domain", options.transport.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
-    cmd->add_option("--peers", options.transport.initial_peers, "UDP unicast discovery peers (IPv4)");
+    transport.add_to(*cmd);
     cmd->add_option("--topic", options.topic, "topic name");
     cmd->add_option("--bytes", options.payload_bytes, "payload bytes")->check(CLI::Range(0, 256 << 20));
     cmd->add_option("--seed", options.seed, "payload seed");
@@ -45,7 +38,12 @@ int main(int argc, char** argv) {
   pair->add_option("--out", out_dir, "folder for reports and logs");
   CLI11_PARSE(app, argc, argv);
 
-  options.transport.kind = *actformer::pubsub::TransportConfig::parse_kind(transport);
+  auto resolved = transport.resolve();
+  if (!resolved.is_ok()) {
+    spdlog::error("{}", resolved.status().message());
+    return 2;
+  }
+  options.transport = *resolved;
   if (send->parsed()) return actformer::link_check::run_sender(options);
   if (recv->parsed()) return actformer::link_check::run_receiver(options);
   return actformer::link_check::run_pair(argv[0], options, out_dir);

@@ -12,27 +12,7 @@
 namespace actformer::sim {
 namespace {
 
-std::array<Eigen::Vector3d, 8> box_corners(const ActorBox& box) {
-  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(box.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  std::array<Eigen::Vector3d, 8> corners;
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d sign((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
-    corners[i] = box.center + yaw * sign.cwiseProduct(box.size);
-  }
-  return corners;
-}
-
 cv::Scalar bgr(const cv::Vec3b& c) { return {double(c[0]), double(c[1]), double(c[2])}; }
-
-cv::Scalar surface_bgr(Surface s) {
-  switch (s) {
-    case Surface::kGrass: return {70, 125, 85};
-    case Surface::kLot: return {120, 128, 125};
-    case Surface::kRoad: return {72, 72, 72};
-    case Surface::kSidewalk: return {165, 168, 170};
-  }
-  return {};
-}
 
 }  // namespace
 
@@ -81,7 +61,7 @@ cv::Mat draw_top_view(const World& world, const Eigen::Vector2d& center, double 
     cv::fillConvexPoly(view, px, color, cv::LINE_AA);
   };
   for (const GroundPatch& patch : world.town().ground) {
-    polygon({patch.corners.begin(), patch.corners.end()}, surface_bgr(patch.surface));
+    polygon({patch.corners.begin(), patch.corners.end()}, bgr(surface_color(patch.surface)));
   }
   for (const Building& b : world.town().buildings) {
     const Eigen::Vector2d h = 0.5 * b.size;

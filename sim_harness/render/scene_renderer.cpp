@@ -10,6 +10,8 @@ namespace {
 
 const cv::Vec3b kSky(235, 206, 160);
 
+}  // namespace
+
 cv::Vec3b surface_color(Surface s) {
   switch (s) {
     case Surface::kGrass: return {70, 125, 85};
@@ -19,6 +21,8 @@ cv::Vec3b surface_color(Surface s) {
   }
   return {0, 0, 0};
 }
+
+namespace {
 
 cv::Vec3b shade(const cv::Vec3b& base, const Eigen::Vector3d& normal) {
   static const Eigen::Vector3d sun = Eigen::Vector3d(0.45, 0.3, 0.84).normalized();

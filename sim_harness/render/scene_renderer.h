@@ -40,7 +40,8 @@ class SceneRenderer {
   std::vector<Box> buildings_;
 };
 
-// The colour an actor is drawn with (BGR).
+// The colours an actor and a ground surface are drawn with (BGR).
 cv::Vec3b actor_color(const ActorBox& actor);
+cv::Vec3b surface_color(Surface surface);
 
 }  // namespace actformer::sim

@@ -192,6 +192,16 @@ geometry::Mat4 World::vehicle_pose(int connected_index) const {
   return vehicle_pose_of(movers_.at(static_cast<std::size_t>(connected_index)).box);
 }
 
+std::array<Eigen::Vector3d, 8> box_corners(const ActorBox& box) {
+  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(box.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::array<Eigen::Vector3d, 8> corners;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d sign((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
+    corners[i] = box.center + yaw * sign.cwiseProduct(box.size);
+  }
+  return corners;
+}
+
 geometry::Mat4 vehicle_pose_of(const ActorBox& box) {
   return geometry::make_transform({box.center.x(), box.center.y(), 0.0}, box.yaw);
 }

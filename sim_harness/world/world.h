@@ -80,6 +80,10 @@ class World {
   uint64_t frame_ = 0;
 };
 
+// The 8 corners of a box, world frame; corner i has +x half-size iff bit 0
+// is set, +y iff bit 1, +z iff bit 2.
+std::array<Eigen::Vector3d, 8> box_corners(const ActorBox& box);
+
 // world_T_vehicle of a vehicle: on the ground under its box centre, x along its heading.
 geometry::Mat4 vehicle_pose_of(const ActorBox& box);
 

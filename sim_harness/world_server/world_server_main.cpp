@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <csignal>
 #include <mutex>
 #include <thread>
 
@@ -14,14 +13,12 @@
 
 #include "common/accounting/traffic_report.h"
 #include "common/pubsub/dds/dds_bus.h"
+#include "common/pubsub/dds/transport_cli.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 #include "sim_harness/world/world.h"
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
 
 using Clock = std::chrono::steady_clock;
 
@@ -38,7 +35,7 @@ class DoneTracker {
     std::unique_lock lock(mutex_);
     const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
     while (!(done_ && *done_ >= frame)) {
-      if (g_stop || Clock::now() >= deadline) return false;
+      if (actformer::pubsub::stop_requested() || Clock::now() >= deadline) return false;
       cv_.wait_until(lock, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
     }
     return true;
@@ -55,12 +52,11 @@ class DoneTracker {
 int main(int argc, char** argv) {
   using namespace actformer;
   CLI::App app{"Simulated world server: publishes WorldState frames"};
-  std::string scenario_name = sim::kDefaultScenario, transport = "shm";
+  std::string scenario_name = sim::kDefaultScenario;
   int frames = 0;
   double rate = 0, lockstep_timeout = 10, start_timeout = 30;
   bool lockstep = false;
   std::size_t wait_readers = 0;
-  pubsub::TransportConfig transport_config;
   app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
   app.add_option("--frames", frames, "override the scenario's frame count")->check(CLI::NonNegativeNumber);
   app.add_option("--rate", rate, "override the scenario's rate (Hz)")->check(CLI::NonNegativeNumber);
@@ -68,10 +64,8 @@ int main(int argc, char** argv) {
   app.add_option("--lockstep-timeout", lockstep_timeout, "seconds to wait for FrameDone before moving on");
   app.add_option("--wait-readers", wait_readers, "WorldState readers to wait for before frame 0 (lockstep: 1)");
   app.add_option("--start-timeout", start_timeout, "seconds to wait for those readers");
-  std::string traffic_path;
-  app.add_option("--traffic-json", traffic_path, "write this process's traffic totals here at exit");
-  app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
-  app.add_option("--domain", transport_config.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  pubsub::TransportOptions transport;
+  transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
 
   auto scenario = sim::load_scenario(scenario_name);
@@ -86,8 +80,12 @@ int main(int argc, char** argv) {
     spdlog::error("{}", world.status().message());
     return 2;
   }
-  transport_config.kind = *pubsub::TransportConfig::parse_kind(transport);
-  auto bus = pubsub::DdsBus::create("world", transport_config);
+  auto transport_config = transport.resolve();
+  if (!transport_config.is_ok()) {
+    spdlog::error("{}", transport_config.status().message());
+    return 2;
+  }
+  auto bus = pubsub::DdsBus::create("world", *transport_config);
   if (!bus.is_ok()) {
     spdlog::error("{}", bus.status().to_string());
     return 2;
@@ -99,11 +97,10 @@ int main(int argc, char** argv) {
                                     [&](const msg::FrameDone& d, const pubsub::SampleInfo&) { done.report(d.frame_id()); });
   if (!done_sub.is_ok()) return 2;
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  pubsub::install_stop_handlers();
   if (lockstep && wait_readers == 0) wait_readers = 1;
   const auto start_deadline = Clock::now() + std::chrono::duration<double>(start_timeout);
-  while (!g_stop && publisher->matched_readers() < wait_readers && Clock::now() < start_deadline) {
+  while (!pubsub::stop_requested() && publisher->matched_readers() < wait_readers && Clock::now() < start_deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   spdlog::info("scenario '{}': {} frames at {} Hz, {} actors, {}", scenario->name(), scenario->frames(),
@@ -112,10 +109,10 @@ int main(int argc, char** argv) {
   const auto period = std::chrono::duration<double>(1.0 / scenario->rate_hz());
   auto next = Clock::now();
   int missed = 0;
-  for (int f = 0; f < scenario->frames() && !g_stop; ++f) {
+  for (int f = 0; f < scenario->frames() && !pubsub::stop_requested(); ++f) {
     if (Status s = publisher->write(world->to_message()); !s.is_ok()) spdlog::warn("{}", s.to_string());
     if (lockstep) {
-      if (!done.wait(world->frame_id(), lockstep_timeout) && !g_stop) {
+      if (!done.wait(world->frame_id(), lockstep_timeout) && !pubsub::stop_requested()) {
         ++missed;
         spdlog::warn("frame {}: no FrameDone within {} s, moving on", world->frame_id(), lockstep_timeout);
       }
@@ -127,7 +124,7 @@ int main(int argc, char** argv) {
     world->step();
   }
   (void)publisher->wait_for_acknowledgments(std::chrono::seconds(2));
-  spdlog::info("{} after frame {} ({} lockstep timeouts)", g_stop ? "stopped" : "done", world->frame_id(), missed);
-  if (!traffic_path.empty()) (void)accounting::write_traffic_json((*bus)->meter(), "world", traffic_path);
+  spdlog::info("{} after frame {} ({} lockstep timeouts)", pubsub::stop_requested() ? "stopped" : "done", world->frame_id(), missed);
+  if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), "world", transport.traffic_json);
   return 0;
 }
