@@ -38,6 +38,7 @@ def main():
     for mode, rs in modes.items():
         if mode == "single":
             continue
+        rs = [r for r in rs if float(r["bytes_total"]) > 0]  # a log axis cannot show zero
         ax.plot([int(r["n_cars"]) for r in rs], [float(r["bytes_total"]) / 1e6 for r in rs], "o-", label=mode)
     ax.set_yscale("log")
     ax.set_xlabel("N_car")

@@ -73,16 +73,20 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     pcap = os.path.join(a.out, "capture.pcapng")
     first = 7400 + 250 * a.domain
-    capture = subprocess.Popen(["tshark", "-q", "-i", "lo", "-f", "udp portrange %d-%d" % (first, first + 249), "-w", pcap],
-                               stderr=subprocess.DEVNULL)
-    time.sleep(2)
+    capture = subprocess.Popen(["tshark", "-q", "-B", "512", "-i", "lo", "-f", "udp portrange %d-%d" % (first, first + 249),
+                                "-w", pcap], stderr=subprocess.PIPE, text=True)
+    # Wait until tshark says it is capturing.
+    for line in capture.stderr:
+        if "Capturing on" in line:
+            break
+    time.sleep(1)
     try:
         subprocess.run([os.path.join(a.build, "sim_harness", "actformer_launch"), "--transport", "udp", "--domain", str(a.domain),
                         "--cars", a.cars, "--frames", a.frames, "--modes", a.modes, "--out", a.out], check=True)
     finally:
-        time.sleep(1)
+        time.sleep(2)
         capture.send_signal(signal.SIGINT)
-        capture.wait()
+        capture.communicate()
     accounted, per_topic = accounted_bytes(a.out)
     captured, packets = captured_bytes(pcap)
     ratio = accounted / captured if captured else float("nan")

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Run ActFormer-DDS end to end on localhost and compare the modes"};
   std::string scenario_name = sim::kDefaultScenario, modes = "single,all_hit,active,feature_map", out, transport = "shm";
   std::string sweep_cars, sweep_eps, scale_scenario = "scale";
-  int cars = 0, frames = 25;
+  int cars = 0, frames = 25, image_width = 0;
   bool realtime = false;
   launcher::RunSpec spec;
   auto env = pubsub::TransportConfig::from_env();
@@ -65,6 +65,8 @@ int main(int argc, char** argv) {
   app.add_option("--cars", cars, "connected vehicles, ego included (default: the scenario's)")->check(CLI::Range(1, 64));
   app.add_option("--frames", frames, "frames per run")->check(CLI::Range(1, 1000000));
   app.add_option("--out", out, "run folder (default: runs/<timestamp>)");
+  app.add_option("--image-size", image_width, "camera image width; height follows the 16:9 rig aspect (default: the scenario's)")
+      ->check(CLI::Range(32, 4096));
   app.add_flag("--realtime", realtime, "real-time world at the scenario rate instead of lockstep");
   app.add_option("--eps", spec.eps, "selection threshold");
   app.add_option("--codec", spec.codec, "fp32, fp16 or int8")->check(CLI::IsMember({"fp32", "fp16", "int8"}));
@@ -81,7 +83,14 @@ int main(int argc, char** argv) {
     spdlog::error("{}", scenario.status().message());
     return 2;
   }
-  scenario->set_frames(frames);
+  auto prepare = [&](config::Scenario& s) {
+    s.set_frames(frames);
+    if (image_width > 0) {
+      s.mutable_rig()->set_image_height(image_width * s.rig().image_height() / s.rig().image_width());
+      s.mutable_rig()->set_image_width(image_width);
+    }
+  };
+  prepare(*scenario);
   spec.transport.kind = *pubsub::TransportConfig::parse_kind(transport);
   spec.lockstep = !realtime;
   spec.bin_dir = launcher::default_bin_dir();
@@ -104,12 +113,12 @@ int main(int argc, char** argv) {
         return 2;
       }
       base = *scale;
-      base.set_frames(frames);
+      prepare(base);
     }
     for (const std::string& mode : split(modes)) {
-      if (mode != "single" && n == 1 && mode != "active") continue;  // one car: only the ego's own view
+      if (n == 1 && (mode == "all_hit" || mode == "feature_map")) continue;  // one car: nobody to ask
       spec.mode = mode;
-      spec.scenario = launcher::with_cars(base, mode == "single" ? std::max(1, n) : n);
+      spec.scenario = launcher::with_cars(base, n);
       spec.out_dir = out + "/" + std::to_string(n) + "cars_" + mode;
       auto summary = launcher::run(spec, g_stop);
       if (!summary.is_ok()) {
