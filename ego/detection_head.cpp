@@ -29,7 +29,7 @@ std::vector<BevBox> detect(const geometry::BevGridSpec& grid, const std::vector<
       box.center = {cell.center.x(), cell.center.y(), 0.5f * cell.size.z()};
       box.size = cell.size;
       box.yaw = std::atan2(cell.heading.y(), cell.heading.x());
-      box.score = std::min(1.f, score);
+      box.score = 1.f - std::exp(-score);  // monotone in the summed evidence, in (0, 1)
       candidates.push_back(box);
     }
   }

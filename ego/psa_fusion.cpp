@@ -1,7 +1,6 @@
 #include "ego/psa_fusion.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
 namespace actformer::ego {
@@ -44,6 +43,7 @@ std::vector<FusedCell> PsaFusion::fuse() const {
   for (const CameraSamples& cam : cameras_) {
     const Eigen::Matrix3f rotation = cam.ego_T_camera.topLeftCorner<3, 3>().cast<float>();
     const Eigen::Vector3f translation = cam.ego_T_camera.topRightCorner<3, 1>().cast<float>();
+    const geometry::Mat4 camera_T_ego = geometry::inverse_rigid(cam.ego_T_camera);
     std::size_t point = 0;
     for (std::size_t i = 0; i < cam.cells.size(); ++i) {
       const uint32_t cell = cam.cells[i];
@@ -51,17 +51,24 @@ std::vector<FusedCell> PsaFusion::fuse() const {
       const Eigen::Vector2f cell_xy(static_cast<float>(grid_.cell_center_x(static_cast<int>(cell % grid_.cols))),
                                     static_cast<float>(grid_.cell_center_y(static_cast<int>(cell / grid_.cols))));
       Accumulator& a = acc[cell];
-      for (int j = 0; j < std::popcount(cam.ref_valid[i]); ++j, ++point) {
-        const float* s = &cam.semantic[point * features::kSemanticChannels];
-        a.weight += w;
+      const float per_point = w / static_cast<float>(std::max(1, __builtin_popcount(cam.ref_valid[i])));
+      for (int ref = 0; ref < grid_.n_ref; ++ref) {
+        if (!(cam.ref_valid[i] >> ref & 1)) continue;
+        const float* s = &cam.semantic[point++ * features::kSemanticChannels];
+        // A sample that sees a surface well in front of the pillar point looks at
+        // an occluder, not at this cell: it says nothing about the cell.
+        const double point_depth = (camera_T_ego * grid_.pillar_point(static_cast<int>(cell), ref).homogeneous()).z();
+        const bool occluded = s[features::kSurfaceDepth] * features::kDepthScale < point_depth - occlusion_margin_m_;
         float o = 0;
         for (int c = 0; c < features::kNumClasses; ++c) o += std::max(0.f, s[c]);
+        if (occluded && o < 0.05f) continue;
+        a.weight += per_point;
         if (o < 0.05f) continue;
         const Eigen::Vector3f center_cam = Eigen::Vector3f(s[features::kCenterX], s[features::kCenterY], s[features::kCenterZ]) *
                                            (features::kPositionScale / o);
         const Eigen::Vector3f center = rotation * center_cam + translation;
         const float attn = std::exp(-(center.head<2>() - cell_xy).squaredNorm() * inv_two_sigma2);
-        const float wa = w * attn;
+        const float wa = per_point * attn;
         if (wa <= 0) continue;
         for (int c = 0; c < features::kNumClasses; ++c) a.objectness[c] += wa * std::max(0.f, s[c]);
         const Eigen::Vector3f heading =
@@ -79,7 +86,7 @@ std::vector<FusedCell> PsaFusion::fuse() const {
     FusedCell& f = fused[q];
     f.weight = a.weight;
     if (a.weight <= 0) continue;
-    for (int c = 0; c < features::kNumClasses; ++c) f.objectness[c] = a.objectness[c] / a.weight;
+    f.objectness = a.objectness;
     if (a.evidence > 0) {
       f.center = a.center / a.evidence;
       f.heading = a.heading / a.evidence;

@@ -11,6 +11,7 @@ namespace rtps = eprosima::fastrtps::rtps;
 namespace {
 
 constexpr uint32_t kUdpMaxMessage = 65500;
+constexpr int32_t kMaxInstances = 256;  // agents one reader can hear
 
 struct Profile {
   bool reliable;
@@ -43,6 +44,11 @@ void apply(const Profile& p, EntityQos& qos) {
     qos.liveliness().lease_duration = eprosima::fastrtps::Duration_t(2, 0);
     qos.liveliness().announcement_period = eprosima::fastrtps::Duration_t(0, 500'000'000);
   }
+  // Fast DDS defaults to 10 instances per keyed reader: a fleet has more
+  // agents than that (AgentPose is keyed by agent id).
+  qos.resource_limits().max_instances = kMaxInstances;
+  qos.resource_limits().max_samples_per_instance = p.depth;
+  qos.resource_limits().max_samples = kMaxInstances * p.depth;
   // Samples are unbounded sequences: size payloads per sample.
   qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
 }
