@@ -6,6 +6,8 @@
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <set>
+#include <thread>
 
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/messages.h"
@@ -52,6 +54,37 @@ TEST(DdsBus, LateReaderGetsLastPosePerAgentWithPeerNames) {
   EXPECT_EQ(seen[0].second, "agent_4");
   EXPECT_EQ((*ego)->meter().snapshot().sum(accounting::Direction::kReceived, "AgentPose", "agent_4").samples, 1u);
   EXPECT_EQ((*agent)->meter().snapshot().sum(accounting::Direction::kSent, "AgentPose").samples, 3u);
+}
+
+// Fast DDS keeps 10 instances per keyed reader by default; a fleet has more agents.
+TEST(DdsBus, AgentPoseReaderHoldsMoreThanTenAgents) {
+  auto fleet = DdsBus::create("fleet", config(45));
+  ASSERT_TRUE(fleet.is_ok());
+  auto pub = (*fleet)->publisher(topics::kAgentPose);
+  ASSERT_TRUE(pub.is_ok());
+  for (uint32_t agent = 0; agent < 25; ++agent) {
+    msg::AgentPose pose;
+    pose.agent_id(agent);
+    ASSERT_TRUE(pub->write(pose).is_ok());
+  }
+  auto ego = DdsBus::create("ego_0", config(45));
+  std::mutex mutex;
+  std::set<uint32_t> agents;
+  auto sub = (*ego)->subscribe(topics::kAgentPose, [&](const msg::AgentPose& p, const SampleInfo&) {
+    std::lock_guard lock(mutex);
+    agents.insert(p.agent_id());
+  });
+  ASSERT_TRUE(sub.is_ok());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < deadline) {
+    {
+      std::lock_guard lock(mutex);
+      if (agents.size() == 25) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::lock_guard lock(mutex);
+  EXPECT_EQ(agents.size(), 25u);
 }
 
 TEST(DdsBus, RejectsBadConfigAndTypeMismatch) {
