@@ -121,6 +121,7 @@ int main(int argc, char** argv) {
       spec.scenario = launcher::with_cars(base, n);
       spec.out_dir = out + "/" + std::to_string(n) + "cars_" + mode;
       auto summary = launcher::run(spec, g_stop);
+      if (g_stop) return 130;
       if (!summary.is_ok()) {
         spdlog::error("{} with {} cars: {}", mode, n, summary.status().message());
         return 1;
@@ -137,6 +138,7 @@ int main(int argc, char** argv) {
     spec.scenario = launcher::with_cars(*scenario, car_counts.front());
     spec.out_dir = out + "/eps_" + eps;
     auto summary = launcher::run(spec, g_stop);
+    if (g_stop) return 130;
     if (!summary.is_ok()) {
       spdlog::error("eps {}: {}", eps, summary.status().message());
       return 1;

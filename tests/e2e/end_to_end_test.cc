@@ -8,6 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <thread>
+
+#include <sys/wait.h>
+#include <csignal>
 
 #include <nlohmann/json.hpp>
 
@@ -53,6 +57,24 @@ TEST(EndToEnd, ThreeCarsAllModesOverDds) {
   EXPECT_TRUE(std::filesystem::exists(out + "/3cars_active/png/frame_00000_bev.png"));
   EXPECT_TRUE(std::filesystem::exists(out + "/3cars_active/ego.log"));
   EXPECT_TRUE(std::filesystem::exists(out + "/tables.md"));
+}
+
+// SIGINT on the launcher stops every child it started: none is left running.
+TEST(EndToEnd, InterruptStopsEveryChild) {
+  const std::string out = ::testing::TempDir() + "/e2e_interrupt";
+  std::filesystem::remove_all(out);
+  auto launch = process::ChildProcess::spawn({ACTFORMER_LAUNCH, "--scenario", std::string(ACTFORMER_SOURCE_DIR) + "/tests/e2e/small_intersection.pbtxt",
+                                              "--cars", "3", "--frames", "100000", "--modes", "active", "--realtime", "--out", out,
+                                              "--domain", "72"},
+                                             ::testing::TempDir() + "/e2e_interrupt.log");
+  ASSERT_TRUE(launch.is_ok());
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  launch->signal(SIGINT);
+  EXPECT_EQ(launch->wait_for(std::chrono::seconds(20)), 130);
+  // No process of this run's domain survives.
+  const int survivors = std::system("pgrep -f -- '--domain 7[2]' > /dev/null");
+  EXPECT_NE(WEXITSTATUS(survivors), 0) << "children of the interrupted run are still running";
+  EXPECT_TRUE(std::filesystem::exists(out + "/3cars_active/agent_1.log"));
 }
 
 }  // namespace
