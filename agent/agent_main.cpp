@@ -3,7 +3,6 @@
 //
 //   actformer_agent --id 1 --scenario intersection
 
-#include <atomic>
 #include <thread>
 
 #include <CLI/CLI.hpp>

@@ -9,7 +9,6 @@
 #include <thread>
 
 #include <CLI/CLI.hpp>
-#include <google/protobuf/util/json_util.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
@@ -97,15 +96,17 @@ int main(int argc, char** argv) {
   spdlog::info("ego up: mode {}, scenario '{}'", mode, scenario->name());
   ego::EgoNode* ego = node->get();
   std::atomic<bool> finished{false};
+  std::atomic<uint64_t> frames_done{0};  // written on the worker, read here
   uint64_t last_frames = 0;
   auto last_progress = std::chrono::steady_clock::now();
   while (!pubsub::stop_requested() && !finished) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    worker->post([ego, &finished] {
+    worker->post([ego, &finished, &frames_done] {
       ego->tick();
+      frames_done = ego->counters().frames;
       if (ego->saw_last_frame() && ego->idle()) finished = true;
     });
-    const uint64_t frames = ego->counters().frames;  // read racily for progress only
+    const uint64_t frames = frames_done;
     if (frames != last_frames) {
       last_frames = frames;
       last_progress = std::chrono::steady_clock::now();

@@ -2,7 +2,6 @@
 // scenario rate, or in lockstep (a frame advances only when the ego reports
 // it done on FrameDone). Exits after the last frame or on SIGINT/SIGTERM.
 
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
