@@ -14,6 +14,7 @@
 #include "common/accounting/traffic_report.h"
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/dds/transport_cli.h"
+#include "common/pubsub/link_stats_publisher.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 
 int main(int argc, char** argv) {
@@ -68,6 +69,8 @@ int main(int argc, char** argv) {
     spdlog::error("{}", bus.status().to_string());
     return 2;
   }
+  auto link_stats = pubsub::LinkStatsPublisher::create(**bus);
+  if (link_stats.is_ok()) (*link_stats)->start();
   auto node = agent::AgentNode::create(**bus, options, std::move(backbone));
   if (!node.is_ok()) {
     spdlog::error("{}", node.status().message());

@@ -16,6 +16,7 @@ add_library(actformer_common STATIC
   accounting/traffic_report.cpp
   pubsub/bus.cpp
   pubsub/messages.cpp
+  pubsub/link_stats_publisher.cpp
   pubsub/inproc/inproc_bus.cpp
   pubsub/dds/transport_config.cpp
   pubsub/dds/dds_profiles.cpp

@@ -17,6 +17,7 @@
 #include "common/core/worker.h"
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/dds/transport_cli.h"
+#include "common/pubsub/link_stats_publisher.h"
 #include "ego/ego_node.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 
@@ -84,6 +85,8 @@ int main(int argc, char** argv) {
     spdlog::error("{}", bus.status().to_string());
     return 2;
   }
+  auto link_stats = pubsub::LinkStatsPublisher::create(**bus);
+  if (link_stats.is_ok()) (*link_stats)->start();
   // Every event and tick runs on one worker thread: the node is single-threaded.
   auto worker = std::make_shared<Worker>();
   options.dispatch = [worker](std::function<void()> f) { worker->post(std::move(f)); };

@@ -69,7 +69,7 @@ bool write_fused_bev(const std::string& path, const geometry::BevGridSpec& grid,
   for (const GroundTruthBox& g : truth) draw_box(picture, grid, g.box, g.visible ? cv::Scalar(0, 220, 0) : cv::Scalar(0, 110, 0));
   for (const BevBox& b : boxes) draw_box(picture, grid, b, cv::Scalar(0, 0, 255));
   cv::circle(picture, to_pixel(grid, 0, 0, picture.rows), 5, cv::Scalar(255, 128, 0), -1);
-  cv::putText(picture, "fused BEV: red = detections, green = ground truth (dark: seen by nobody)", {8, 22},
+  cv::putText(picture, "fused BEV: red detections, green truth (dark: unseen)", {8, 22},
               cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   return cv::imwrite(path, picture);
 }

@@ -13,6 +13,7 @@
 #include "common/accounting/traffic_report.h"
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/dds/transport_cli.h"
+#include "common/pubsub/link_stats_publisher.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 #include "sim_harness/world/world.h"
@@ -89,6 +90,8 @@ int main(int argc, char** argv) {
     spdlog::error("{}", bus.status().to_string());
     return 2;
   }
+  auto link_stats = pubsub::LinkStatsPublisher::create(**bus);
+  if (link_stats.is_ok()) (*link_stats)->start();
   auto publisher = (*bus)->publisher(pubsub::topics::kWorldState);
   if (!publisher.is_ok()) return 2;
   DoneTracker done;

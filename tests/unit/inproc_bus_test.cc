@@ -7,6 +7,7 @@
 
 #include "actformer/msg/queryPubSubTypes.h"
 #include "common/pubsub/inproc/inproc_bus.h"
+#include "common/pubsub/link_stats_publisher.h"
 #include "common/pubsub/messages.h"
 
 namespace actformer::pubsub {
@@ -118,6 +119,31 @@ TEST(InProcessBus, UnsubscribedReaderGetsNothing) {
   }
   EXPECT_EQ(hub->drain(), 0u);
   EXPECT_EQ(calls, 0);
+}
+
+TEST(LinkStats, WindowsReportTheTrafficSinceTheLastOne) {
+  auto hub = std::make_shared<InProcessHub>();
+  InProcessBus ego("ego_0", hub), agent("agent_5", hub);
+  auto sub = agent.subscribe(topics::kQueryRequest, [](const msg::QueryRequest&, const SampleInfo&) {});
+  auto pub = ego.publisher(topics::kQueryRequest);
+  auto stats = LinkStatsPublisher::create(ego);
+  ASSERT_TRUE(sub.is_ok() && pub.is_ok() && stats.is_ok());
+  const msg::QueryRequest r = request_to(5, 1, 100);
+  ASSERT_TRUE(pub->write(r).is_ok());
+  ASSERT_TRUE(pub->write(r).is_ok());
+  const msg::LinkStats first = (*stats)->next_window(1'000);
+  EXPECT_EQ(first.node(), "ego_0");
+  ASSERT_EQ(first.entries().size(), 1u);
+  EXPECT_EQ(first.entries()[0].topic(), "QueryRequest");
+  EXPECT_EQ(first.entries()[0].peer(), "agent_5");
+  EXPECT_TRUE(first.entries()[0].outgoing());
+  EXPECT_EQ(first.entries()[0].samples(), 2u);
+  EXPECT_EQ(first.entries()[0].payload_bytes(), 2 * serialized_length(r));
+  ASSERT_TRUE(pub->write(r).is_ok());
+  ASSERT_TRUE((*stats)->publish_window(3'000).is_ok());  // the LinkStats write itself is not reported
+  const msg::LinkStats second = (*stats)->next_window(4'000);
+  EXPECT_EQ(second.window_ns(), 1'000u);
+  EXPECT_TRUE(second.entries().empty()) << "nothing moved since the last window";
 }
 
 }  // namespace
