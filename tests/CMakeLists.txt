@@ -71,4 +71,4 @@ target_compile_definitions(actformer_e2e_tests PRIVATE ACTFORMER_SOURCE_DIR="${P
   ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>")
 target_link_libraries(actformer_e2e_tests PRIVATE actformer_common GTest::gtest_main)
 add_dependencies(actformer_e2e_tests actformer_launch)
-gtest_discover_tests(actformer_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 400)
+gtest_discover_tests(actformer_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)

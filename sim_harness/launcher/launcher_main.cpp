@@ -68,6 +68,9 @@ int main(int argc, char** argv) {
   app.add_option("--image-size", image_width, "camera image width; height follows the 16:9 rig aspect (default: the scenario's)")
       ->check(CLI::Range(32, 4096));
   app.add_flag("--realtime", realtime, "real-time world at the scenario rate instead of lockstep");
+  double deadline_ms = 0;
+  app.add_option("--deadline-ms", deadline_ms, "the ego's pose and response deadlines (default: 2000 lockstep, 100/80 real time)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--eps", spec.eps, "selection threshold");
   app.add_option("--codec", spec.codec, "fp32, fp16 or int8")->check(CLI::IsMember({"fp32", "fp16", "int8"}));
   app.add_option("--ego-arg", spec.ego_args, "an extra argument for actformer_ego (repeatable), e.g. --ego-arg=--reliable-range-m=20");
@@ -93,6 +96,7 @@ int main(int argc, char** argv) {
   prepare(*scenario);
   spec.transport.kind = *pubsub::TransportConfig::parse_kind(transport);
   spec.lockstep = !realtime;
+  spec.pose_deadline_ms = spec.frame_deadline_ms = deadline_ms;
   spec.bin_dir = launcher::default_bin_dir();
   if (out.empty()) out = "runs/" + timestamp();
   std::signal(SIGINT, on_signal);

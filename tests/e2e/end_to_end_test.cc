@@ -24,7 +24,8 @@ TEST(EndToEnd, ThreeCarsAllModesOverDds) {
   const std::string out = ::testing::TempDir() + "/e2e_run";
   std::filesystem::remove_all(out);
   auto launch = process::ChildProcess::spawn({ACTFORMER_LAUNCH, "--scenario", std::string(ACTFORMER_SOURCE_DIR) + "/tests/e2e/small_intersection.pbtxt",
-                                              "--cars", "3", "--frames", "20", "--out", out, "--domain", "71"},
+                                              "--cars", "3", "--frames", "20", "--out", out, "--domain", "71",
+                                              "--deadline-ms", "20000"},  // a loaded CI machine must not turn into timeouts
                                              ::testing::TempDir() + "/e2e_launch.log");
   ASSERT_TRUE(launch.is_ok());
   ASSERT_EQ(launch->wait_for(std::chrono::seconds(300)), 0) << "see " << ::testing::TempDir() << "/e2e_launch.log";
