@@ -68,43 +68,37 @@ void write_reports(const std::string& out_dir, const std::vector<nlohmann::json>
     by_mode[r["mode"].get<std::string>()][r["n_cars"].get<int>()] = &r;
     cars.insert(r["n_cars"].get<int>());
   }
-  std::ofstream md(out_dir + "/tables.md");
-  md << "## AP@0.5 / AP@0.7 (vehicles) per number of cars (cf. the paper's Table 2)\n\n| mode |";
-  for (int n : cars) md << " N_car=" << n << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < cars.size(); ++i) md << "---|";
-  md << "\n";
-  for (const auto& [mode, runs_by_cars] : by_mode) {
-    md << "| " << mode << " |";
-    for (int n : cars) {
-      const auto it = runs_by_cars.find(n);
-      md << (it == runs_by_cars.end() ? std::string(" - ")
-                                       : format(" %.3f", (*it->second)["ap50"].get<double>()) + " / " + format("%.3f", (*it->second)["ap70"].get<double>()))
-         << " |";
-    }
+  // One row per mode, one column per car count; `cell` formats one run.
+  auto mode_by_cars = [&](std::ostream& md, const std::string& title, auto cell) {
+    md << "## " << title << "\n\n| mode |";
+    for (int n : cars) md << " N_car=" << n << " |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < cars.size(); ++i) md << "---|";
     md << "\n";
-  }
+    for (const auto& [mode, runs_by_cars] : by_mode) {
+      md << "| " << mode << " |";
+      for (int n : cars) {
+        const auto it = runs_by_cars.find(n);
+        md << " " << (it == runs_by_cars.end() ? std::string("-") : cell(*it->second)) << " |";
+      }
+      md << "\n";
+    }
+  };
+  std::ofstream md(out_dir + "/tables.md");
+  mode_by_cars(md, "AP@0.5 / AP@0.7 (vehicles) per number of cars (cf. the paper's Table 2)", [](const nlohmann::json& r) {
+    return format("%.3f", r["ap50"].get<double>()) + " / " + format("%.3f", r["ap70"].get<double>());
+  });
   md << "\n## Query-camera pairs per frame (cf. the paper's Table 5)\n\n| N_car | N_ori | N_act | P = N_act / N_ori |\n|---|---|---|---|\n";
-  const auto active = by_mode.find("active");
-  if (active != by_mode.end()) {
+  if (const auto active = by_mode.find("active"); active != by_mode.end()) {
     for (const auto& [n, r] : active->second) {
       const double ori = (*r)["n_ori_per_frame"], act = (*r)["n_act_per_frame"];
-      md << "| " << n << " | " << format("%.0f", ori) << " | " << format("%.0f", act) << " | " << format("%.1f%%", 100 * act / std::max(ori, 1.0)) << " |\n";
+      md << "| " << n << " | " << format("%.0f", ori) << " | " << format("%.0f", act) << " | "
+         << format("%.1f%%", 100 * act / std::max(ori, 1.0)) << " |\n";
     }
   }
-  md << "\n## Bytes per frame (pose + request + response, payload and RTPS overhead)\n\n| mode |";
-  for (int n : cars) md << " N_car=" << n << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < cars.size(); ++i) md << "---|";
   md << "\n";
-  for (const auto& [mode, runs_by_cars] : by_mode) {
-    md << "| " << mode << " |";
-    for (int n : cars) {
-      const auto it = runs_by_cars.find(n);
-      md << " " << (it == runs_by_cars.end() ? "-" : human_bytes((*it->second)["bytes_per_frame"]["total"])) << " |";
-    }
-    md << "\n";
-  }
+  mode_by_cars(md, "Bytes per frame (pose + request + response, payload and RTPS overhead)",
+               [](const nlohmann::json& r) { return human_bytes(r["bytes_per_frame"]["total"]); });
 }
 
 void write_eps_sweep(const std::string& out_dir, const std::vector<nlohmann::json>& runs) {
