@@ -10,11 +10,11 @@ namespace actformer::pubsub {
 enum class TopicQos {
   kWorldState,       // reliable, keep-last 4
   kAgentPose,        // reliable, transient-local, keep-last 1 per key, liveliness
-  kQueryRequest,     // reliable, keep-last 16
-  kFeatureResponse,  // reliable, keep-last 16, large samples
+  kQueryRequest,     // reliable, transient-local, keep-last 16
+  kFeatureResponse,  // reliable, transient-local, keep-last 4, large samples
   kDetections,       // best effort, keep-last 1
   kLinkStats,        // best effort, keep-last 1
-  kFrameDone,        // reliable, keep-last 16
+  kFrameDone,        // reliable, transient-local, keep-last 16
 };
 
 template <class T>

@@ -20,15 +20,19 @@ struct Profile {
   bool liveliness;  // automatic liveliness with a short lease, so a dead writer is noticed
 };
 
+// Requests, responses and FrameDone are transient-local: discovery matches
+// endpoints topic by topic, and a reader matched a moment after a write must
+// still get it (a volatile request written just before the match is lost for
+// good). Reliable writers keep that history anyway, so it costs no memory.
 Profile profile_of(TopicQos qos) {
   switch (qos) {
     case TopicQos::kWorldState: return {true, false, 4, false};
     case TopicQos::kAgentPose: return {true, true, 1, true};
-    case TopicQos::kQueryRequest: return {true, false, 16, false};
-    case TopicQos::kFeatureResponse: return {true, false, 16, false};
+    case TopicQos::kQueryRequest: return {true, true, 16, false};
+    case TopicQos::kFeatureResponse: return {true, true, 4, false};
     case TopicQos::kDetections: return {false, false, 1, false};
     case TopicQos::kLinkStats: return {false, false, 1, false};
-    case TopicQos::kFrameDone: return {true, false, 16, false};
+    case TopicQos::kFrameDone: return {true, true, 16, false};
   }
   return {true, false, 1, false};
 }
