@@ -127,21 +127,8 @@ msg::AgentPose AgentNode::pose_message(const FrameFeatures& frame) const {
   pose.world_T_vehicle(protocol::to_msg(frame.world_T_vehicle));
   std::vector<msg::CameraInfo> cameras;
   for (std::size_t i = 0; i < rig_.size(); ++i) {
-    const geometry::PinholeCamera& cam = rig_[i];
-    msg::CameraInfo info;
-    info.camera_id(static_cast<uint32_t>(i));
-    info.name(camera_names_[i]);
-    info.width(static_cast<uint32_t>(cam.width));
-    info.height(static_cast<uint32_t>(cam.height));
-    info.fx(cam.fx);
-    info.fy(cam.fy);
-    info.cx(cam.cx);
-    info.cy(cam.cy);
-    info.vehicle_T_camera(protocol::to_msg(cam.vehicle_T_camera));
-    info.feature_stride(static_cast<uint32_t>(backbone_->stride()));
-    info.feature_dim(static_cast<uint32_t>(backbone_->served_channels()));
-    info.feature_codec(msg::CODEC_FP16);
-    cameras.push_back(std::move(info));
+    cameras.push_back(protocol::camera_info(static_cast<uint32_t>(i), camera_names_[i], rig_[i], backbone_->stride(),
+                                            backbone_->served_channels(), msg::CODEC_FP16));
   }
   pose.cameras(std::move(cameras));
   return pose;

@@ -52,6 +52,24 @@ geometry::PinholeCamera camera_of(const msg::CameraInfo& info) {
   return cam;
 }
 
+msg::CameraInfo camera_info(uint32_t camera_id, const std::string& name, const geometry::PinholeCamera& camera,
+                            int feature_stride, int feature_dim, msg::FeatureCodec codec) {
+  msg::CameraInfo info;
+  info.camera_id(camera_id);
+  info.name(name);
+  info.width(static_cast<uint32_t>(camera.width));
+  info.height(static_cast<uint32_t>(camera.height));
+  info.fx(camera.fx);
+  info.fy(camera.fy);
+  info.cx(camera.cx);
+  info.cy(camera.cy);
+  info.vehicle_T_camera(to_msg(camera.vehicle_T_camera));
+  info.feature_stride(static_cast<uint32_t>(feature_stride));
+  info.feature_dim(static_cast<uint32_t>(feature_dim));
+  info.feature_codec(codec);
+  return info;
+}
+
 msg::QueryRequest make_query_request(const RequestHeader& h, const geometry::BevGridSpec& grid,
                                      const std::map<uint32_t, std::vector<uint32_t>>& cells_by_camera) {
   msg::QueryRequest request;

@@ -16,8 +16,11 @@ msg::BevSpec to_msg(const geometry::BevGridSpec& grid);
 geometry::BevGridSpec from_msg(const msg::BevSpec& spec);
 msg::Mat4 to_msg(const geometry::Mat4& transform);
 geometry::Mat4 from_msg(const msg::Mat4& transform);
-// The pinhole camera of a CameraInfo (not validated).
+// The pinhole camera of a CameraInfo (not validated), and the CameraInfo of a
+// camera with its feature layout.
 geometry::PinholeCamera camera_of(const msg::CameraInfo& info);
+msg::CameraInfo camera_info(uint32_t camera_id, const std::string& name, const geometry::PinholeCamera& camera,
+                            int feature_stride, int feature_dim, msg::FeatureCodec codec);
 
 struct RequestHeader {
   uint32_t ego_id = 0;

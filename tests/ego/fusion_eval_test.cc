@@ -24,14 +24,20 @@ std::vector<float> car_sample(float o, const Eigen::Vector3f& center) {
   return s;
 }
 
+// A 4 x 4 grid of 25.6 m cells with one pillar point per cell.
+geometry::BevGridSpec tiny_grid() {
+  geometry::BevGridSpec grid;
+  grid.rows = grid.cols = 4;
+  grid.n_ref = 1;
+  return grid;
+}
+
 // Car 1 has two cameras hitting the cell but only one kept (it sees the car);
 // car 2 keeps one camera that sees nothing there. Normalised over kept cameras:
 // car 1 adds 1/1 * I * 1 = 1 and car 2 adds 0, so objectness = 1. Over the hit
 // set car 1 would add 1/2.
 TEST(PsaFusion, NormalisesOverKeptCamerasOnly) {
-  geometry::BevGridSpec grid;
-  grid.rows = grid.cols = 4;
-  grid.n_ref = 1;
+  const geometry::BevGridSpec grid = tiny_grid();
   const uint32_t cell = 5;
   const Eigen::Vector3f center(float(grid.cell_center_x(1)), float(grid.cell_center_y(1)), 0.8f);
   PsaFusion fusion(grid);
@@ -48,9 +54,7 @@ TEST(PsaFusion, NormalisesOverKeptCamerasOnly) {
 }
 
 TEST(PsaFusion, TwoKeptCamerasOfOneCarShareItsWeight) {
-  geometry::BevGridSpec grid;
-  grid.rows = grid.cols = 4;
-  grid.n_ref = 1;
+  const geometry::BevGridSpec grid = tiny_grid();
   const uint32_t cell = 5;
   const Eigen::Vector3f center(float(grid.cell_center_x(1)), float(grid.cell_center_y(1)), 0.8f);
   PsaFusion fusion(grid);
@@ -65,9 +69,7 @@ TEST(PsaFusion, TwoKeptCamerasOfOneCarShareItsWeight) {
 }
 
 TEST(PsaFusion, OccludedSamplesDoNotCoverTheCell) {
-  geometry::BevGridSpec grid;
-  grid.rows = grid.cols = 4;
-  grid.n_ref = 1;
+  const geometry::BevGridSpec grid = tiny_grid();
   const uint32_t cell = 4 + 2;  // w = 2: x = 12.8 m ahead of a camera at the origin looking along +x
   const geometry::Mat4 ego_T_camera = geometry::camera_mount({0, 0, 0}, 0.0);
   const Eigen::Vector3f center(float(grid.cell_center_x(2)), float(grid.cell_center_y(1)), 0.8f);
@@ -88,9 +90,7 @@ TEST(PsaFusion, OccludedSamplesDoNotCoverTheCell) {
 }
 
 TEST(PsaFusion, EvidenceFarFromTheCellIsGatedOut) {
-  geometry::BevGridSpec grid;
-  grid.rows = grid.cols = 4;
-  grid.n_ref = 1;
+  const geometry::BevGridSpec grid = tiny_grid();
   PsaFusion fusion(grid, 2.0f);
   // The sample says the car is 20 m from the cell: attention ~ exp(-50).
   const Eigen::Vector3f far(float(grid.cell_center_x(1)) + 20, float(grid.cell_center_y(1)), 0.8f);
