@@ -29,11 +29,13 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 # Warnings apply to project code only (generated code is compiled without them).
 set(ACTFORMER_WARNINGS -Wall -Wextra)
 
+# Layers, bottom up: common/ (incl. vehicle/), the nodes (agent/, ego/), and
+# sim_harness/ on top, wiring the simulator into the nodes.
 add_subdirectory(idl)
 add_subdirectory(common)
-add_subdirectory(sim_harness)
 add_subdirectory(agent)
 add_subdirectory(ego)
+add_subdirectory(sim_harness)
 
 if(ACTFORMER_BUILD_TESTS)
   find_package(GTest REQUIRED)

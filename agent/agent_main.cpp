@@ -1,5 +1,7 @@
-// actformer_agent: one partner vehicle. Renders its cameras from WorldState,
-// runs its backbone, publishes AgentPose and answers QueryRequests.
+// actformer_agent: one partner vehicle. The wiring: the simulator (a
+// WorldFeed and simulated sensors, or simulated cameras and an ONNX
+// backbone) feeds an AgentNode, which publishes AgentPose and answers
+// QueryRequests.
 //
 //   actformer_agent --id 1 --scenario intersection
 
@@ -9,13 +11,15 @@
 #include <spdlog/spdlog.h>
 
 #include "agent/agent_node.h"
-#include "agent/onnx_backbone.h"
-#include "agent/simulated_backbone.h"
 #include "common/accounting/traffic_report.h"
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/dds/transport_cli.h"
 #include "common/pubsub/link_stats_publisher.h"
+#include "common/vehicle/backbone_sensor_source.h"
+#include "common/vehicle/onnx_backbone.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
+#include "sim_harness/sensors/simulated_sensors.h"
+#include "sim_harness/sensors/world_feed.h"
 
 int main(int argc, char** argv) {
   using namespace actformer;
@@ -40,23 +44,28 @@ int main(int argc, char** argv) {
     spdlog::error("{}", scenario.status().message());
     return 2;
   }
-  options.scenario = *scenario;
+  if (options.agent_id == 0 || options.agent_id >= static_cast<uint32_t>(scenario->connected().count())) {
+    spdlog::error("--id {}: the scenario has partners 1..{}", options.agent_id, scenario->connected().count() - 1);
+    return 2;
+  }
   options.threaded = true;
   auto model = features::load_feature_model(model_path);
   if (!model.is_ok()) {
     spdlog::error("{}", model.status().message());
     return 2;
   }
-  std::unique_ptr<agent::Backbone> backbone;
+  auto history = std::make_shared<sim::WorldHistory>();
+  std::shared_ptr<vehicle::SensorSource> sensors;
   if (backbone_kind == "onnx") {
-    auto onnx = agent::OnnxBackbone::load(onnx_path, model->stride());
+    auto onnx = vehicle::OnnxBackbone::load(onnx_path, model->stride());
     if (!onnx.is_ok()) {
       spdlog::error("{}", onnx.status().message());
       return 2;
     }
-    backbone = std::move(onnx).value();
+    sensors = std::make_shared<vehicle::BackboneSensorSource>(
+        std::make_unique<sim::SimulatedCameras>(*scenario, options.agent_id, history), std::move(onnx).value());
   } else {
-    backbone = std::make_unique<agent::SimulatedBackbone>(*model);
+    sensors = std::make_shared<sim::SimulatedSensors>(*scenario, options.agent_id, history, *model);
   }
   auto transport_config = transport.resolve();
   if (!transport_config.is_ok()) {
@@ -71,9 +80,16 @@ int main(int argc, char** argv) {
   }
   auto link_stats = pubsub::LinkStatsPublisher::create(**bus);
   if (link_stats.is_ok()) (*link_stats)->start();
-  auto node = agent::AgentNode::create(**bus, options, std::move(backbone));
+  auto node = agent::AgentNode::create(**bus, options, sensors);
   if (!node.is_ok()) {
     spdlog::error("{}", node.status().message());
+    return 2;
+  }
+  agent::AgentNode* agent_node = node->get();
+  auto feed = sim::WorldFeed::create(**bus, *scenario, options.agent_id, history,
+                                     [agent_node](const vehicle::FrameTick& tick) { agent_node->on_frame(tick); });
+  if (!feed.is_ok()) {
+    spdlog::error("{}", feed.status().message());
     return 2;
   }
   pubsub::install_stop_handlers();
@@ -87,9 +103,9 @@ int main(int argc, char** argv) {
     if (std::chrono::steady_clock::now() - last_frame_at > std::chrono::duration<double>(linger_s)) break;
   }
   const agent::AgentCounters& c = (*node)->counters();
-  spdlog::info("{} done: {} frames, {} skipped, {} bad world states, {} requests ({} ok)", name, c.frames.load(),
-               c.frames_skipped.load(), c.bad_world_states.load(), c.requests.load(),
-               (*node)->server().count(msg::RESPONSE_OK));
+  spdlog::info("{} done: {} frames, {} skipped, {} bad world states, {} requests ({} ok), {} handler exceptions", name,
+               c.frames.load(), c.frames_skipped.load(), (*feed)->rejected(), c.requests.load(),
+               (*node)->server().count(msg::RESPONSE_OK), c.handler_exceptions.load());
   if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), name, transport.traffic_json);
   return 0;
 }

@@ -1,33 +1,33 @@
 #pragma once
-// The partner process's logic, on any Bus: on each WorldState it renders its
-// cameras, runs the backbone, keeps the frame in its ring and publishes its
-// AgentPose; it answers the QueryRequests on its own request topic with
-// FeatureResponses on the requesting ego's topic. Serves any number of egos.
+// The partner's logic, on any Bus and any SensorSource. On each frame tick
+// it captures the frame's features from its sensors, keeps them in its
+// ring and publishes its AgentPose; it answers the QueryRequests on its own
+// request topic with FeatureResponses on the requesting ego's topic. Serves
+// any number of egos. It knows nothing of the simulator: what drives the
+// ticks and what produces the features is wired in by main().
 //
-// With threaded = false (in-process tests) handlers run inside the bus
-// callbacks; with threaded = true perception runs on a keep-latest worker
-// (a slow agent skips frames) and requests on a FIFO worker, so neither
-// blocks the transport or the other.
+// With threaded = false (in-process tests) handlers run inside the caller;
+// with threaded = true perception runs on a keep-latest worker (a slow
+// agent skips frames) and requests on a FIFO worker, so neither blocks the
+// transport or the other. A handler that throws is counted and logged; the
+// node keeps serving.
 
 #include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
 
-#include "actformer/config/scenario.pb.h"
-#include "agent/backbone.h"
-#include "agent/frame_ring.h"
 #include "agent/request_server.h"
 #include "common/core/worker.h"
 #include "common/pubsub/bus.h"
 #include "common/pubsub/messages.h"
-#include "sim_harness/render/scene_renderer.h"
+#include "common/vehicle/frame_ring.h"
+#include "common/vehicle/sensor_source.h"
 
 namespace actformer::agent {
 
 struct AgentOptions {
   uint32_t agent_id = 1;
-  config::Scenario scenario;
   std::size_t ring_frames = 4;
   std::vector<uint32_t> egos = {0};  // response writers made up front (others on first request)
   bool threaded = false;
@@ -36,40 +36,39 @@ struct AgentOptions {
 struct AgentCounters {
   std::atomic<uint64_t> frames{0};
   std::atomic<uint64_t> frames_skipped{0};
-  std::atomic<uint64_t> bad_world_states{0};
+  std::atomic<uint64_t> capture_failures{0};
   std::atomic<uint64_t> requests{0};
+  std::atomic<uint64_t> handler_exceptions{0};
 };
 
 class AgentNode {
  public:
-  static Result<std::unique_ptr<AgentNode>> create(pubsub::Bus& bus, AgentOptions options, std::unique_ptr<Backbone> backbone);
+  static Result<std::unique_ptr<AgentNode>> create(pubsub::Bus& bus, AgentOptions options,
+                                                   std::shared_ptr<vehicle::SensorSource> sensors);
   ~AgentNode();
 
-  void on_world_state(const msg::WorldState& state);
+  // Frame f happened: capture, keep, announce (on the perception worker if threaded).
+  void on_frame(const vehicle::FrameTick& tick);
   void on_request(const msg::QueryRequest& request);
 
   const AgentCounters& counters() const { return counters_; }
   const RequestServer& server() const { return server_; }
-  const FrameRing& ring() const { return ring_; }
-  // True once a WorldState flagged last_frame was processed.
+  const vehicle::FrameRing& ring() const { return ring_; }
+  // True once a tick flagged last_frame was processed.
   bool saw_last_frame() const { return saw_last_frame_; }
 
  private:
-  AgentNode(pubsub::Bus& bus, AgentOptions options, std::unique_ptr<Backbone> backbone, sim::Town town);
+  AgentNode(pubsub::Bus& bus, AgentOptions options, std::shared_ptr<vehicle::SensorSource> sensors);
   Status open();
-  Status check_world_state(const msg::WorldState& state) const;
-  msg::AgentPose pose_message(const FrameFeatures& frame) const;
+  void perceive(const vehicle::FrameTick& tick);
+  void serve(const msg::QueryRequest& request);
+  msg::AgentPose pose_message(const vehicle::FrameFeatures& frame) const;
   pubsub::Publisher<msg::FeatureResponse>* response_writer(uint32_t ego_id);
 
   pubsub::Bus& bus_;
   AgentOptions options_;
-  uint64_t digest_;
-  std::unique_ptr<Backbone> backbone_;
-  sim::Town town_;
-  sim::SceneRenderer renderer_;
-  std::vector<geometry::PinholeCamera> rig_;
-  std::vector<std::string> camera_names_;
-  FrameRing ring_;
+  std::shared_ptr<vehicle::SensorSource> sensors_;
+  vehicle::FrameRing ring_;
   RequestServer server_;
   AgentCounters counters_;
   std::atomic<bool> saw_last_frame_{false};
@@ -78,7 +77,7 @@ class AgentNode {
   std::mutex response_mutex_;
   std::map<uint32_t, std::unique_ptr<pubsub::Publisher<msg::FeatureResponse>>> response_writers_;
   std::unique_ptr<Worker> perception_, serving_;
-  std::optional<pubsub::Subscription> world_sub_, request_sub_;  // last: stop callbacks first
+  std::optional<pubsub::Subscription> request_sub_;  // last: stop callbacks first
 };
 
 }  // namespace actformer::agent

@@ -13,6 +13,11 @@
 namespace actformer::agent {
 namespace {
 
+using vehicle::CameraFeatures;
+using vehicle::FrameFeatures;
+using vehicle::FrameRing;
+using protocol::response_status_name;
+
 msg::CameraFeatures encoded(const CameraFeatures& cam, msg::FeatureCodec codec, msg::PayloadLayout layout,
                             std::vector<uint8_t> validity, const std::vector<float>& map_vectors, std::size_t n) {
   codec::EncodedFeatures enc = codec::encode_features(codec, cam.serve(map_vectors, n).data(), n, cam.served_channels());
@@ -56,19 +61,6 @@ msg::CameraFeatures sampled(const CameraFeatures& cam, const geometry::BevGridSp
 }
 
 }  // namespace
-
-const char* response_status_name(msg::ResponseStatus status) {
-  switch (status) {
-    case msg::RESPONSE_OK: return "ok";
-    case msg::RESPONSE_UNKNOWN_CAMERA: return "unknown_camera";
-    case msg::RESPONSE_BAD_MASK: return "bad_mask";
-    case msg::RESPONSE_FRAME_EVICTED: return "frame_evicted";
-    case msg::RESPONSE_NON_FINITE_POSE: return "non_finite_pose";
-    case msg::RESPONSE_WRONG_TARGET: return "wrong_target";
-    case msg::RESPONSE_BAD_REQUEST: return "bad_request";
-  }
-  return "unknown";
-}
 
 msg::FeatureResponse RequestServer::error(const msg::QueryRequest& request, msg::ResponseStatus status,
                                           const std::string& reason) {

@@ -13,19 +13,17 @@
 #include <cstdint>
 
 #include "actformer/msg/query.h"
-#include "agent/frame_ring.h"
+#include "common/vehicle/frame_ring.h"
 
 namespace actformer::agent {
 
 inline constexpr int kNumResponseStatus = msg::RESPONSE_BAD_REQUEST + 1;
 
-const char* response_status_name(msg::ResponseStatus status);
-
 class RequestServer {
  public:
   explicit RequestServer(uint32_t agent_id) : agent_id_(agent_id) {}
 
-  msg::FeatureResponse serve(const msg::QueryRequest& request, const FrameRing& ring);
+  msg::FeatureResponse serve(const msg::QueryRequest& request, const vehicle::FrameRing& ring);
   uint64_t count(msg::ResponseStatus status) const { return counts_[status].load(); }
 
  private:

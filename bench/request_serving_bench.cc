@@ -20,6 +20,10 @@
 namespace actformer::agent {
 namespace {
 
+using vehicle::CameraFeatures;
+using vehicle::FrameFeatures;
+using vehicle::FrameRing;
+
 constexpr double kPi = 3.14159265358979323846;
 
 struct Setup {

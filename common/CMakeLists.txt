@@ -30,3 +30,13 @@ target_link_libraries(actformer_common
   PUBLIC actformer_msgs Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog CLI11::CLI11 Threads::Threads
   PRIVATE fastrtps)
 add_subdirectory(config)
+
+# The vehicle seam both nodes use: feature frames, the frame ring, sensor
+# sources, backbones on camera images (ONNX through OpenCV's dnn).
+add_library(actformer_vehicle STATIC
+  vehicle/camera_features.cpp
+  vehicle/frame_ring.cpp
+  vehicle/backbone_sensor_source.cpp
+  vehicle/onnx_backbone.cpp)
+target_compile_options(actformer_vehicle PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_vehicle PUBLIC actformer_common ${OpenCV_LIBS})

@@ -14,6 +14,13 @@ struct BevBox {
   float score = 1;
 };
 
+// A reference box (ground truth, from a grader) and whether some connected
+// vehicle sees it.
+struct GroundTruthBox {
+  BevBox box;
+  bool visible = true;
+};
+
 // Intersection over union of the boxes' footprints (0 when either is empty).
 double bev_iou(const BevBox& a, const BevBox& b);
 

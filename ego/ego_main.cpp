@@ -1,5 +1,7 @@
-// actformer_ego: the ego vehicle. Selects, requests, fuses, detects and
-// writes per-frame records; prints AP and bytes at the end.
+// actformer_ego: the ego vehicle. The wiring: the simulator (a WorldFeed
+// and simulated sensors) feeds an EgoNode, which selects, requests, fuses,
+// detects and publishes; a Grader (ground truth, AP) and a FrameRecorder
+// (records, pictures) observe each finished frame.
 //
 //   actformer_ego --mode active --records run/records.pb --pictures run/png
 
@@ -12,19 +14,24 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
-#include "agent/simulated_backbone.h"
 #include "common/accounting/traffic_report.h"
 #include "common/core/worker.h"
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/dds/transport_cli.h"
 #include "common/pubsub/link_stats_publisher.h"
+#include "common/config/scenario_loader.h"
 #include "ego/ego_node.h"
+#include "ego/frame_recorder.h"
+#include "sim_harness/grading/grader.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
+#include "sim_harness/sensors/simulated_sensors.h"
+#include "sim_harness/sensors/world_feed.h"
 
 int main(int argc, char** argv) {
   using namespace actformer;
   CLI::App app{"ActFormer-DDS ego"};
   ego::EgoOptions options;
+  ego::RecorderOptions recorder_options;
   std::string scenario_name = sim::kDefaultScenario, model_path, weights_path, mode = "active", codec = "fp16";
   std::string stats_path;
   double idle_exit_s = 0;
@@ -39,9 +46,9 @@ int main(int argc, char** argv) {
   app.add_option("--selector-weights", weights_path, "trained SelectorWeights (Protobuf); default: the geometric prior");
   app.add_option("--pose-deadline-ms", options.pose_deadline_ms, "wait this long for partners' poses");
   app.add_option("--frame-deadline-ms", options.frame_deadline_ms, "wait this long for responses after the requests");
-  app.add_option("--records", options.record_path, "length-delimited FrameRecord file");
-  app.add_option("--pictures", options.picture_dir, "folder for PNGs");
-  app.add_option("--picture-every", options.picture_every, "frames between pictures");
+  app.add_option("--records", recorder_options.record_path, "length-delimited FrameRecord file");
+  app.add_option("--pictures", recorder_options.picture_dir, "folder for PNGs");
+  app.add_option("--picture-every", recorder_options.picture_every, "frames between pictures");
   app.add_option("--stats", stats_path, "write final counters and AP as JSON here");
   app.add_option("--idle-exit", idle_exit_s, "exit after this many seconds without a frame (0: never)");
   pubsub::TransportOptions transport;
@@ -58,7 +65,10 @@ int main(int argc, char** argv) {
     }
   }
   options.mode = *parsed_mode;
-  options.scenario = *scenario;
+  options.grid = config::bev_grid_of(*scenario);
+  for (int k = 0; k < scenario->connected().count(); ++k) {
+    if (static_cast<uint32_t>(k) != options.ego_id) options.partners.push_back(static_cast<uint32_t>(k));
+  }
   options.model = *model;
   options.codec = codec == "fp32" ? msg::CODEC_FP32 : codec == "int8" ? msg::CODEC_INT8 : msg::CODEC_FP16;
   if (!weights_path.empty()) {
@@ -87,17 +97,32 @@ int main(int argc, char** argv) {
   }
   auto link_stats = pubsub::LinkStatsPublisher::create(**bus);
   if (link_stats.is_ok()) (*link_stats)->start();
+  auto recorder = ego::FrameRecorder::create(recorder_options);
+  if (!recorder.is_ok()) {
+    spdlog::error("{}", recorder.status().message());
+    return 2;
+  }
+  auto history = std::make_shared<sim::WorldHistory>();
+  auto grader = std::make_shared<grading::Grader>(*scenario, options.ego_id, history);
+  options.observers = {grader, std::shared_ptr<ego::FrameObserver>(std::move(recorder).value())};
   // Every event and tick runs on one worker thread: the node is single-threaded.
   auto worker = std::make_shared<Worker>();
   options.dispatch = [worker](std::function<void()> f) { worker->post(std::move(f)); };
-  auto node = ego::EgoNode::create(**bus, options, std::make_unique<agent::SimulatedBackbone>(*model));
+  auto node = ego::EgoNode::create(**bus, options, std::make_shared<sim::SimulatedSensors>(*scenario, options.ego_id, history, *model));
   if (!node.is_ok()) {
     spdlog::error("{}", node.status().message());
     return 2;
   }
+  ego::EgoNode* ego = node->get();
+  auto feed = sim::WorldFeed::create(**bus, *scenario, options.ego_id, history, [worker, ego](const vehicle::FrameTick& tick) {
+    worker->post([ego, tick] { ego->on_frame(tick); });
+  });
+  if (!feed.is_ok()) {
+    spdlog::error("{}", feed.status().message());
+    return 2;
+  }
   pubsub::install_stop_handlers();
   spdlog::info("ego up: mode {}, scenario '{}'", mode, scenario->name());
-  ego::EgoNode* ego = node->get();
   std::atomic<bool> finished{false};
   std::atomic<uint64_t> frames_done{0};  // written on the worker, read here
   uint64_t last_frames = 0;
@@ -121,18 +146,23 @@ int main(int argc, char** argv) {
   std::promise<void> drained;
   worker->post([&drained] { drained.set_value(); });
   drained.get_future().wait();
-  const ego::ApEvaluator& eval = ego->evaluator();
+  // The world advances (and ends) on FrameDone: make sure the last one arrived.
+  if (Status s = ego->flush(std::chrono::seconds(5)); !s.is_ok()) spdlog::warn("ego: {}", s.message());
+  const grading::ApEvaluator& eval = grader->evaluator();
   nlohmann::json stats = {{"mode", mode},
                           {"frames", ego->counters().frames},
-                          {"ap50", eval.average_precision(0, ego::Category::kVehicle, false)},
-                          {"ap70", eval.average_precision(1, ego::Category::kVehicle, false)},
-                          {"ap50_visible", eval.average_precision(0, ego::Category::kVehicle, true)},
-                          {"ap70_visible", eval.average_precision(1, ego::Category::kVehicle, true)},
-                          {"ap50_pedestrian", eval.average_precision(0, ego::Category::kPedestrian, false)},
-                          {"gt_vehicles", eval.ground_truth_count(ego::Category::kVehicle, false)},
-                          {"gt_vehicles_visible", eval.ground_truth_count(ego::Category::kVehicle, true)},
+                          {"ap50", eval.average_precision(0, grading::Category::kVehicle, false)},
+                          {"ap70", eval.average_precision(1, grading::Category::kVehicle, false)},
+                          {"ap50_visible", eval.average_precision(0, grading::Category::kVehicle, true)},
+                          {"ap70_visible", eval.average_precision(1, grading::Category::kVehicle, true)},
+                          {"ap50_pedestrian", eval.average_precision(0, grading::Category::kPedestrian, false)},
+                          {"gt_vehicles", eval.ground_truth_count(grading::Category::kVehicle, false)},
+                          {"gt_vehicles_visible", eval.ground_truth_count(grading::Category::kVehicle, true)},
                           {"partner_outcomes", ego->counters().partner_outcomes},
-                          {"stray_responses", ego->counters().stray_responses}};
+                          {"stray_responses", ego->counters().stray_responses},
+                          {"bad_world_states", (*feed)->rejected()},
+                          {"handler_exceptions", ego->counters().handler_exceptions.load()},
+                          {"ungraded_frames", grader->ungraded_frames()}};
   spdlog::info("ego done: {}", stats.dump());
   if (!stats_path.empty()) std::ofstream(stats_path) << stats.dump(2) << "\n";
   if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), "ego_0", transport.traffic_json);

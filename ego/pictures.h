@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ego/evaluation.h"
+#include "ego/bev_box.h"
 #include "ego/psa_fusion.h"
 #include "ego/selection.h"
 

@@ -9,11 +9,11 @@
 
 namespace actformer::ego {
 
-std::vector<uint8_t> ego_sees_well(const geometry::BevGridSpec& grid, const agent::FrameFeatures& own,
+std::vector<uint8_t> ego_sees_well(const geometry::BevGridSpec& grid, const vehicle::FrameFeatures& own,
                                    double reliable_range_m, double occlusion_margin_m) {
   std::vector<uint8_t> seen(grid.num_cells(), 0);
   std::vector<float> sample(features::kSemanticChannels);
-  for (const agent::CameraFeatures& cam : own.cameras) {
+  for (const vehicle::CameraFeatures& cam : own.cameras) {
     auto projector = geometry::CameraProjector::create(cam.camera, own.world_T_vehicle, own.world_T_vehicle);
     auto sampler = sampling::BilinearSampler::create(cam.map.view(), cam.stride);
     if (!projector.is_ok() || !sampler.is_ok() || cam.map.channels != features::kSemanticChannels) continue;

@@ -13,7 +13,7 @@
 #include <memory>
 #include <vector>
 
-#include "agent/camera_features.h"
+#include "common/vehicle/camera_features.h"
 #include "common/geometry/hit_set.h"
 #include "common/selection/active_mlp.h"
 #include "ego/psa_fusion.h"
@@ -45,7 +45,7 @@ class Selector {
 };
 
 // What the ego's own cameras tell about each cell: seen well or not.
-std::vector<uint8_t> ego_sees_well(const geometry::BevGridSpec& grid, const agent::FrameFeatures& own,
+std::vector<uint8_t> ego_sees_well(const geometry::BevGridSpec& grid, const vehicle::FrameFeatures& own,
                                    double reliable_range_m, double occlusion_margin_m);
 
 class GeometricPrior final : public Selector {

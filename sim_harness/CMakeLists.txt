@@ -29,9 +29,18 @@ add_library(actformer_sim STATIC
   world/world.cpp
   render/rasterizer.cpp
   render/scene_renderer.cpp
-  render/frame_view.cpp)
+  render/frame_view.cpp
+  sensors/world_history.cpp
+  sensors/world_feed.cpp
+  sensors/simulated_backbone.cpp
+  sensors/simulated_sensors.cpp)
 target_compile_options(actformer_sim PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(actformer_sim PUBLIC actformer_config actformer_common ${OpenCV_LIBS})
+target_link_libraries(actformer_sim PUBLIC actformer_config actformer_vehicle actformer_common ${OpenCV_LIBS})
+
+# Grading the ego against ground truth (AP, visibility), wired into the ego process.
+add_library(actformer_grading STATIC grading/evaluation.cpp grading/grader.cpp)
+target_compile_options(actformer_grading PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_grading PUBLIC actformer_sim actformer_ego)
 
 add_executable(actformer_world world_server/world_server_main.cpp)
 target_compile_options(actformer_world PRIVATE ${ACTFORMER_WARNINGS})

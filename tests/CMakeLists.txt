@@ -26,8 +26,8 @@ endfunction()
 # in-process bus.
 actformer_test(actformer_unit_tests
   SOURCES unit/projection_test.cc unit/hit_set_test.cc unit/bilinear_sampler_test.cc unit/geometry_validation_test.cc
-          unit/bandwidth_meter_test.cc unit/inproc_bus_test.cc
-  LIBS actformer_common ${OpenCV_LIBS})
+          unit/bandwidth_meter_test.cc unit/inproc_bus_test.cc unit/onnx_backbone_test.cc
+  LIBS actformer_vehicle ${OpenCV_LIBS})
 
 # Integration tests over real Fast DDS (several processes where it matters).
 actformer_test(actformer_dds_tests
@@ -38,23 +38,24 @@ actformer_test(actformer_dds_tests
 
 # The simulated world: scenarios, kinematics, renderer, world server.
 actformer_test(actformer_sim_tests
-  SOURCES sim/scenario_config_test.cc sim/world_test.cc sim/render_test.cc sim/world_server_test.cc
-  LIBS actformer_sim
+  SOURCES sim/scenario_config_test.cc sim/world_test.cc sim/render_test.cc sim/world_server_test.cc sim/evaluation_test.cc
+  LIBS actformer_grading
   DEFINES ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
   DEPENDS actformer_world)
 
 # The agent: codecs, request serving over the in-process bus, backbones, and
 # the agent process over real Fast DDS.
 actformer_test(actformer_agent_tests
-  SOURCES agent/codec_test.cc agent/request_server_test.cc agent/onnx_backbone_test.cc agent/agent_process_test.cc
-  LIBS actformer_agent
+  SOURCES agent/codec_test.cc agent/request_server_test.cc agent/agent_process_test.cc
+  LIBS actformer_agent actformer_sim
   DEFINES ACTFORMER_AGENT="$<TARGET_FILE:actformer_agent_bin>" ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
   DEPENDS actformer_agent_bin actformer_world)
 
-# The ego: selection, fusion, evaluation, and the protocol over the in-process bus.
+# The ego: selection, fusion, and the protocol over the in-process bus with
+# fake sensors (no simulator linked).
 actformer_test(actformer_ego_tests
-  SOURCES ego/selection_test.cc ego/fusion_eval_test.cc ego/ego_protocol_test.cc
-  LIBS actformer_ego)
+  SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc
+  LIBS actformer_ego actformer_agent)
 
 # End to end: the launcher over real Fast DDS, alone on the machine.
 actformer_test(actformer_e2e_tests

@@ -94,4 +94,17 @@ msg::QueryRequest make_query_request(const RequestHeader& h, const geometry::Bev
   return request;
 }
 
+const char* response_status_name(msg::ResponseStatus status) {
+  switch (status) {
+    case msg::RESPONSE_OK: return "ok";
+    case msg::RESPONSE_UNKNOWN_CAMERA: return "unknown_camera";
+    case msg::RESPONSE_BAD_MASK: return "bad_mask";
+    case msg::RESPONSE_FRAME_EVICTED: return "frame_evicted";
+    case msg::RESPONSE_NON_FINITE_POSE: return "non_finite_pose";
+    case msg::RESPONSE_WRONG_TARGET: return "wrong_target";
+    case msg::RESPONSE_BAD_REQUEST: return "bad_request";
+  }
+  return "unknown";
+}
+
 }  // namespace actformer::protocol

@@ -22,6 +22,9 @@ geometry::PinholeCamera camera_of(const msg::CameraInfo& info);
 msg::CameraInfo camera_info(uint32_t camera_id, const std::string& name, const geometry::PinholeCamera& camera,
                             int feature_stride, int feature_dim, msg::FeatureCodec codec);
 
+// A short name for a response status ("ok", "bad_mask", ...; "unknown" out of range).
+const char* response_status_name(msg::ResponseStatus status);
+
 struct RequestHeader {
   uint32_t ego_id = 0;
   uint32_t target_agent_id = 0;

@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "common/accounting/bandwidth_meter.h"
 #include "common/core/status.h"
@@ -37,6 +38,9 @@ class RawWriter {
   virtual ~RawWriter() = default;
   virtual Status write(const void* sample) = 0;
   virtual std::size_t matched_readers() const = 0;
+  // The node names of the matched readers (one entry per reader; a reader of
+  // a participant not yet discovered shows as its GUID prefix).
+  virtual std::vector<std::string> matched_reader_nodes() const = 0;
   // Waits until every matched reliable reader acknowledged what was written.
   virtual Status wait_for_acknowledgments(std::chrono::milliseconds timeout) = 0;
 };
@@ -72,6 +76,7 @@ class Publisher {
   // Counted only when the backend accepted the sample.
   Status write(const T& sample) { return writer_->write(&sample); }
   std::size_t matched_readers() const { return writer_->raw().matched_readers(); }
+  std::vector<std::string> matched_reader_nodes() const { return writer_->raw().matched_reader_nodes(); }
   Status wait_for_acknowledgments(std::chrono::milliseconds timeout) {
     return writer_->raw().wait_for_acknowledgments(timeout);
   }

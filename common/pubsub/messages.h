@@ -23,10 +23,10 @@ inline const Topic<msg::FrameDone> kFrameDone{"FrameDone", TopicQos::kFrameDone}
 // Requests travel on one topic per partner, responses on one per ego, so
 // nobody receives samples meant for someone else.
 inline Topic<msg::QueryRequest> query_request_for(uint32_t agent_id) {
-  return {"QueryRequest.agent_" + std::to_string(agent_id), TopicQos::kQueryRequest};
+  return {"QueryRequest_agent_" + std::to_string(agent_id), TopicQos::kQueryRequest};
 }
 inline Topic<msg::FeatureResponse> feature_response_for(uint32_t ego_id) {
-  return {"FeatureResponse.ego_" + std::to_string(ego_id), TopicQos::kFeatureResponse};
+  return {"FeatureResponse_ego_" + std::to_string(ego_id), TopicQos::kFeatureResponse};
 }
 }  // namespace topics
 

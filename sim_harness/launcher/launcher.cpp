@@ -105,7 +105,9 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
     started = start("ego", ego_args);
   }
   if (started.is_ok()) {
-    std::vector<std::string> world = with_common({find_binary(spec.bin_dir, "actformer_world"), "--wait-readers", std::to_string(agents + 1),
+    std::string expected = "ego_0";
+    for (int k = 1; k <= agents; ++k) expected += ",agent_" + std::to_string(k);
+    std::vector<std::string> world = with_common({find_binary(spec.bin_dir, "actformer_world"), "--wait-for", expected,
                                                   "--start-timeout", "60"});
     if (spec.lockstep) world.push_back("--lockstep");
     started = start("world", world);

@@ -7,6 +7,8 @@
 #include <mutex>
 #include <thread>
 
+#include <spdlog/fmt/ranges.h>
+
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -47,6 +49,16 @@ class DoneTracker {
   std::optional<uint64_t> done_;
 };
 
+// The expected nodes that have no matched WorldState reader yet. Readers of
+// other participants (monitors, foreign vendors) do not count.
+std::vector<std::string> missing_nodes(const std::vector<std::string>& expected, const std::vector<std::string>& matched) {
+  std::vector<std::string> missing;
+  for (const std::string& node : expected) {
+    if (std::find(matched.begin(), matched.end(), node) == matched.end()) missing.push_back(node);
+  }
+  return missing;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -56,14 +68,15 @@ int main(int argc, char** argv) {
   int frames = 0;
   double rate = 0, lockstep_timeout = 10, start_timeout = 30;
   bool lockstep = false;
-  std::size_t wait_readers = 0;
+  std::vector<std::string> wait_for;
   app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
   app.add_option("--frames", frames, "override the scenario's frame count")->check(CLI::NonNegativeNumber);
   app.add_option("--rate", rate, "override the scenario's rate (Hz)")->check(CLI::NonNegativeNumber);
   app.add_flag("--lockstep", lockstep, "advance only when the ego reports each frame done");
   app.add_option("--lockstep-timeout", lockstep_timeout, "seconds to wait for FrameDone before moving on");
-  app.add_option("--wait-readers", wait_readers, "WorldState readers to wait for before frame 0 (lockstep: 1)");
-  app.add_option("--start-timeout", start_timeout, "seconds to wait for those readers");
+  app.add_option("--wait-for", wait_for, "nodes (e.g. ego_0 agent_1) whose WorldState readers must match before frame 0 (lockstep: ego_0)")
+      ->delimiter(',');
+  app.add_option("--start-timeout", start_timeout, "seconds to wait for those nodes");
   pubsub::TransportOptions transport;
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
@@ -100,10 +113,15 @@ int main(int argc, char** argv) {
   if (!done_sub.is_ok()) return 2;
 
   pubsub::install_stop_handlers();
-  if (lockstep && wait_readers == 0) wait_readers = 1;
+  if (lockstep && wait_for.empty()) wait_for = {"ego_0"};
   const auto start_deadline = Clock::now() + std::chrono::duration<double>(start_timeout);
-  while (!pubsub::stop_requested() && publisher->matched_readers() < wait_readers && Clock::now() < start_deadline) {
+  std::vector<std::string> missing = missing_nodes(wait_for, publisher->matched_reader_nodes());
+  while (!pubsub::stop_requested() && !missing.empty() && Clock::now() < start_deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    missing = missing_nodes(wait_for, publisher->matched_reader_nodes());
+  }
+  if (!missing.empty() && !pubsub::stop_requested()) {
+    spdlog::warn("starting without {} (not matched within {} s)", fmt::join(missing, ", "), start_timeout);
   }
   spdlog::info("scenario '{}': {} frames at {} Hz, {} actors, {}", scenario->name(), scenario->frames(),
                scenario->rate_hz(), world->actors().size(), lockstep ? "lockstep" : "real time");

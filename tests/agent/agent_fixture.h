@@ -1,6 +1,7 @@
 #pragma once
-// An agent on the in-process bus, fed by a real World, seen from an ego
-// bus: the ego side captures poses and responses.
+// An agent on the in-process bus, fed by a real World through the
+// simulator's wiring (WorldFeed + SimulatedSensors, as agent_main does),
+// seen from an ego bus: the ego side captures poses and responses.
 
 #include <gtest/gtest.h>
 
@@ -8,9 +9,10 @@
 #include <optional>
 
 #include "agent/agent_node.h"
-#include "agent/simulated_backbone.h"
 #include "common/pubsub/inproc/inproc_bus.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
+#include "sim_harness/sensors/simulated_sensors.h"
+#include "sim_harness/sensors/world_feed.h"
 
 namespace actformer::testing {
 
@@ -31,11 +33,15 @@ class AgentFixture : public ::testing::Test {
 
     agent::AgentOptions options;
     options.agent_id = 1;
-    options.scenario = scenario_;
     options.ring_frames = 2;
-    auto node = agent::AgentNode::create(agent_bus_, options, std::make_unique<agent::SimulatedBackbone>(model_));
+    auto history = std::make_shared<sim::WorldHistory>();
+    auto node = agent::AgentNode::create(agent_bus_, options, std::make_shared<sim::SimulatedSensors>(scenario_, 1, history, model_));
     ASSERT_TRUE(node.is_ok()) << node.status().message();
     node_ = std::move(node).value();
+    auto feed = sim::WorldFeed::create(agent_bus_, scenario_, 1, history,
+                                       [this](const vehicle::FrameTick& tick) { node_->on_frame(tick); });
+    ASSERT_TRUE(feed.is_ok()) << feed.status().message();
+    feed_ = std::move(feed).value();
 
     auto world_pub = world_bus_.publisher(pubsub::topics::kWorldState);
     ASSERT_TRUE(world_pub.is_ok());
@@ -77,6 +83,7 @@ class AgentFixture : public ::testing::Test {
   std::shared_ptr<pubsub::InProcessHub> hub_ = std::make_shared<pubsub::InProcessHub>();
   pubsub::InProcessBus world_bus_{"world", hub_}, agent_bus_{"agent_1", hub_}, ego_bus_{"ego_0", hub_};
   std::unique_ptr<agent::AgentNode> node_;
+  std::unique_ptr<sim::WorldFeed> feed_;
   std::optional<pubsub::Publisher<msg::WorldState>> world_pub_;
   std::optional<pubsub::Publisher<msg::QueryRequest>> request_pub_;
   std::optional<pubsub::Subscription> pose_sub_, response_sub_;

@@ -65,7 +65,7 @@ TEST(AgentProcess, AnswersAHandBuiltRequestOverDds) {
   const std::string dir = ::testing::TempDir();
   auto agent = process::ChildProcess::spawn({ACTFORMER_AGENT, "--id", "1", "--domain", std::to_string(domain)}, dir + "/agent_1.log");
   auto world = process::ChildProcess::spawn({ACTFORMER_WORLD, "--frames", "60", "--rate", "5", "--domain", std::to_string(domain),
-                                             "--wait-readers", "2"},
+                                             "--wait-for", "agent_1,ego_0"},
                                             dir + "/agent_test_world.log");
   ASSERT_TRUE(agent.is_ok() && world.is_ok());
 

@@ -73,7 +73,7 @@ class RequestServing : public AgentFixture {
   msg::PayloadLayout check_against_oracle(const msg::CameraFeatures& got, const std::vector<uint32_t>& cells) {
     const geometry::BevGridSpec grid = config::bev_grid_of(scenario_);
     const auto frame = node_->ring().find(frame_);
-    const agent::CameraFeatures& cam = frame->cameras.at(got.camera_id());
+    const vehicle::CameraFeatures& cam = frame->cameras.at(got.camera_id());
     const auto oracle = oracle_projection(grid, cells, cam.camera, frame->world_T_vehicle, ego_pose_);
     std::vector<Eigen::Vector2d> valid_points;
     for (std::size_t i = 0; i < oracle.size(); ++i) {
@@ -229,14 +229,14 @@ TEST_F(RequestServing, WorldStatesFromAnotherScenarioAreIgnored) {
   foreign.scenario_digest(foreign.scenario_digest() + 1);
   ASSERT_TRUE(world_pub_->write(foreign).is_ok());
   hub_->drain();
-  EXPECT_EQ(node_->counters().bad_world_states.load(), 1u);
+  EXPECT_EQ(feed_->rejected(), 1u);
   msg::WorldState broken = world_->to_message();
   auto actors = broken.actors();
   actors[3].yaw(std::numeric_limits<double>::infinity());
   broken.actors(actors);
   ASSERT_TRUE(world_pub_->write(broken).is_ok());
   hub_->drain();
-  EXPECT_EQ(node_->counters().bad_world_states.load(), 2u);
+  EXPECT_EQ(feed_->rejected(), 2u);
   EXPECT_EQ(node_->counters().frames.load(), 1u);
 }
 

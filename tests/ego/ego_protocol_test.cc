@@ -1,60 +1,80 @@
-// The ego's protocol over the in-process transport with a hand-driven clock:
-// a silent partner costs at most the deadline per frame; a dead partner (no
-// pose) at most the pose deadline plus that; garbage is rejected by reason
-// and the frame still completes.
+// The ego's protocol over the in-process transport with a hand-driven clock
+// and fake sensors: no world, no simulator, no ground truth. A silent
+// partner costs at most the deadline per frame; a dead partner (no pose) at
+// most the pose deadline plus that; garbage is rejected by reason and the
+// frame still completes.
 
 #include <gtest/gtest.h>
 
 #include "agent/agent_node.h"
-#include "agent/simulated_backbone.h"
 #include "common/pubsub/inproc/inproc_bus.h"
 #include "ego/ego_node.h"
-#include "sim_harness/scenarios/builtin_scenarios.h"
+#include "tests/support/fake_vehicle.h"
 
 namespace actformer::ego {
 namespace {
 
+using testing::FakeSensors;
+using testing::pose_at;
+
+geometry::BevGridSpec test_grid() {
+  geometry::BevGridSpec grid;
+  grid.rows = grid.cols = 50;
+  grid.x_min = grid.y_min = -51.2;
+  grid.x_max = grid.y_max = 51.2;
+  return grid;
+}
+
+// The partners stand 12 m ahead and 12 m to the left of the ego.
+geometry::Mat4 vehicle_pose(uint32_t id) { return id == 0 ? pose_at(3, 4, 0.2) : id == 1 ? pose_at(15, 4, 1.0) : pose_at(3, 16, -2.0); }
+
 class EgoProtocol : public ::testing::Test {
  protected:
   void SetUp() override {
-    scenario_ = *sim::load_scenario("intersection");
-    scenario_.mutable_connected()->set_count(3);
-    while (scenario_.connected().spawn_size() > 3) scenario_.mutable_connected()->mutable_spawn()->RemoveLast();
-    scenario_.mutable_rig()->set_image_width(160);
-    scenario_.mutable_rig()->set_image_height(96);
-    world_.emplace(*sim::World::create(scenario_));
     model_ = *features::load_feature_model();
+    ego_sensors_ = std::make_shared<FakeSensors>(0, vehicle_pose(0), model_);
+    ego_ = make_ego(ego_bus_, base_options());
+    ASSERT_TRUE(ego_);
+  }
 
+  EgoOptions base_options() {
     EgoOptions options;
-    options.scenario = scenario_;
+    options.partners = {1, 2};
+    options.grid = test_grid();
     options.model = model_;
     options.mode = Mode::kAllHit;
     options.pose_deadline_ms = 100;
     options.frame_deadline_ms = 80;
     options.now_ns = [this] { return now_ns_; };
-    auto ego = EgoNode::create(ego_bus_, options, std::make_unique<agent::SimulatedBackbone>(model_));
-    ASSERT_TRUE(ego.is_ok()) << ego.status().message();
-    ego_ = std::move(ego).value();
-    world_pub_.emplace(*world_bus_.publisher(pubsub::topics::kWorldState));
+    return options;
   }
 
+  std::unique_ptr<EgoNode> make_ego(pubsub::Bus& bus, EgoOptions options) {
+    auto ego = EgoNode::create(bus, std::move(options), ego_sensors_);
+    EXPECT_TRUE(ego.is_ok()) << ego.status().message();
+    return ego.is_ok() ? std::move(ego).value() : nullptr;
+  }
 
  public:
   std::unique_ptr<agent::AgentNode> make_agent(pubsub::Bus& bus, uint32_t id) {
     agent::AgentOptions options;
     options.agent_id = id;
-    options.scenario = scenario_;
-    auto node = agent::AgentNode::create(bus, options, std::make_unique<agent::SimulatedBackbone>(model_));
+    auto node = agent::AgentNode::create(bus, options, std::make_shared<FakeSensors>(id, vehicle_pose(id), model_));
     EXPECT_TRUE(node.is_ok());
+    agents_.push_back(node->get());
     return std::move(node).value();
   }
 
  protected:
-  // Publishes one frame, then lets time pass in 1 ms steps until the ego is
-  // done; returns the simulated milliseconds that took.
+  // Ticks every agent, then the ego, with one frame; lets time pass in 1 ms
+  // steps until the ego is done; returns the simulated milliseconds that took.
   double run_frame() {
     const int64_t start = now_ns_;
-    EXPECT_TRUE(world_pub_->write(world_->to_message()).is_ok());
+    const vehicle::FrameTick tick{frame_, static_cast<uint64_t>(frame_) * 200'000'000ull, false};
+    for (agent::AgentNode* a : agents_) a->on_frame(tick);
+    for (auto& hub : private_hubs_) hub->drain();
+    hub_->drain();
+    ego_->on_frame(tick);
     hub_->drain();
     for (int step = 0; step < 1000 && !ego_->idle(); ++step) {
       now_ns_ += 1'000'000;
@@ -62,7 +82,7 @@ class EgoProtocol : public ::testing::Test {
       hub_->drain();
     }
     EXPECT_TRUE(ego_->idle()) << "the frame never completed";
-    world_->step();
+    ++frame_;
     return (now_ns_ - start) / 1e6;
   }
 
@@ -73,29 +93,26 @@ class EgoProtocol : public ::testing::Test {
     return "missing";
   }
 
-  config::Scenario scenario_;
-  std::optional<sim::World> world_;
   features::FeatureModel model_;
+  std::shared_ptr<FakeSensors> ego_sensors_;
   int64_t now_ns_ = 1'000'000'000;
+  uint64_t frame_ = 0;
   std::shared_ptr<pubsub::InProcessHub> hub_ = std::make_shared<pubsub::InProcessHub>();
-  pubsub::InProcessBus world_bus_{"world", hub_}, ego_bus_{"ego_0", hub_}, agent1_bus_{"agent_1", hub_};
+  pubsub::InProcessBus ego_bus_{"ego_0", hub_}, agent1_bus_{"agent_1", hub_};
+  std::vector<agent::AgentNode*> agents_;  // ticked by run_frame
+  std::vector<std::shared_ptr<pubsub::InProcessHub>> private_hubs_;  // drained after the agents' ticks
   std::unique_ptr<EgoNode> ego_;
-  std::optional<pubsub::Publisher<msg::WorldState>> world_pub_;
 };
 
 TEST_F(EgoProtocol, MlpSelectorDrivesActiveRequests) {
-  EgoOptions options;
-  options.scenario = scenario_;
-  options.model = model_;
+  EgoOptions options = base_options();
   options.mode = Mode::kActive;
   options.eps = 0.5;
   options.mlp = selection::ActiveMlp::random(model_.channels(), 64, 32, true, 21);
-  options.now_ns = [this] { return now_ns_; };
   pubsub::InProcessBus mlp_ego_bus{"ego_0", hub_};
   ego_.reset();  // one ego on the hub
-  auto ego = EgoNode::create(mlp_ego_bus, options, std::make_unique<agent::SimulatedBackbone>(model_));
-  ASSERT_TRUE(ego.is_ok()) << ego.status().message();
-  ego_ = std::move(ego).value();
+  ego_ = make_ego(mlp_ego_bus, options);
+  ASSERT_TRUE(ego_);
   pubsub::InProcessBus agent2_bus{"agent_2", hub_};
   auto a1 = make_agent(agent1_bus_, 1);
   auto a2 = make_agent(agent2_bus, 2);
@@ -107,7 +124,7 @@ TEST_F(EgoProtocol, MlpSelectorDrivesActiveRequests) {
   for (const auto& p : r.partners()) EXPECT_TRUE(p.outcome() == "ok" || p.outcome() == "not_asked") << p.outcome();
 
   options.mlp = selection::ActiveMlp::random(100, 64, 32, true, 21);  // query_dim must equal the model's channels
-  EXPECT_FALSE(EgoNode::create(mlp_ego_bus, options, std::make_unique<agent::SimulatedBackbone>(model_)).is_ok());
+  EXPECT_FALSE(EgoNode::create(mlp_ego_bus, options, ego_sensors_).is_ok());
   ego_.reset();  // before mlp_ego_bus goes
 }
 
@@ -119,40 +136,36 @@ TEST_F(EgoProtocol, BothPartnersAnswerWithoutWaitingForDeadlines) {
   EXPECT_EQ(outcome_of(1), "ok");
   EXPECT_EQ(outcome_of(2), "ok");
   EXPECT_GT(ego_->last_record().n_act_partners(), 0u);
-  EXPECT_GT(ego_->last_record().detections_size(), 0);
+  EXPECT_EQ(ego_->last_record().ground_truth_size(), 0) << "the ego alone knows no ground truth";
+  EXPECT_EQ(ego_->counters().frames, 1u);
 }
 
-// A real agent on a private hub: it hears the world and publishes its poses
-// to the public hub, but never hears the requests (a partner that went silent).
+// A real agent on a private hub: its poses are forwarded to the public hub,
+// but it never hears the requests (a partner that went silent).
 struct SilentPartner {
   SilentPartner(EgoProtocol& test, std::shared_ptr<pubsub::InProcessHub> public_hub, uint32_t id)
       : private_hub(std::make_shared<pubsub::InProcessHub>()),
         private_bus("agent_" + std::to_string(id), private_hub),
         tap("tap", private_hub),
         public_bus("agent_" + std::to_string(id), public_hub),
-        world_in(*tap.publisher(pubsub::topics::kWorldState)),
         poses_out(*public_bus.publisher(pubsub::topics::kAgentPose)) {
     agent = test.make_agent(private_bus, id);
     pose_tap.emplace(*tap.subscribe(pubsub::topics::kAgentPose, [this](const msg::AgentPose& p, const pubsub::SampleInfo&) {
       if (forward_poses) (void)poses_out.write(p);
     }));
-    world_tap.emplace(*public_bus.subscribe(pubsub::topics::kWorldState, [this](const msg::WorldState& s, const pubsub::SampleInfo&) {
-      (void)world_in.write(s);
-      private_hub->drain();
-    }));
   }
   std::shared_ptr<pubsub::InProcessHub> private_hub;
   pubsub::InProcessBus private_bus, tap, public_bus;
-  pubsub::Publisher<msg::WorldState> world_in;
   pubsub::Publisher<msg::AgentPose> poses_out;
   std::unique_ptr<agent::AgentNode> agent;
-  std::optional<pubsub::Subscription> pose_tap, world_tap;
+  std::optional<pubsub::Subscription> pose_tap;
   bool forward_poses = true;
 };
 
 TEST_F(EgoProtocol, SilentPartnerCostsAtMostTheDeadline) {
   auto a1 = make_agent(agent1_bus_, 1);
   SilentPartner a2(*this, hub_, 2);
+  private_hubs_.push_back(a2.private_hub);
   const double ms = run_frame();
   EXPECT_EQ(outcome_of(1), "ok");
   EXPECT_EQ(outcome_of(2), "timeout");
@@ -175,12 +188,14 @@ TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
   pubsub::InProcessBus agent2_public{"agent_2", hub_};
   auto a1 = make_agent(agent1_bus_, 1);
   auto a2 = make_agent(agent2_private, 2);
-  auto world_private = *tap.publisher(pubsub::topics::kWorldState);
+  private_hubs_.push_back(private_hub_ptr);
   auto requests_private = *tap.publisher(pubsub::topics::query_request_for(2));
   auto poses_public = *agent2_public.publisher(pubsub::topics::kAgentPose);
   auto responses_public = *agent2_public.publisher(pubsub::topics::feature_response_for(0));
   std::function<void(msg::FeatureResponse&)> corrupt;
-  auto pose_tap = *tap.subscribe(pubsub::topics::kAgentPose, [&](const msg::AgentPose& p, const pubsub::SampleInfo&) { (void)poses_public.write(p); });
+  auto pose_tap = *tap.subscribe(pubsub::topics::kAgentPose, [&](const msg::AgentPose& p, const pubsub::SampleInfo&) {
+    (void)poses_public.write(p);
+  });
   auto response_tap = *tap.subscribe(pubsub::topics::feature_response_for(0), [&](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
     msg::FeatureResponse bad = r;
     corrupt(bad);
@@ -188,10 +203,6 @@ TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
   });
   auto request_tap = *agent2_public.subscribe(pubsub::topics::query_request_for(2), [&](const msg::QueryRequest& q, const pubsub::SampleInfo&) {
     (void)requests_private.write(q);
-    private_hub_ptr->drain();
-  });
-  auto world_tap = *agent2_public.subscribe(pubsub::topics::kWorldState, [&](const msg::WorldState& s, const pubsub::SampleInfo&) {
-    (void)world_private.write(s);
     private_hub_ptr->drain();
   });
 

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -93,10 +94,32 @@ class DdsParticipant : public dds::DomainParticipantListener {
 
 namespace {
 
-class DdsWriter final : public RawWriter {
+class DdsWriter final : public RawWriter, public dds::DataWriterListener {
  public:
-  DdsWriter(std::shared_ptr<DdsParticipant> owner, dds::DataWriter* writer) : owner_(std::move(owner)), writer_(writer) {}
-  ~DdsWriter() override { owner_->publisher()->delete_datawriter(writer_); }
+  explicit DdsWriter(std::shared_ptr<DdsParticipant> owner) : owner_(std::move(owner)) {}
+  ~DdsWriter() override {
+    if (writer_ == nullptr) return;
+    writer_->set_listener(nullptr);
+    owner_->publisher()->delete_datawriter(writer_);
+  }
+  void attach(dds::DataWriter* writer) { writer_ = writer; }
+
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& info) override {
+    eprosima::fastrtps::rtps::GUID_t guid;
+    eprosima::fastrtps::rtps::iHandle2GUID(guid, info.last_subscription_handle);
+    std::lock_guard lock(readers_mutex_);
+    if (info.current_count_change > 0) {
+      readers_.insert(guid);
+    } else if (info.current_count_change < 0) {
+      readers_.erase(guid);
+    }
+  }
+  std::vector<std::string> matched_reader_nodes() const override {
+    std::lock_guard lock(readers_mutex_);
+    std::vector<std::string> nodes;
+    for (const auto& guid : readers_) nodes.push_back(owner_->peer_name(guid.guidPrefix));
+    return nodes;
+  }
 
   Status write(const void* sample) override {
     if (writer_->write(const_cast<void*>(sample))) return Status::ok();
@@ -117,7 +140,9 @@ class DdsWriter final : public RawWriter {
 
  private:
   std::shared_ptr<DdsParticipant> owner_;
-  dds::DataWriter* writer_;
+  dds::DataWriter* writer_ = nullptr;
+  mutable std::mutex readers_mutex_;
+  std::set<eprosima::fastrtps::rtps::GUID_t> readers_;
 };
 
 class DdsReader final : public RawReader, public dds::DataReaderListener {
@@ -174,9 +199,12 @@ DdsBus::~DdsBus() = default;
 Result<std::unique_ptr<RawWriter>> DdsBus::open_writer(const TopicSpec& spec) {
   auto topic = participant_->topic(spec);
   if (!topic.is_ok()) return topic.status();
-  dds::DataWriter* writer = participant_->publisher()->create_datawriter(*topic, dds_profiles::writer_qos(spec.qos));
-  if (writer == nullptr) return Status::transport("cannot create a writer on " + spec.name);
-  return std::unique_ptr<RawWriter>(std::make_unique<DdsWriter>(participant_, writer));
+  auto writer = std::make_unique<DdsWriter>(participant_);
+  dds::DataWriter* dds_writer = participant_->publisher()->create_datawriter(
+      *topic, dds_profiles::writer_qos(spec.qos), writer.get(), dds::StatusMask::publication_matched());
+  if (dds_writer == nullptr) return Status::transport("cannot create a writer on " + spec.name);
+  writer->attach(dds_writer);
+  return std::unique_ptr<RawWriter>(std::move(writer));
 }
 
 Result<std::unique_ptr<RawReader>> DdsBus::open_reader(const TopicSpec& spec, RawCallback callback) {

@@ -12,10 +12,10 @@ Status InProcessHub::bind_topic(const TopicSpec& spec) {
   return Status::ok();
 }
 
-uint64_t InProcessHub::add_reader(const TopicSpec& spec, RawCallback callback) {
+uint64_t InProcessHub::add_reader(const TopicSpec& spec, const std::string& node, RawCallback callback) {
   std::lock_guard lock(mutex_);
   const uint64_t id = next_reader_id_++;
-  readers_[id] = Reader{spec.name, std::move(callback)};
+  readers_[id] = Reader{spec.name, node, std::move(callback)};
   const TopicState& topic = topics_.at(spec.name);
   for (const auto& [key, sample] : topic.last_by_key) queue_.push_back({id, sample, topic.source_by_key.at(key)});
   return id;
@@ -45,6 +45,15 @@ std::size_t InProcessHub::readers_on(const std::string& topic) const {
   std::size_t n = 0;
   for (const auto& [id, reader] : readers_) n += reader.topic == topic;
   return n;
+}
+
+std::vector<std::string> InProcessHub::reader_nodes_on(const std::string& topic) const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> nodes;
+  for (const auto& [id, reader] : readers_) {
+    if (reader.topic == topic) nodes.push_back(reader.node);
+  }
+  return nodes;
 }
 
 std::size_t InProcessHub::writers_on(const std::string& topic) const {
@@ -96,6 +105,7 @@ class InProcessWriter final : public RawWriter {
     return Status::ok();
   }
   std::size_t matched_readers() const override { return hub_->readers_on(spec_.name); }
+  std::vector<std::string> matched_reader_nodes() const override { return hub_->reader_nodes_on(spec_.name); }
   Status wait_for_acknowledgments(std::chrono::milliseconds) override { return Status::ok(); }
 
  private:
@@ -129,7 +139,7 @@ Result<std::unique_ptr<RawWriter>> InProcessBus::open_writer(const TopicSpec& sp
 
 Result<std::unique_ptr<RawReader>> InProcessBus::open_reader(const TopicSpec& spec, RawCallback callback) {
   if (Status s = hub_->bind_topic(spec); !s.is_ok()) return s;
-  const uint64_t id = hub_->add_reader(spec, std::move(callback));
+  const uint64_t id = hub_->add_reader(spec, node_name(), std::move(callback));
   return std::unique_ptr<RawReader>(std::make_unique<InProcessReader>(hub_, spec.name, id));
 }
 

@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "common/pubsub/bus.h"
 
@@ -26,16 +27,18 @@ class InProcessHub {
 
   // Used by InProcessBus writers and readers.
   Status bind_topic(const TopicSpec& spec);
-  uint64_t add_reader(const TopicSpec& spec, RawCallback callback);
+  uint64_t add_reader(const TopicSpec& spec, const std::string& node, RawCallback callback);
   void remove_reader(uint64_t id);
   void publish(const TopicSpec& spec, const void* sample, const std::string& source);
   std::size_t readers_on(const std::string& topic) const;
+  std::vector<std::string> reader_nodes_on(const std::string& topic) const;
   std::size_t writers_on(const std::string& topic) const;
   void count_writer(const std::string& topic, int delta);
 
  private:
   struct Reader {
     std::string topic;
+    std::string node;
     RawCallback callback;
   };
   struct Delivery {

@@ -17,15 +17,14 @@
 
 #include "ego/bev_box.h"
 
-namespace actformer::ego {
+namespace actformer::grading {
+
+using ego::BevBox;
+using ego::GroundTruthBox;
 
 enum class Category { kVehicle = 0, kPedestrian = 1, kCyclist = 2 };
 Category category_of(int object_class);
 
-struct GroundTruthBox {
-  BevBox box;
-  bool visible = true;
-};
 
 class ApEvaluator {
  public:
@@ -54,4 +53,4 @@ class ApEvaluator {
 // All-point interpolated AP of detections sorted by descending score.
 double all_point_ap(const std::vector<std::pair<float, bool>>& scored_tp, std::size_t ground_truth);
 
-}  // namespace actformer::ego
+}  // namespace actformer::grading

@@ -1,6 +1,8 @@
 #pragma once
-// The default backbone: per-pixel features the way trained heads would
-// produce them, from the render buffers and the ground truth.
+// The simulator's stand-in for a trained backbone: per-pixel features the
+// way trained heads would produce them, from the render buffers and the
+// ground truth. Because it reads ground truth it belongs to the simulator;
+// nodes see its output only through a SensorSource (SimulatedSensors).
 //
 // Per feature pixel (a stride x stride block of image pixels) it finds the
 // dominant visible actor and emits the semantic channels of
@@ -21,21 +23,40 @@
 // - every semantic channel but the bias gets zero-mean uniform noise of
 //   standard deviation feature_sigma.
 
-#include "agent/backbone.h"
+#include <vector>
+
 #include "common/features/feature_model.h"
+#include "common/vehicle/camera_features.h"
+#include "sim_harness/render/camera_buffers.h"
+#include "sim_harness/world/world.h"
 
-namespace actformer::agent {
+namespace actformer::sim {
 
-class SimulatedBackbone final : public Backbone {
+struct RenderedCamera {
+  uint32_t camera_id;
+  std::string name;
+  geometry::PinholeCamera camera;  // vehicle_T_camera is the mount
+  geometry::Mat4 world_T_camera;
+  const CameraBuffers* buffers;
+};
+
+struct RenderedFrame {
+  uint32_t vehicle_id = 0;
+  uint64_t frame_id = 0;
+  std::vector<RenderedCamera> views;
+  const std::vector<ActorBox>* actors = nullptr;  // ground truth
+};
+
+class SimulatedBackbone {
  public:
   explicit SimulatedBackbone(features::FeatureModel model) : model_(std::move(model)) {}
-  Result<std::vector<CameraFeatures>> run(const BackboneInput& input) override;
-  int stride() const override { return model_.stride(); }
-  int served_channels() const override { return model_.channels(); }
+  Result<std::vector<vehicle::CameraFeatures>> run(const RenderedFrame& input) const;
+  int stride() const { return model_.stride(); }
+  int served_channels() const { return model_.channels(); }
 
  private:
-  CameraFeatures run_camera(const BackboneInput& input, const CameraView& view) const;
+  vehicle::CameraFeatures run_camera(const RenderedFrame& input, const RenderedCamera& view) const;
   features::FeatureModel model_;
 };
 
-}  // namespace actformer::agent
+}  // namespace actformer::sim

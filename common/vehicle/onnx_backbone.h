@@ -5,24 +5,21 @@
 
 #include <opencv2/dnn.hpp>
 
-#include "agent/backbone.h"
+#include "common/vehicle/backbone.h"
 
-namespace actformer::agent {
+namespace actformer::vehicle {
 
 class OnnxBackbone final : public Backbone {
  public:
   // Fails if the file cannot be read as an ONNX network.
   static Result<std::unique_ptr<OnnxBackbone>> load(const std::string& path, int stride);
-  Result<std::vector<CameraFeatures>> run(const BackboneInput& input) override;
+  Result<std::vector<CameraFeatures>> run(const CameraFrame& frame) override;
   int stride() const override { return stride_; }
-  // Known after the first run; 0 before.
-  int served_channels() const override { return channels_; }
 
  private:
   OnnxBackbone(cv::dnn::Net net, int stride) : net_(std::move(net)), stride_(stride) {}
   cv::dnn::Net net_;
   int stride_;
-  int channels_ = 0;
 };
 
-}  // namespace actformer::agent
+}  // namespace actformer::vehicle

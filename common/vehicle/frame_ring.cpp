@@ -1,6 +1,6 @@
-#include "agent/frame_ring.h"
+#include "common/vehicle/frame_ring.h"
 
-namespace actformer::agent {
+namespace actformer::vehicle {
 
 void FrameRing::push(std::shared_ptr<const FrameFeatures> frame) {
   std::lock_guard lock(mutex_);
@@ -22,4 +22,4 @@ std::optional<std::pair<uint64_t, uint64_t>> FrameRing::span() const {
   return std::pair{frames_.front()->frame_id, frames_.back()->frame_id};
 }
 
-}  // namespace actformer::agent
+}  // namespace actformer::vehicle

@@ -1,4 +1,4 @@
-#include "agent/simulated_backbone.h"
+#include "sim_harness/sensors/simulated_backbone.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "common/sampling/pillar_samples.h"
 #include "sim_harness/world/rng.h"
 
-namespace actformer::agent {
+namespace actformer::sim {
 namespace {
 
 using features::SemanticChannel;
@@ -55,7 +55,7 @@ double outline_area(const sim::ActorBox& a, const geometry::PinholeCamera& cam, 
 }
 
 // A 2 x 2 blob of a random class on the visible surface.
-void add_false_positive(sim::Rng& rng, const CameraView& view, sampling::FeatureMap& map) {
+void add_false_positive(sim::Rng& rng, const RenderedCamera& view, sampling::FeatureMap& map) {
   const int x = static_cast<int>(rng.index(static_cast<std::size_t>(std::max(1, map.width - 1))));
   const int y = static_cast<int>(rng.index(static_cast<std::size_t>(std::max(1, map.height - 1))));
   const int cls = static_cast<int>(rng.index(features::kNumClasses));
@@ -84,7 +84,7 @@ void add_false_positive(sim::Rng& rng, const CameraView& view, sampling::Feature
 
 }  // namespace
 
-CameraFeatures SimulatedBackbone::run_camera(const BackboneInput& input, const CameraView& view) const {
+vehicle::CameraFeatures SimulatedBackbone::run_camera(const RenderedFrame& input, const RenderedCamera& view) const {
   const config::NoiseModel& noise = model_.noise();
   const geometry::PinholeCamera& cam = view.camera;
   const sampling::FeatureGridShape shape = sampling::feature_grid_for(cam.width, cam.height, stride());
@@ -104,7 +104,7 @@ CameraFeatures SimulatedBackbone::run_camera(const BackboneInput& input, const C
     const auto it = cues.find(sim::actor_instance(actor.id));
     if (it == cues.end()) continue;
     ActorCue& cue = it->second;
-    sim::Rng rng(noise.seed(), stream_of(input.agent_id, input.frame_id, view.camera_id, actor.id));
+    sim::Rng rng(noise.seed(), stream_of(input.vehicle_id, input.frame_id, view.camera_id, actor.id));
     cue.actor = &actor;
     const Eigen::Vector3d center = (camera_T_world * actor.center.homogeneous()).head<3>();
     const double range = center.norm();
@@ -118,8 +118,9 @@ CameraFeatures SimulatedBackbone::run_camera(const BackboneInput& input, const C
                  (fraction < noise.min_visible_fraction() && rng.chance(noise.miss_probability_hidden()));
   }
 
-  CameraFeatures out;
+  vehicle::CameraFeatures out;
   out.camera_id = view.camera_id;
+  out.name = view.name;
   out.camera = cam;
   out.stride = stride();
   out.map = sampling::FeatureMap(features::kSemanticChannels, shape.height, shape.width);
@@ -164,7 +165,7 @@ CameraFeatures SimulatedBackbone::run_camera(const BackboneInput& input, const C
       f[features::kVisibility] = o * static_cast<float>(fraction);
     }
   }
-  sim::Rng rng(noise.seed(), stream_of(input.agent_id, input.frame_id, view.camera_id, ~0ull));
+  sim::Rng rng(noise.seed(), stream_of(input.vehicle_id, input.frame_id, view.camera_id, ~0ull));
   for (int n = poisson(rng, noise.false_positives_per_camera()); n > 0; --n) add_false_positive(rng, view, out.map);
   const float spread = static_cast<float>(noise.feature_sigma() * std::sqrt(3.0));  // uniform with that sigma
   if (spread > 0) {
@@ -175,11 +176,11 @@ CameraFeatures SimulatedBackbone::run_camera(const BackboneInput& input, const C
   return out;
 }
 
-Result<std::vector<CameraFeatures>> SimulatedBackbone::run(const BackboneInput& input) {
+Result<std::vector<vehicle::CameraFeatures>> SimulatedBackbone::run(const RenderedFrame& input) const {
   if (input.actors == nullptr) return Status::invalid_argument("the simulated backbone needs the ground truth");
-  std::vector<CameraFeatures> out;
+  std::vector<vehicle::CameraFeatures> out;
   out.reserve(input.views.size());
-  for (const CameraView& view : input.views) {
+  for (const RenderedCamera& view : input.views) {
     if (view.buffers == nullptr || view.buffers->instance.empty()) {
       return Status::invalid_argument("camera " + std::to_string(view.camera_id) + " has no render buffers");
     }
@@ -188,4 +189,4 @@ Result<std::vector<CameraFeatures>> SimulatedBackbone::run(const BackboneInput& 
   return out;
 }
 
-}  // namespace actformer::agent
+}  // namespace actformer::sim

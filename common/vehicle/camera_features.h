@@ -1,11 +1,16 @@
 #pragma once
-// One camera's backbone output for one frame. The map holds either the C
-// served channels directly (embedding null) or the semantic channels, in
-// which case the served feature of any sample is embedding * sample: the
-// embedding is linear, so embedding after bilinear sampling equals sampling
-// an embedded map, at 1/16 of the memory.
+// The feature frame of one vehicle: per camera, the backbone's feature map,
+// the camera's calibration and name; for the frame, its id, capture stamp
+// and the vehicle's pose. This is what a node sees of its sensors, whatever
+// produced it (a simulator, camera images and a network, a replay).
+//
+// A camera's map holds either the C served channels directly (embedding
+// null) or semantic channels, in which case the served feature of a sample
+// is embedding * sample: the embedding is linear, so embedding after
+// bilinear sampling equals sampling an embedded map, at 1/16 of the memory.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,11 +18,12 @@
 #include "common/geometry/pinhole_camera.h"
 #include "common/sampling/feature_map.h"
 
-namespace actformer::agent {
+namespace actformer::vehicle {
 
 struct CameraFeatures {
   uint32_t camera_id = 0;
-  geometry::PinholeCamera camera;
+  std::string name;
+  geometry::PinholeCamera camera;  // vehicle_T_camera is the mount
   int stride = 8;
   sampling::FeatureMap map;
   std::shared_ptr<const Eigen::MatrixXf> embedding;  // C x map.channels, or null
@@ -35,4 +41,4 @@ struct FrameFeatures {
   std::vector<CameraFeatures> cameras;
 };
 
-}  // namespace actformer::agent
+}  // namespace actformer::vehicle

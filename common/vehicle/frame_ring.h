@@ -9,9 +9,9 @@
 #include <optional>
 #include <utility>
 
-#include "agent/camera_features.h"
+#include "common/vehicle/camera_features.h"
 
-namespace actformer::agent {
+namespace actformer::vehicle {
 
 class FrameRing {
  public:
@@ -28,4 +28,4 @@ class FrameRing {
   std::deque<std::shared_ptr<const FrameFeatures>> frames_;
 };
 
-}  // namespace actformer::agent
+}  // namespace actformer::vehicle

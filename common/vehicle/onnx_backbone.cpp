@@ -1,8 +1,8 @@
-#include "agent/onnx_backbone.h"
+#include "common/vehicle/onnx_backbone.h"
 
 #include "common/sampling/pillar_samples.h"
 
-namespace actformer::agent {
+namespace actformer::vehicle {
 
 Result<std::unique_ptr<OnnxBackbone>> OnnxBackbone::load(const std::string& path, int stride) {
   if (stride <= 0) return Status::invalid_argument("stride must be positive");
@@ -15,13 +15,13 @@ Result<std::unique_ptr<OnnxBackbone>> OnnxBackbone::load(const std::string& path
   }
 }
 
-Result<std::vector<CameraFeatures>> OnnxBackbone::run(const BackboneInput& input) {
+Result<std::vector<CameraFeatures>> OnnxBackbone::run(const CameraFrame& frame) {
   std::vector<CameraFeatures> out;
-  for (const CameraView& view : input.views) {
+  for (const CameraImage& view : frame.cameras) {
     const sampling::FeatureGridShape shape = sampling::feature_grid_for(view.camera.width, view.camera.height, stride_);
     cv::Mat result;
     try {
-      net_.setInput(cv::dnn::blobFromImage(view.buffers->rgb, 1.0 / 255.0, cv::Size(), cv::Scalar(), /*swapRB=*/true));
+      net_.setInput(cv::dnn::blobFromImage(view.bgr, 1.0 / 255.0, cv::Size(), cv::Scalar(), /*swapRB=*/true));
       result = net_.forward();
     } catch (const cv::Exception& e) {
       return Status::invalid_argument(std::string("ONNX forward failed: ") + e.what());
@@ -33,6 +33,7 @@ Result<std::vector<CameraFeatures>> OnnxBackbone::run(const BackboneInput& input
     const int c = result.size[1];
     CameraFeatures cam;
     cam.camera_id = view.camera_id;
+    cam.name = view.name;
     cam.camera = view.camera;
     cam.stride = stride_;
     cam.map = sampling::FeatureMap(c, shape.height, shape.width);
@@ -42,10 +43,9 @@ Result<std::vector<CameraFeatures>> OnnxBackbone::run(const BackboneInput& input
         for (int x = 0; x < shape.width; ++x) cam.map.pixel(x, y)[ch] = chw[(static_cast<std::size_t>(ch) * shape.height + y) * shape.width + x];
       }
     }
-    channels_ = c;
     out.push_back(std::move(cam));
   }
   return out;
 }
 
-}  // namespace actformer::agent
+}  // namespace actformer::vehicle

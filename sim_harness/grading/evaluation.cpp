@@ -1,8 +1,8 @@
-#include "ego/evaluation.h"
+#include "sim_harness/grading/evaluation.h"
 
 #include <algorithm>
 
-namespace actformer::ego {
+namespace actformer::grading {
 
 Category category_of(int object_class) {
   switch (object_class) {
@@ -81,4 +81,4 @@ std::size_t ApEvaluator::ground_truth_count(Category category, bool visible_only
   return visible_only ? s.gt_visible[c] : s.gt[c];
 }
 
-}  // namespace actformer::ego
+}  // namespace actformer::grading

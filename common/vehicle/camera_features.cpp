@@ -1,6 +1,6 @@
-#include "agent/camera_features.h"
+#include "common/vehicle/camera_features.h"
 
-namespace actformer::agent {
+namespace actformer::vehicle {
 
 std::vector<float> CameraFeatures::serve(const std::vector<float>& map_vectors, std::size_t n) const {
   if (!embedding) return map_vectors;
@@ -11,4 +11,4 @@ std::vector<float> CameraFeatures::serve(const std::vector<float>& map_vectors, 
   return served;
 }
 
-}  // namespace actformer::agent
+}  // namespace actformer::vehicle

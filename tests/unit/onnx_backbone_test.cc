@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <random>
 
-#include "agent/onnx_backbone.h"
+#include "common/vehicle/onnx_backbone.h"
 
-namespace actformer::agent {
+namespace actformer::vehicle {
 namespace {
 
 class OnnxBackboneTest : public ::testing::Test {
@@ -27,14 +27,12 @@ TEST_F(OnnxBackboneTest, OutputEqualsBlockMeans) {
   const int width = 60, height = 44, channels = 3;  // not multiples of 8: exercises the padding
   auto backbone = OnnxBackbone::load(make_model(width, height, channels), 8);
   ASSERT_TRUE(backbone.is_ok()) << backbone.status().message();
-  sim::CameraBuffers buffers;
-  buffers.rgb.create(height, width, CV_8UC3);
-  cv::randu(buffers.rgb, 0, 255);
-  CameraView view{2, {}, geometry::Mat4::Identity(), &buffers};
+  CameraImage view{2, "CAM_TEST", {}, cv::Mat(height, width, CV_8UC3)};
+  cv::randu(view.bgr, 0, 255);
   view.camera.width = width;
   view.camera.height = height;
-  BackboneInput input;
-  input.views = {view};
+  CameraFrame input;
+  input.cameras = {view};
   auto out = (*backbone)->run(input);
   ASSERT_TRUE(out.is_ok()) << out.status().message();
   const CameraFeatures& f = out->at(0);
@@ -42,14 +40,14 @@ TEST_F(OnnxBackboneTest, OutputEqualsBlockMeans) {
   EXPECT_EQ(f.map.width, 8);  // ceil(60 / 8)
   EXPECT_EQ(f.map.height, 6);  // ceil(44 / 8)
   EXPECT_EQ(f.served_channels(), channels);
-  EXPECT_EQ((*backbone)->served_channels(), channels);
+  EXPECT_EQ(f.name, "CAM_TEST");
   double worst = 0;
   for (int fy = 0; fy < f.map.height; ++fy) {
     for (int fx = 0; fx < f.map.width; ++fx) {
       double sum = 0;
       for (int y = fy * 8; y < std::min(height, fy * 8 + 8); ++y) {
         for (int x = fx * 8; x < std::min(width, fx * 8 + 8); ++x) {
-          const cv::Vec3b p = buffers.rgb.at<cv::Vec3b>(y, x);
+          const cv::Vec3b p = view.bgr.at<cv::Vec3b>(y, x);
           sum += (p[0] + p[1] + p[2]) / 255.0;
         }
       }
@@ -62,13 +60,11 @@ TEST_F(OnnxBackboneTest, OutputEqualsBlockMeans) {
 TEST_F(OnnxBackboneTest, WrongOutputShapeIsAnError) {
   auto backbone = OnnxBackbone::load(make_model(64, 48, 2), 4);  // built for stride 8
   ASSERT_TRUE(backbone.is_ok());
-  sim::CameraBuffers buffers;
-  buffers.rgb = cv::Mat(48, 64, CV_8UC3, cv::Scalar(1, 2, 3));
-  CameraView view{0, {}, geometry::Mat4::Identity(), &buffers};
+  CameraImage view{0, "CAM_TEST", {}, cv::Mat(48, 64, CV_8UC3, cv::Scalar(1, 2, 3))};
   view.camera.width = 64;
   view.camera.height = 48;
-  BackboneInput input;
-  input.views = {view};
+  CameraFrame input;
+  input.cameras = {view};
   auto out = (*backbone)->run(input);
   ASSERT_FALSE(out.is_ok());
   EXPECT_NE(out.status().message().find("stride 4"), std::string::npos) << out.status().message();
@@ -79,4 +75,4 @@ TEST_F(OnnxBackboneTest, MissingFileIsAnError) {
 }
 
 }  // namespace
-}  // namespace actformer::agent
+}  // namespace actformer::vehicle

@@ -1,0 +1,132 @@
+#include "ego/frame_outputs.h"
+
+#include "common/features/semantic_layout.h"
+#include "common/sampling/bilinear_sampler.h"
+#include "common/sampling/pillar_samples.h"
+
+namespace actformer::ego {
+
+std::vector<CameraSamples> own_samples(const geometry::BevGridSpec& grid, const FrameState& f) {
+  std::vector<CameraSamples> out;
+  for (std::size_t i = 0; i < f.own_selections.size() && i < f.own.cameras.size(); ++i) {
+    const CameraSelection& sel = f.own_selections[i];
+    const vehicle::CameraFeatures& cam = f.own.cameras[i];
+    auto projector = geometry::CameraProjector::create(cam.camera, f.world_T_ego, f.world_T_ego);
+    auto sampler = sampling::BilinearSampler::create(cam.map.view(), cam.stride);
+    if (!projector.is_ok() || !sampler.is_ok() || sel.hits.cells.empty()) continue;
+    if (cam.map.channels != features::kSemanticChannels) continue;  // own features must be semantic to fuse
+    const sampling::PillarSamples points = sampling::project_pillars(grid, *projector, sel.hits.cells);
+    CameraSamples samples{0, geometry::inverse_rigid(projector->camera_T_ego()), sel.hits.cells,
+                          std::vector<float>(sel.hits.cells.size(), 1.f), sel.hits.ref_valid, {}};
+    samples.semantic.resize(points.points.size() * features::kSemanticChannels);
+    for (std::size_t p = 0; p < points.points.size(); ++p) {
+      sampler->sample(points.points[p].x(), points.points[p].y(), &samples.semantic[p * features::kSemanticChannels]);
+    }
+    out.push_back(std::move(samples));
+  }
+  return out;
+}
+
+msg::Detections detections_message(uint32_t ego_id, uint64_t frame_id, const std::vector<BevBox>& boxes) {
+  msg::Detections detections;
+  detections.ego_id(ego_id);
+  detections.frame_id(frame_id);
+  std::vector<msg::DetectedBox> out;
+  for (const BevBox& b : boxes) {
+    msg::DetectedBox d;
+    d.object_class(static_cast<msg::ObjectClass>(b.object_class));
+    d.center({b.center.x(), b.center.y(), b.center.z()});
+    d.size({b.size.x(), b.size.y(), b.size.z()});
+    d.yaw(b.yaw);
+    d.score(b.score);
+    out.push_back(d);
+  }
+  detections.boxes(std::move(out));
+  return detections;
+}
+
+std::vector<BevBox> boxes_of(const msg::Detections& detections) {
+  std::vector<BevBox> boxes;
+  for (const msg::DetectedBox& d : detections.boxes()) {
+    BevBox b;
+    b.object_class = static_cast<int>(d.object_class());
+    b.center = Eigen::Vector3f(d.center()[0], d.center()[1], d.center()[2]);
+    b.size = Eigen::Vector3f(d.size()[0], d.size()[1], d.size()[2]);
+    b.yaw = d.yaw();
+    b.score = d.score();
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
+config::Box to_record(const BevBox& b, bool visible) {
+  config::Box r;
+  r.set_object_class(b.object_class);
+  r.set_x(b.center.x());
+  r.set_y(b.center.y());
+  r.set_z(b.center.z());
+  r.set_length(b.size.x());
+  r.set_width(b.size.y());
+  r.set_height(b.size.z());
+  r.set_yaw(b.yaw);
+  r.set_score(b.score);
+  r.set_visible(visible);
+  return r;
+}
+
+namespace {
+
+void add_partners(const FrameState& f, const RecordInputs& in, config::FrameRecord& record) {
+  uint64_t ori = 0, act = 0;
+  for (uint32_t agent : *in.partners) {
+    if (!in.asks_partners) break;
+    config::PartnerOutcome* p = record.add_partners();
+    p->set_agent_id(agent);
+    p->set_outcome(f.outcome.count(agent) ? f.outcome.at(agent) : "not_asked");
+    p->set_request_to_response_ms(f.latency_ms.count(agent) ? f.latency_ms.at(agent) : -1.0);
+    uint64_t a_ori = 0, a_act = 0;
+    for (const CameraSelection& s : f.selections) {
+      if (s.camera.agent_id != agent) continue;
+      a_ori += s.hits.cells.size();
+      a_act += s.kept_cells.size();
+    }
+    p->set_n_ori(a_ori);
+    p->set_n_act(a_act);
+    ori += a_ori;
+    act += a_act;
+  }
+  uint64_t own_pairs = 0;
+  for (const CameraSelection& s : f.own_selections) own_pairs += s.hits.cells.size();
+  record.set_n_ori_partners(ori);
+  record.set_n_act_partners(act);
+  record.set_n_ori(own_pairs + ori);
+  record.set_n_act(own_pairs + act);
+}
+
+}  // namespace
+
+config::FrameRecord build_record(const FrameState& f, const RecordInputs& in) {
+  config::FrameRecord record;
+  record.set_mode(in.mode);
+  record.set_n_cars(static_cast<uint32_t>(in.partners->size() + 1));  // the cars of the run, whatever the mode uses
+  record.set_frame_id(f.tick.frame_id);
+  add_partners(f, in, record);
+  for (const auto& [key, count] : in.bytes) {
+    config::TopicBytes* b = record.add_bytes();
+    b->set_topic(key.topic);
+    b->set_peer(key.peer);
+    b->set_outgoing(key.direction == accounting::Direction::kSent);
+    b->set_samples(count.samples);
+    b->set_payload_bytes(count.payload_bytes);
+    b->set_overhead_bytes(count.overhead_bytes);
+  }
+  config::Latency* latency = record.mutable_latency();
+  latency->set_pose_wait_ms(f.pose_wait_ms);
+  latency->set_selection_ms(f.selection_ms);
+  latency->set_fusion_ms(in.fusion_ms);
+  latency->set_total_ms(in.total_ms);
+  for (const BevBox& b : *in.boxes) *record.add_detections() = to_record(b, true);
+  return record;
+}
+
+}  // namespace actformer::ego

@@ -1,0 +1,45 @@
+#pragma once
+// Everything the ego holds about the frame in progress, from the tick to
+// the published detections. Owned by EgoNode; read by the response decoder,
+// the fusion pipeline and the record builder.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/pubsub/messages.h"
+#include "common/vehicle/camera_features.h"
+#include "common/vehicle/sensor_source.h"
+#include "ego/psa_fusion.h"
+#include "ego/selection.h"
+
+namespace actformer::ego {
+
+// One partner's request of this frame.
+struct PendingRequest {
+  uint64_t request_id = 0;
+  std::map<uint32_t, std::size_t> selection_of_camera;  // camera id -> index into FrameState::selections
+  bool whole_maps = false;
+  int64_t sent_ns = 0;
+};
+
+struct FrameState {
+  enum class Stage { kWaitPoses, kWaitResponses };
+
+  vehicle::FrameTick tick;
+  geometry::Mat4 world_T_ego = geometry::Mat4::Identity();
+  vehicle::FrameFeatures own;
+  Stage stage = Stage::kWaitPoses;
+  int64_t started_ns = 0, requests_ns = 0;
+  double pose_wait_ms = 0, selection_ms = 0;
+  std::map<uint32_t, msg::AgentPose> poses;          // the partners' poses used, by agent
+  std::vector<CameraSelection> own_selections, selections;
+  std::map<uint32_t, PendingRequest> pending;        // by agent
+  std::map<uint32_t, std::string> outcome;           // by agent: "ok", "timeout", ...
+  std::map<uint32_t, double> latency_ms;             // request -> response, by agent
+  std::vector<CameraSamples> samples;                // accepted partner samples
+  std::vector<CameraSamples> own_samples;            // the ego's own cameras at every own hit
+};
+
+}  // namespace actformer::ego

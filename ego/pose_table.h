@@ -1,0 +1,48 @@
+#pragma once
+// The partners' recent AgentPoses, by agent and frame id, as the ego uses
+// them to pair a frame with its partners. Forged or regressing frame ids
+// cannot poison it: poses are kept only within `window` frames of the
+// ego's current frame (set by advance_to), older ones are dropped as the
+// ego moves on, and a current frame that goes backwards (a world restart)
+// clears the table. Each agent holds at most 2 * window + 1 poses, and at
+// most max_agents agents are held.
+//
+// Not thread-safe: the ego node calls it from its one thread.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+
+#include "common/core/status.h"
+#include "common/features/feature_model.h"
+#include "common/pubsub/messages.h"
+
+namespace actformer::ego {
+
+// Ok iff the pose is usable: rigid finite world_T_vehicle, 1..16 cameras
+// with distinct ids and valid calibrations, and a feature layout that
+// matches the model (dim, stride in 1..64, a known codec).
+Status validate_pose(const msg::AgentPose& pose, const features::FeatureModel& model);
+
+class PoseTable {
+ public:
+  explicit PoseTable(uint64_t window = 8, std::size_t max_agents = 256) : window_(window), max_agents_(max_agents) {}
+
+  // Stores a validated pose; an error (and nothing stored) when its frame is
+  // outside the window or the agent table is full.
+  Status add(const msg::AgentPose& pose);
+  // The ego is now at `frame`: drops poses outside the window; true if the
+  // frame went backwards and the table was cleared.
+  bool advance_to(uint64_t frame);
+  const msg::AgentPose* find(uint32_t agent, uint64_t frame) const;
+  std::size_t size() const;
+
+ private:
+  bool in_window(uint64_t frame) const;
+  uint64_t window_;
+  std::size_t max_agents_;
+  std::optional<uint64_t> current_;
+  std::map<uint32_t, std::map<uint64_t, msg::AgentPose>> poses_;
+};
+
+}  // namespace actformer::ego

@@ -1,0 +1,60 @@
+#include "sim_harness/sensors/simulated_sensors.h"
+
+#include "common/config/scenario_loader.h"
+
+namespace actformer::sim {
+
+VehicleRenderer::VehicleRenderer(const config::Scenario& scenario, uint32_t vehicle_id, std::shared_ptr<const WorldHistory> history)
+    : vehicle_id_(vehicle_id),
+      history_(std::move(history)),
+      town_(build_town(scenario.town(), scenario.seed())),
+      renderer_(town_),
+      rig_(config::camera_rig_of(scenario)),
+      names_(config::camera_names_of(scenario)) {}
+
+Result<VehicleRenderer::Rendered> VehicleRenderer::render(uint64_t frame_id) const {
+  Rendered out;
+  out.world = history_->find(frame_id);
+  if (!out.world) return Status::not_found("frame " + std::to_string(frame_id) + " is not in the world history");
+  if (out.world->actors.size() <= vehicle_id_) return Status::invalid_argument("frame lacks vehicle " + std::to_string(vehicle_id_));
+  out.world_T_vehicle = vehicle_pose_of(out.world->actors[vehicle_id_]);
+  renderer_.render_rig(rig_, out.world_T_vehicle, out.world->actors, vehicle_id_, out.buffers);
+  return out;
+}
+
+Result<vehicle::CameraFrame> SimulatedCameras::grab(const vehicle::FrameTick& tick) {
+  auto rendered = renderer_.render(tick.frame_id);
+  if (!rendered.is_ok()) return rendered.status();
+  vehicle::CameraFrame frame;
+  frame.frame_id = tick.frame_id;
+  frame.capture_stamp_ns = rendered->world->sim_time_ns;
+  frame.world_T_vehicle = rendered->world_T_vehicle;
+  for (std::size_t i = 0; i < renderer_.rig().size(); ++i) {
+    frame.cameras.push_back({static_cast<uint32_t>(i), renderer_.names()[i], renderer_.rig()[i], rendered->buffers[i].rgb});
+  }
+  return frame;
+}
+
+Result<vehicle::FrameFeatures> SimulatedSensors::capture(const vehicle::FrameTick& tick) {
+  auto rendered = renderer_.render(tick.frame_id);
+  if (!rendered.is_ok()) return rendered.status();
+  RenderedFrame input;
+  input.vehicle_id = renderer_.vehicle_id();
+  input.frame_id = tick.frame_id;
+  input.actors = &rendered->world->actors;
+  for (std::size_t i = 0; i < renderer_.rig().size(); ++i) {
+    const geometry::PinholeCamera& cam = renderer_.rig()[i];
+    input.views.push_back({static_cast<uint32_t>(i), renderer_.names()[i], cam, rendered->world_T_vehicle * cam.vehicle_T_camera,
+                           &rendered->buffers[i]});
+  }
+  auto cameras = backbone_.run(input);
+  if (!cameras.is_ok()) return cameras.status();
+  vehicle::FrameFeatures frame;
+  frame.frame_id = tick.frame_id;
+  frame.capture_stamp_ns = rendered->world->sim_time_ns;
+  frame.world_T_vehicle = rendered->world_T_vehicle;
+  frame.cameras = std::move(cameras).value();
+  return frame;
+}
+
+}  // namespace actformer::sim
