@@ -36,6 +36,7 @@ add_subdirectory(common)
 add_subdirectory(agent)
 add_subdirectory(ego)
 add_subdirectory(sim_harness)
+add_subdirectory(interop)
 
 if(ACTFORMER_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -64,3 +64,13 @@ actformer_test(actformer_e2e_tests
   DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>"
   DEPENDS actformer_launch
   TIMEOUT 400 SERIAL)
+
+# Interop with Cyclone DDS over UDP: a foreign-vendor ego against a real run.
+if(ACTFORMER_CYCLONE_FOUND)
+  actformer_test(actformer_interop_tests
+    SOURCES interop/cyclone_interop_test.cc
+    LIBS actformer_common
+    DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>" ACTFORMER_CYCLONE_PEER="$<TARGET_FILE:actformer_cyclone_peer>"
+    DEPENDS actformer_launch actformer_cyclone_peer
+    TIMEOUT 300 SERIAL)
+endif()

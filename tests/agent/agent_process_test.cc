@@ -17,34 +17,12 @@
 #include "common/sampling/pillar_samples.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 #include "sim_harness/world/world.h"
+#include "tests/support/inbox.h"
 
 namespace actformer {
 namespace {
 
-template <class T>
-class Inbox {
- public:
-  void put(uint64_t key, const T& value) {
-    std::lock_guard lock(mutex_);
-    items_[key] = value;
-    cv_.notify_all();
-  }
-  std::optional<T> wait_any(std::chrono::seconds timeout) {
-    std::unique_lock lock(mutex_);
-    if (!cv_.wait_for(lock, timeout, [&] { return !items_.empty(); })) return std::nullopt;
-    return items_.rbegin()->second;
-  }
-  std::optional<T> wait_for(uint64_t key, std::chrono::seconds timeout) {
-    std::unique_lock lock(mutex_);
-    if (!cv_.wait_for(lock, timeout, [&] { return items_.count(key) > 0; })) return std::nullopt;
-    return items_.at(key);
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::map<uint64_t, T> items_;
-};
+using testing::Inbox;
 
 TEST(AgentProcess, AnswersAHandBuiltRequestOverDds) {
   const int domain = 61;
