@@ -1,5 +1,5 @@
 #pragma once
-// Answers QueryRequests from the frames in a FrameRing (DESIGN.md section 5):
+// Answers QueryRequests from the frames in a FrameRing (docs/ARCHITECTURE.md):
 // decode each camera's mask, reproject the requested pillars with the
 // request's world_T_ego and the agent's own pose at that frame,
 // bilinear-sample the valid points, quantize, and reply. Per camera it sends

@@ -1,5 +1,5 @@
 #pragma once
-// Pose-guided selective attention fusion (DESIGN.md section 5):
+// Pose-guided selective attention fusion (docs/ARCHITECTURE.md):
 //   BEV(q) = sum_k 1/|R_kept,k(q)| sum_{i in R_kept,k(q)} I_ki sum_j Attn(q, F_ki(p_kij))
 // The normaliser counts the cameras of car k whose samples for q were
 // actually kept and fused, not the whole hit set (the reference code's

@@ -1,5 +1,5 @@
 #pragma once
-// Active selection over the partner cameras (DESIGN.md sections 4, 5): R_hit
+// Active selection over the partner cameras (docs/CONVENTIONS.md, docs/ARCHITECTURE.md): R_hit
 // by frustum rasterization, an interest score I per (cell, camera) pair of
 // R_hit only, and the kept pairs (I > eps). Two selectors:
 //   GeometricPrior (default until trained weights exist): a partner camera

@@ -1,5 +1,5 @@
 #pragma once
-// Per-camera query masks (DESIGN.md section 3): the set of active BEV cells
+// Per-camera query masks (docs/WIRE.md): the set of active BEV cells
 // of an N-cell grid, encoded as a bitset (bit q = cell q, LSB first,
 // ceil(N / 8) bytes) or as run lengths (LEB128 varints alternating unset
 // and set runs, starting with unset, summing to N), whichever is smaller.

@@ -1,5 +1,5 @@
 #pragma once
-// The ego's BEV query grid (DESIGN.md section 4): rows x cols cells over
+// The ego's BEV query grid (docs/CONVENTIONS.md): rows x cols cells over
 // [x_min, x_max] x [y_min, y_max] in the ego frame, query index h * cols + w,
 // cell centre x = x_min + (w + 0.5) dx, y = y_min + (h + 0.5) dy. Each cell
 // is a pillar of n_ref reference points at heights evenly spaced from

@@ -1,5 +1,5 @@
 #pragma once
-// R_hit per camera (DESIGN.md section 4): the BEV queries with at least one
+// R_hit per camera (docs/CONVENTIONS.md): the BEV queries with at least one
 // valid pillar point in a camera, and which of their points are valid.
 //
 // compute_camera_hits rasterizes the camera's footprint (its open frustum

@@ -1,6 +1,6 @@
 #pragma once
-// Projection of ego-frame points into one camera of one car (DESIGN.md
-// section 4). Both ego and partner build a CameraProjector from the same
+// Projection of ego-frame points into one camera of one car (docs/CONVENTIONS.md).
+// Both ego and partner build a CameraProjector from the same
 // inputs and get bit-identical results:
 //   camera_T_ego = inverse(vehicle_T_camera) * (inverse(world_T_vehicle) * world_T_ego)
 // A projected point is valid iff depth > 1e-5 and 0 < u < width and

@@ -1,5 +1,5 @@
 #pragma once
-// Rigid transforms as 4x4 homogeneous doubles (DESIGN.md section 4).
+// Rigid transforms as 4x4 homogeneous doubles (docs/CONVENTIONS.md).
 // a_T_b maps points expressed in frame b into frame a; compose as
 // a_T_c = a_T_b * b_T_c.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Publishes a node's traffic on the LinkStats topic (DESIGN.md section 3):
+// Publishes a node's traffic on the LinkStats topic (docs/WIRE.md):
 // bytes and samples sent and received per topic and peer over the last
 // window, from the bus's BandwidthMeter. publish_window() sends one window;
 // start() does so every `period` on a thread of its own until destroyed.

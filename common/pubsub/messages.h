@@ -1,6 +1,6 @@
 #pragma once
-// The DDS topic types (generated from idl/) and the topics of DESIGN.md
-// section 3, each bound to its message type and QoS profile.
+// The DDS topic types (generated from idl/) and the topics of docs/WIRE.md,
+// each bound to its message type and QoS profile.
 
 #include "actformer/msg/agent_pose.h"
 #include "actformer/msg/detections.h"

@@ -1,7 +1,7 @@
 #pragma once
 // Bilinear sampling of a feature map at image-pixel coordinates with
 // torch.nn.functional.grid_sample(align_corners=False, padding_mode='zeros')
-// semantics (DESIGN.md section 4): the image point (u, v) maps to the
+// semantics (docs/CONVENTIONS.md): the image point (u, v) maps to the
 // feature coordinate (u / stride - 0.5, v / stride - 0.5); the four
 // neighbouring feature pixels are blended by their bilinear weights, and a
 // neighbour outside the map contributes zero.

@@ -1,6 +1,6 @@
 #pragma once
-// ActFormer's selection head, evaluated the scalable way (DESIGN.md
-// section 5). The first layer is split, W1 [q; pe] = W1q q + W1p pe, so the
+// ActFormer's selection head, evaluated the scalable way (docs/ARCHITECTURE.md).
+// The first layer is split, W1 [q; pe] = W1q q + W1p pe, so the
 // per-query part (W1q q, once per cell) and the per-camera part (W1p pe + b1,
 // once per camera) are computed once and pairs cost one hidden-width pass
 // (with ReLU) or, without ReLU, one scalar add: the head collapses to
