@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   CLI::App app{"ActFormer-DDS partner agent"};
   agent::AgentOptions options;
   std::string scenario_name = sim::kDefaultScenario, model_path, backbone_kind = "sim", onnx_path;
-  double linger_s = 3.0;
+  double linger_s = 3.0, no_world_exit_s = 300;
   app.add_option("--id", options.agent_id, "connected vehicle index of this agent (1..N-1; 0 is the ego)")->required();
   app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
   app.add_option("--model", model_path, "feature model file (default: built-in model)");
@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
   app.add_option("--ring", options.ring_frames, "frames of features to keep")->check(CLI::Range(1, 64));
   app.add_option("--egos", options.egos, "ego ids to open response topics for up front");
   app.add_option("--linger", linger_s, "seconds to keep serving after the last frame");
+  app.add_option("--no-world-exit", no_world_exit_s, "exit with 3 when no frame arrived for this many seconds (0: never)")
+      ->check(CLI::NonNegativeNumber);
   pubsub::TransportOptions transport;
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
@@ -95,8 +97,19 @@ int main(int argc, char** argv) {
   pubsub::install_stop_handlers();
   spdlog::info("{} up: scenario '{}', {} cameras", name, scenario->name(), scenario->rig().camera_size());
   auto last_frame_at = std::chrono::steady_clock::time_point::max();
+  auto last_progress = std::chrono::steady_clock::now();
+  uint64_t frames_seen = 0;
+  int exit_code = 0;
   while (!pubsub::stop_requested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (const uint64_t accepted = (*feed)->accepted(); accepted != frames_seen) {
+      frames_seen = accepted;
+      last_progress = std::chrono::steady_clock::now();
+    } else if (no_world_exit_s > 0 && std::chrono::steady_clock::now() - last_progress > std::chrono::duration<double>(no_world_exit_s)) {
+      spdlog::error("{}: no frame from the world for {} s; exiting", name, no_world_exit_s);
+      exit_code = 3;
+      break;
+    }
     if ((*node)->saw_last_frame() && last_frame_at == std::chrono::steady_clock::time_point::max()) {
       last_frame_at = std::chrono::steady_clock::now();
     }
@@ -107,5 +120,5 @@ int main(int argc, char** argv) {
                c.frames.load(), c.frames_skipped.load(), (*feed)->rejected(), c.requests.load(),
                (*node)->server().count(msg::RESPONSE_OK), c.handler_exceptions.load());
   if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), name, transport.traffic_json);
-  return 0;
+  return exit_code;
 }

@@ -50,7 +50,7 @@ void AgentNode::on_request(const msg::QueryRequest& request) {
 }
 
 void AgentNode::perceive(const vehicle::FrameTick& tick) {
-  guarded("agent " + std::to_string(options_.agent_id) + " frame", counters_.handler_exceptions, [&] {
+  guarded("agent frame", counters_.handler_exceptions, [&] {
     auto features = sensors_->capture(tick);
     if (!features.is_ok()) {
       ++counters_.capture_failures;
@@ -66,7 +66,7 @@ void AgentNode::perceive(const vehicle::FrameTick& tick) {
 }
 
 void AgentNode::serve(const msg::QueryRequest& request) {
-  guarded("agent " + std::to_string(options_.agent_id) + " request", counters_.handler_exceptions, [&] {
+  guarded("agent request", counters_.handler_exceptions, [&] {
     ++counters_.requests;
     const msg::FeatureResponse response = server_.serve(request, ring_);
     pubsub::Publisher<msg::FeatureResponse>* writer = response_writer(request.ego_id());

@@ -90,7 +90,13 @@ msg::FeatureResponse RequestServer::serve(const msg::QueryRequest& request, cons
   }
   const geometry::BevGridSpec grid = protocol::from_msg(request.bev());
   if (Status s = grid.validate(); !s.is_ok()) return error(request, msg::RESPONSE_BAD_REQUEST, s.message());
-  if (request.codec() > msg::CODEC_INT8) return error(request, msg::RESPONSE_BAD_REQUEST, "unknown feature codec");
+  if (grid.num_cells() > limits_.max_cells || grid.n_ref > limits_.max_ref_points) {
+    return error(request, msg::RESPONSE_OVER_LIMIT,
+                 "grid of " + std::to_string(grid.num_cells()) + " cells x " + std::to_string(grid.n_ref) +
+                     " points exceeds this agent's limit of " + std::to_string(limits_.max_cells) + " cells x " +
+                     std::to_string(limits_.max_ref_points) + " points");
+  }
+  if (static_cast<uint32_t>(request.codec()) > msg::CODEC_INT8) return error(request, msg::RESPONSE_BAD_REQUEST, "unknown feature codec");
   const std::shared_ptr<const FrameFeatures> frame = ring.find(request.frame_id());
   if (!frame) {
     const auto span = ring.span();

@@ -17,11 +17,21 @@
 
 namespace actformer::agent {
 
-inline constexpr int kNumResponseStatus = msg::RESPONSE_BAD_REQUEST + 1;
+inline constexpr int kNumResponseStatus = msg::RESPONSE_OVER_LIMIT + 1;
+
+// What one request may cost. A request over a limit gets
+// RESPONSE_OVER_LIMIT before any mask is decoded: the work (projections)
+// and memory (points, samples) of a request grow with cells x n_ref per
+// camera, and the cameras are this agent's own (each at most once), so
+// these two bounds cap both. The defaults admit a 512 x 512 grid.
+struct RequestLimits {
+  int max_cells = 512 * 512;
+  int max_ref_points = 8;
+};
 
 class RequestServer {
  public:
-  explicit RequestServer(uint32_t agent_id) : agent_id_(agent_id) {}
+  explicit RequestServer(uint32_t agent_id, RequestLimits limits = {}) : agent_id_(agent_id), limits_(limits) {}
 
   msg::FeatureResponse serve(const msg::QueryRequest& request, const vehicle::FrameRing& ring);
   uint64_t count(msg::ResponseStatus status) const { return counts_[status].load(); }
@@ -30,6 +40,7 @@ class RequestServer {
   msg::FeatureResponse error(const msg::QueryRequest& request, msg::ResponseStatus status, const std::string& reason);
 
   uint32_t agent_id_;
+  RequestLimits limits_;
   std::array<std::atomic<uint64_t>, kNumResponseStatus> counts_{};
 };
 

@@ -19,6 +19,7 @@
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/dds/transport_cli.h"
 #include "common/pubsub/link_stats_publisher.h"
+#include "common/config/config_file.h"
 #include "common/config/scenario_loader.h"
 #include "ego/ego_node.h"
 #include "ego/frame_recorder.h"
@@ -73,9 +74,9 @@ int main(int argc, char** argv) {
   options.codec = codec == "fp32" ? msg::CODEC_FP32 : codec == "int8" ? msg::CODEC_INT8 : msg::CODEC_FP16;
   if (!weights_path.empty()) {
     config::SelectorWeights weights;
-    std::ifstream in(weights_path, std::ios::binary);
-    if (!in || !weights.ParseFromIstream(&in)) {
-      spdlog::error("{}: cannot read SelectorWeights", weights_path);
+    auto bytes = config::read_config_file(weights_path);
+    if (!bytes.is_ok() || !weights.ParseFromString(*bytes)) {
+      spdlog::error("{}: cannot read SelectorWeights{}", weights_path, bytes.is_ok() ? "" : ": " + bytes.status().message());
       return 2;
     }
     auto mlp = selection::ActiveMlp::create(weights);

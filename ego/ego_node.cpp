@@ -91,7 +91,7 @@ Status EgoNode::open() {
 
 void EgoNode::guard(const char* what, const std::function<void()>& handler) {
   const uint64_t before = counters_.handler_exceptions;
-  guarded(std::string("ego: ") + what, counters_.handler_exceptions, handler);
+  guarded(what, counters_.handler_exceptions, handler);
   if (counters_.handler_exceptions != before) frame_.reset();  // a frame left half-done is not finished
 }
 
@@ -139,10 +139,16 @@ void EgoNode::on_pose(const msg::AgentPose& pose) {
   guard("pose", [&] {
     if (pose.agent_id() == options_.ego_id) return;
     Status s = validate_pose(pose, options_.model);
-    if (s.is_ok()) s = poses_.add(pose);
-    if (!s.is_ok()) {
+    auto added = s.is_ok() ? poses_.add(pose) : Result<PoseTable::Added>(s);
+    if (!added.is_ok()) {
       ++counters_.partner_outcomes["bad_pose"];
-      spdlog::warn("ego: pose of agent {} for frame {} rejected: {}", pose.agent_id(), pose.frame_id(), s.message());
+      spdlog::warn("ego: pose of agent {} for frame {} rejected: {}", pose.agent_id(), pose.frame_id(), added.status().message());
+      return;
+    }
+    if (*added == PoseTable::Added::kHeldAside) {
+      ++counters_.partner_outcomes["pose_out_of_window"];
+      spdlog::warn("ego: pose of agent {} for frame {} is far from frame {}; held aside", pose.agent_id(), pose.frame_id(),
+                   frame_ ? frame_->tick.frame_id : 0);
       return;
     }
     if (frame_ && frame_->stage == FrameState::Stage::kWaitPoses) advance();

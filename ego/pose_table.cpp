@@ -30,17 +30,22 @@ bool PoseTable::in_window(uint64_t frame) const {
   return frame >= low && frame - low <= 2 * window_;
 }
 
-Status PoseTable::add(const msg::AgentPose& pose) {
-  if (!in_window(pose.frame_id())) {
-    return Status::invalid_argument("frame " + std::to_string(pose.frame_id()) + " is more than " + std::to_string(window_) +
-                                    " frames from the ego's frame " + std::to_string(*current_));
+Result<PoseTable::Added> PoseTable::add(const msg::AgentPose& pose) {
+  const uint32_t agent = pose.agent_id();
+  if (!poses_.count(agent) && !aside_.count(agent) && poses_.size() + aside_.size() >= max_agents_) {
+    return Status::invalid_argument("too many agents");
   }
-  if (!poses_.count(pose.agent_id()) && poses_.size() >= max_agents_) return Status::invalid_argument("too many agents");
-  auto& history = poses_[pose.agent_id()];
+  if (!in_window(pose.frame_id())) {
+    auto& held = aside_[agent];
+    held.push_back(pose);
+    while (held.size() > per_agent()) held.pop_front();
+    return Added::kHeldAside;
+  }
+  auto& history = poses_[agent];
   history[pose.frame_id()] = pose;
   // Before the first frame there is no window: keep the newest few.
-  while (history.size() > 2 * window_ + 1) history.erase(history.begin());
-  return Status::ok();
+  while (history.size() > per_agent()) history.erase(history.begin());
+  return Added::kUsable;
 }
 
 bool PoseTable::advance_to(uint64_t frame) {
@@ -51,6 +56,20 @@ bool PoseTable::advance_to(uint64_t frame) {
     auto& history = agent->second;
     for (auto it = history.begin(); it != history.end();) it = in_window(it->first) ? std::next(it) : history.erase(it);
     agent = history.empty() ? poses_.erase(agent) : std::next(agent);
+  }
+  for (auto agent = aside_.begin(); agent != aside_.end();) {
+    auto& held = agent->second;
+    for (auto it = held.begin(); it != held.end();) {
+      if (!in_window(it->frame_id())) {
+        ++it;
+        continue;
+      }
+      auto& history = poses_[agent->first];
+      history[it->frame_id()] = *it;
+      while (history.size() > per_agent()) history.erase(history.begin());
+      it = held.erase(it);
+    }
+    agent = held.empty() ? aside_.erase(agent) : std::next(agent);
   }
   return restarted;
 }
@@ -65,6 +84,7 @@ const msg::AgentPose* PoseTable::find(uint32_t agent, uint64_t frame) const {
 std::size_t PoseTable::size() const {
   std::size_t n = 0;
   for (const auto& [agent, history] : poses_) n += history.size();
+  for (const auto& [agent, held] : aside_) n += held.size();
   return n;
 }
 

@@ -1,15 +1,19 @@
 #pragma once
 // The partners' recent AgentPoses, by agent and frame id, as the ego uses
 // them to pair a frame with its partners. Forged or regressing frame ids
-// cannot poison it: poses are kept only within `window` frames of the
-// ego's current frame (set by advance_to), older ones are dropped as the
-// ego moves on, and a current frame that goes backwards (a world restart)
-// clears the table. Each agent holds at most 2 * window + 1 poses, and at
-// most max_agents agents are held.
+// cannot poison it: only poses within `window` frames of the ego's current
+// frame (set by advance_to) are usable, older ones are dropped as the ego
+// moves on, and a current frame that goes backwards (a world restart)
+// clears them. A pose outside the window is held aside, the newest few by
+// arrival per agent, and becomes usable only if the ego's frame comes
+// within its window (partners often see a restarted world's first frame
+// before the ego does). Each agent holds at most 2 * window + 1 usable and
+// as many held-aside poses; at most max_agents agents are held.
 //
 // Not thread-safe: the ego node calls it from its one thread.
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 
@@ -28,9 +32,9 @@ class PoseTable {
  public:
   explicit PoseTable(uint64_t window = 8, std::size_t max_agents = 256) : window_(window), max_agents_(max_agents) {}
 
-  // Stores a validated pose; an error (and nothing stored) when its frame is
-  // outside the window or the agent table is full.
-  Status add(const msg::AgentPose& pose);
+  enum class Added { kUsable, kHeldAside };
+  // Stores a validated pose; an error (nothing stored) when the agent table is full.
+  Result<Added> add(const msg::AgentPose& pose);
   // The ego is now at `frame`: drops poses outside the window; true if the
   // frame went backwards and the table was cleared.
   bool advance_to(uint64_t frame);
@@ -42,7 +46,9 @@ class PoseTable {
   uint64_t window_;
   std::size_t max_agents_;
   std::optional<uint64_t> current_;
+  std::size_t per_agent() const { return static_cast<std::size_t>(2 * window_ + 1); }
   std::map<uint32_t, std::map<uint64_t, msg::AgentPose>> poses_;
+  std::map<uint32_t, std::deque<msg::AgentPose>> aside_;  // by arrival, newest last
 };
 
 }  // namespace actformer::ego

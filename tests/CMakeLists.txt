@@ -27,7 +27,8 @@ endfunction()
 actformer_test(actformer_unit_tests
   SOURCES unit/projection_test.cc unit/hit_set_test.cc unit/bilinear_sampler_test.cc unit/geometry_validation_test.cc
           unit/bandwidth_meter_test.cc unit/inproc_bus_test.cc unit/onnx_backbone_test.cc
-  LIBS actformer_vehicle ${OpenCV_LIBS})
+          unit/hostile_input_test.cc
+  LIBS actformer_vehicle actformer_config ${OpenCV_LIBS})
 
 # Integration tests over real Fast DDS (several processes where it matters).
 actformer_test(actformer_dds_tests

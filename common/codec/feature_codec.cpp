@@ -55,6 +55,14 @@ EncodedFeatures encode_features(msg::FeatureCodec codec, const float* values, st
 
 Result<std::vector<float>> decode_features(msg::FeatureCodec codec, const std::vector<uint8_t>& payload,
                                            const std::vector<float>& scales, std::size_t n, int channels) {
+  if (static_cast<uint32_t>(codec) > msg::CODEC_INT8) {
+    return Status::invalid_argument("unknown feature codec " + std::to_string(static_cast<int64_t>(codec)));
+  }
+  if (channels <= 0) return Status::invalid_argument("feature vectors need at least one channel");
+  if (n > payload.size()) {  // every codec spends at least one byte per value: also keeps n * channels from overflowing
+    return Status::invalid_argument(std::string(codec_name(codec)) + " payload of " + std::to_string(payload.size()) +
+                                    " bytes cannot hold " + std::to_string(n) + " vectors");
+  }
   const std::size_t count = n * static_cast<std::size_t>(channels);
   if (payload.size() != count * bytes_per_value(codec)) {
     return Status::invalid_argument(std::string(codec_name(codec)) + " payload has " + std::to_string(payload.size()) +

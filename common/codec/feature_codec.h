@@ -20,8 +20,8 @@ struct EncodedFeatures {
 
 // `values` holds n * channels floats, vector-major.
 EncodedFeatures encode_features(msg::FeatureCodec codec, const float* values, std::size_t n, int channels);
-// Fails if the payload or scales do not hold exactly n vectors of `channels`,
-// or if a decoded value is not finite.
+// Fails if the codec is unknown, if the payload or scales do not hold
+// exactly n vectors of `channels`, or if a decoded value is not finite.
 Result<std::vector<float>> decode_features(msg::FeatureCodec codec, const std::vector<uint8_t>& payload,
                                            const std::vector<float>& scales, std::size_t n, int channels);
 std::size_t bytes_per_value(msg::FeatureCodec codec);

@@ -49,7 +49,7 @@ Result<std::vector<uint32_t>> decode_runs(const std::vector<uint8_t>& data, uint
   while (pos < data.size()) {
     uint64_t run = 0;
     if (!get_varint(data, pos, run)) return Status::invalid_argument("run-length mask has a truncated varint");
-    if (cell + run > num_cells) return Status::invalid_argument("run-length mask runs past the grid");
+    if (run > num_cells - cell) return Status::invalid_argument("run-length mask runs past the grid");  // cell <= num_cells: no wrap
     if (set) {
       for (uint64_t i = 0; i < run; ++i) cells.push_back(static_cast<uint32_t>(cell + i));
     }

@@ -11,7 +11,7 @@ foreach(proto scenario model selector record)
   list(APPEND PROTO_SOURCES ${PROTO_OUT}/${proto}.pb.cc)
 endforeach()
 
-add_library(actformer_config STATIC ${PROTO_SOURCES} scenario_loader.cpp record_io.cpp ../features/feature_model.cpp ../selection/active_mlp.cpp)
+add_library(actformer_config STATIC ${PROTO_SOURCES} scenario_loader.cpp config_file.cpp record_io.cpp ../features/feature_model.cpp ../selection/active_mlp.cpp)
 target_include_directories(actformer_config SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(actformer_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(actformer_config PUBLIC protobuf::libprotobuf actformer_common)

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <fstream>
 #include <set>
+
+#include "common/config/config_file.h"
 #include <sstream>
 
 namespace actformer::config {
@@ -155,11 +157,9 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& sour
 }
 
 Result<Scenario> load_scenario_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Status::io(path + ": cannot open");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path);
+  auto text = read_config_file(path);
+  if (!text.is_ok()) return text.status();
+  return parse_scenario(*text, path);
 }
 
 uint64_t scenario_digest(const Scenario& full) {

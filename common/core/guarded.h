@@ -6,14 +6,14 @@
 
 #include <atomic>
 #include <exception>
-#include <string>
+#include <string_view>
 
 #include <spdlog/spdlog.h>
 
 namespace actformer {
 
 template <class F>
-void guarded(const std::string& what, std::atomic<uint64_t>& exceptions, F&& handler) noexcept {
+void guarded(std::string_view what, std::atomic<uint64_t>& exceptions, F&& handler) noexcept {
   try {
     handler();
   } catch (const std::exception& e) {

@@ -1,5 +1,7 @@
 #include "common/features/feature_model.h"
 
+#include "common/config/config_file.h"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -70,12 +72,10 @@ Result<FeatureModel> make_feature_model(config::FeatureModel config, const std::
 
 Result<FeatureModel> load_feature_model(const std::string& path) {
   if (path.empty()) return make_feature_model(config::FeatureModel(), "default model");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::io(path + ": cannot open");
-  std::stringstream bytes;
-  bytes << in.rdbuf();
+  auto bytes = config::read_config_file(path);
+  if (!bytes.is_ok()) return bytes.status();
   config::FeatureModel config;
-  if (!google::protobuf::TextFormat::ParseFromString(bytes.str(), &config) && !config.ParseFromString(bytes.str())) {
+  if (!google::protobuf::TextFormat::ParseFromString(*bytes, &config) && !config.ParseFromString(*bytes)) {
     return Status::invalid_argument(path + ": neither Protobuf text nor binary FeatureModel");
   }
   return make_feature_model(std::move(config), path);

@@ -103,6 +103,7 @@ const char* response_status_name(msg::ResponseStatus status) {
     case msg::RESPONSE_NON_FINITE_POSE: return "non_finite_pose";
     case msg::RESPONSE_WRONG_TARGET: return "wrong_target";
     case msg::RESPONSE_BAD_REQUEST: return "bad_request";
+    case msg::RESPONSE_OVER_LIMIT: return "over_limit";
   }
   return "unknown";
 }

@@ -1,5 +1,7 @@
 #include "common/pubsub/bus.h"
 
+#include "common/core/guarded.h"
+
 namespace actformer::pubsub {
 
 Status CountingWriter::write(const void* sample) {
@@ -16,7 +18,7 @@ RawCallback Bus::counting_callback(const TopicSpec& spec, RawCallback inner) {
                                                                               const SampleInfo& info) {
     meter_.record(accounting::Direction::kReceived, topic, info.source, type->frame_id(sample),
                   type->serialized_size(sample));
-    inner(sample, info);
+    guarded(topic, callback_exceptions_, [&] { inner(sample, info); });
   };
 }
 

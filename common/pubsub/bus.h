@@ -5,8 +5,11 @@
 // bus's BandwidthMeter, whatever the backend.
 //
 // Callbacks run on a backend thread (DDS) or inside InProcessHub::drain();
-// the sample reference is valid for the duration of the callback only.
+// the sample reference is valid for the duration of the callback only. A
+// callback that throws is counted (callback_exceptions()) and logged; the
+// subscription keeps delivering.
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -121,6 +124,7 @@ class Bus {
   }
 
   const std::string& node_name() const { return node_name_; }
+  uint64_t callback_exceptions() const { return callback_exceptions_; }
   accounting::BandwidthMeter& meter() { return meter_; }
   const accounting::BandwidthMeter& meter() const { return meter_; }
 
@@ -133,6 +137,7 @@ class Bus {
 
   std::string node_name_;
   accounting::BandwidthMeter meter_;
+  std::atomic<uint64_t> callback_exceptions_{0};
 };
 
 }  // namespace actformer::pubsub

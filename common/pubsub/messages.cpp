@@ -1,5 +1,8 @@
 #include "common/pubsub/messages.h"
 
+#include <atomic>
+#include <cstring>
+#include <limits>
 #include <mutex>
 
 #include <fastdds/rtps/common/InstanceHandle.h>
@@ -14,6 +17,28 @@
 
 namespace actformer::pubsub {
 namespace {
+
+// The generated type support with a deserializer that never throws: the
+// generated one catches only NotEnoughMemoryException, so any other Fast CDR
+// exception (a boolean byte other than 0 or 1, say) or a bad_alloc from a
+// forged sequence length would escape into the transport's thread. A
+// malformed sample is dropped and counted instead.
+template <class DdsType>
+class GuardedDdsType final : public DdsType {
+ public:
+  explicit GuardedDdsType(std::atomic<uint64_t>* malformed) : malformed_(malformed) {}
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    try {
+      if (DdsType::deserialize(payload, data)) return true;
+    } catch (...) {
+    }
+    ++*malformed_;
+    return false;
+  }
+
+ private:
+  std::atomic<uint64_t>* malformed_;
+};
 
 template <class T, class DdsType>
 class GeneratedTypeSupport final : public TypeSupport {
@@ -50,7 +75,17 @@ class GeneratedTypeSupport final : public TypeSupport {
   std::shared_ptr<void> clone(const void* sample) const override {
     return std::make_shared<T>(*static_cast<const T*>(sample));
   }
-  eprosima::fastdds::dds::TopicDataType* new_dds_type() const override { return new DdsType(); }
+  eprosima::fastdds::dds::TopicDataType* new_dds_type() const override { return new GuardedDdsType<DdsType>(&malformed_); }
+
+  bool deserialize(const uint8_t* bytes, std::size_t size, void* sample) const override {
+    if (size > std::numeric_limits<uint32_t>::max()) return false;
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(size));
+    if (size > 0) std::memcpy(payload.data, bytes, size);
+    payload.length = static_cast<uint32_t>(size);
+    GuardedDdsType<DdsType> type(&malformed_);
+    return type.deserialize(&payload, sample);
+  }
+  uint64_t malformed_samples() const override { return malformed_; }
 
  private:
   std::string name_;
@@ -58,6 +93,7 @@ class GeneratedTypeSupport final : public TypeSupport {
   // but do not modify the type object.
   mutable DdsType dds_type_;
   mutable std::mutex key_mutex_;
+  mutable std::atomic<uint64_t> malformed_{0};
 };
 
 }  // namespace

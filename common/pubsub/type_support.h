@@ -33,8 +33,14 @@ class TypeSupport {
   virtual std::optional<std::string> key(const void* sample) const = 0;
   virtual std::shared_ptr<void> create() const = 0;
   virtual std::shared_ptr<void> clone(const void* sample) const = 0;
-  // A new Fast DDS type support object; the caller takes ownership.
+  // A new Fast DDS type support object; the caller takes ownership. Its
+  // deserializer never throws: a malformed sample is dropped and counted.
   virtual eprosima::fastdds::dds::TopicDataType* new_dds_type() const = 0;
+  // Deserializes one serialized sample (encapsulation header first) exactly
+  // as a DDS reader does; false (and counted) if it is malformed.
+  virtual bool deserialize(const uint8_t* bytes, std::size_t size, void* sample) const = 0;
+  // Samples of this type dropped as malformed, by every reader in the process.
+  virtual uint64_t malformed_samples() const = 0;
 };
 
 template <class T>

@@ -4,6 +4,9 @@ namespace actformer::vehicle {
 
 void FrameRing::push(std::shared_ptr<const FrameFeatures> frame) {
   std::lock_guard lock(mutex_);
+  // A frame id not newer than the newest held: the world restarted. Old
+  // frames must not answer for new ones with the same id.
+  if (!frames_.empty() && frame->frame_id <= frames_.back()->frame_id) frames_.clear();
   frames_.push_back(std::move(frame));
   while (frames_.size() > capacity_) frames_.pop_front();
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The last `capacity` frames of features, newest last. Thread-safe; frames
 // are shared immutable snapshots, so a request keeps its frame alive while
-// being served even if the ring moves on.
+// being served even if the ring moves on. Pushing a frame whose id is not
+// newer than the newest held (a world restart) empties the ring first.
 
 #include <deque>
 #include <memory>

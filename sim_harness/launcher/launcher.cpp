@@ -10,6 +10,7 @@
 #include <thread>
 
 #include <google/protobuf/text_format.h>
+#include <spdlog/spdlog.h>
 
 #include "common/accounting/traffic_report.h"
 #include "common/config/record_io.h"
@@ -22,6 +23,8 @@ namespace actformer::launcher {
 namespace fs = std::filesystem;
 namespace {
 
+using Children = std::vector<std::pair<std::string, process::ChildProcess>>;
+
 using Clock = std::chrono::steady_clock;
 
 std::string find_binary(const std::string& bin_dir, const std::string& name) {
@@ -32,13 +35,43 @@ std::string find_binary(const std::string& bin_dir, const std::string& name) {
   return (fs::path(bin_dir) / name).string();
 }
 
-void stop_all(std::vector<std::pair<std::string, process::ChildProcess>>& children) {
+void stop_all(Children& children) {
   for (auto& [name, child] : children) child.signal(SIGTERM);
   const auto deadline = Clock::now() + std::chrono::seconds(5);
   for (auto& [name, child] : children) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
     if (!child.wait_for(std::max(left, std::chrono::milliseconds(1)))) child.signal(SIGKILL);
   }
+}
+
+// The world waits this long for a FrameDone in lockstep; the launcher's grace
+// for the world to follow the other children must cover it.
+constexpr int kLockstepTimeoutS = 10;
+constexpr int kWorldGraceS = kLockstepTimeoutS + 5;
+
+// Why the run failed, or "" while it is healthy. A child that exits non-zero
+// is named. Children that end cleanly before the world are fine (they stop
+// after the last frame they saw) as long as the world follows within its
+// grace; if it does not, the world is the one that is stuck.
+std::string check_children(Children& children, bool world_done, bool all_frames_done,
+                           std::optional<std::chrono::steady_clock::time_point>& early_exit, const std::string& out_dir) {
+  for (auto& [name, child] : children) {
+    const auto code = child.wait_for(std::chrono::milliseconds(0));
+    if (code && *code != 0) return name + " exited with " + std::to_string(*code) + " (see " + out_dir + "/" + name + ".log)";
+  }
+  for (auto& [name, child] : children) {
+    if (world_done || all_frames_done || !child.wait_for(std::chrono::milliseconds(0))) continue;
+    if (!early_exit) {
+      early_exit = std::chrono::steady_clock::now();
+      spdlog::info("launcher: {} ended before the world; waiting up to {} s for the world", name, kWorldGraceS);
+    }
+    if (std::chrono::steady_clock::now() - *early_exit > std::chrono::seconds(kWorldGraceS)) {
+      return "the world did not finish within " + std::to_string(kWorldGraceS) + " s after " + name +
+             " ended (see " + out_dir + "/world.log)";
+    }
+    break;
+  }
+  return "";
 }
 
 }  // namespace
@@ -82,7 +115,7 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
   auto progress = (*bus)->subscribe(pubsub::topics::kFrameDone, [&](const msg::FrameDone&, const pubsub::SampleInfo&) { ++done; });
   if (!progress.is_ok()) return progress.status();
 
-  std::vector<std::pair<std::string, process::ChildProcess>> children;
+  Children children;
   auto start = [&](const std::string& name, std::vector<std::string> args) -> Status {
     args.insert(args.end(), {"--traffic-json", spec.out_dir + "/" + name + ".traffic.json"});
     auto child = process::ChildProcess::spawn(args, spec.out_dir + "/" + name + ".log");
@@ -109,7 +142,7 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
     for (int k = 1; k <= agents; ++k) expected += ",agent_" + std::to_string(k);
     std::vector<std::string> world = with_common({find_binary(spec.bin_dir, "actformer_world"), "--wait-for", expected,
                                                   "--start-timeout", "60"});
-    if (spec.lockstep) world.push_back("--lockstep");
+    if (spec.lockstep) world.insert(world.end(), {"--lockstep", "--lockstep-timeout", std::to_string(kLockstepTimeoutS)});
     started = start("world", world);
   }
   if (!started.is_ok()) {
@@ -140,18 +173,7 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
     }
     // The world first: the others may end just before it does.
     if (!world_done && children[world_index].second.wait_for(std::chrono::milliseconds(0)) == 0) world_done = true;
-    for (std::size_t i = 0; i < children.size() && failure.empty(); ++i) {
-      const auto code = children[i].second.wait_for(std::chrono::milliseconds(0));
-      if (!code) continue;
-      if (*code != 0) {
-        failure = children[i].first + " exited with " + std::to_string(*code);
-      } else if (!world_done && done < static_cast<uint64_t>(frames)) {
-        // Ending just before the world is fine; give the world a few seconds to follow.
-        if (!early_exit) early_exit = Clock::now();
-        if (Clock::now() - *early_exit > std::chrono::seconds(5)) failure = children[i].first + " exited before the last frame";
-      }
-      if (!failure.empty()) failure += " (see " + spec.out_dir + "/" + children[i].first + ".log)";
-    }
+    failure = check_children(children, world_done, done >= static_cast<uint64_t>(frames), early_exit, spec.out_dir);
     if (world_done && children[ego_index].second.wait_for(std::chrono::milliseconds(0)) == 0) break;
   }
   if (tty) std::fprintf(stderr, "\n");

@@ -97,3 +97,17 @@ TEST(AgentProcess, AnswersAHandBuiltRequestOverDds) {
 
 }  // namespace
 }  // namespace actformer
+
+namespace actformer {
+namespace {
+
+TEST(AgentProcess, ExitsWhenNoWorldEverAppears) {
+  // Once: an agent without a world waited forever.
+  auto agent = process::ChildProcess::spawn({ACTFORMER_AGENT, "--id", "1", "--domain", "67", "--no-world-exit", "1"},
+                                            ::testing::TempDir() + "/agent_no_world.log");
+  ASSERT_TRUE(agent.is_ok());
+  EXPECT_EQ(agent->wait_for(std::chrono::seconds(30)), 3);
+}
+
+}  // namespace
+}  // namespace actformer

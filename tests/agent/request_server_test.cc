@@ -266,3 +266,33 @@ TEST_F(RequestServing, OneAgentServesSeveralEgos) {
 
 }  // namespace
 }  // namespace actformer::testing
+
+namespace actformer::testing {
+namespace {
+
+TEST_F(RequestServing, RequestsThatWouldCostTooMuchAreRefusedBeforeAnyWork) {
+  // Once: a 6-byte run-length "all set" mask on a 4096 x 4096 grid with 8
+  // reference points made the agent project 134M points (> 1 GB) per camera.
+  geometry::BevGridSpec huge = config::bev_grid_of(scenario_);
+  huge.rows = huge.cols = 4096;
+  huge.n_ref = 8;
+  msg::QueryRequest request = protocol::make_query_request(header(40), huge, {});
+  std::vector<msg::CameraMask> masks;
+  for (uint32_t cam = 0; cam < 6; ++cam) {
+    msg::CameraMask mask;
+    mask.camera_id(cam);
+    mask.encoding(msg::MASK_RUN_LENGTH);
+    mask.data({0x00, 0x80, 0x80, 0x80, 0x08});  // unset 0, set 2^24 = every cell
+    masks.push_back(mask);
+  }
+  request.cameras(masks);
+  const msg::FeatureResponse& r = ask(request);
+  EXPECT_EQ(r.status(), msg::RESPONSE_OVER_LIMIT);
+  EXPECT_NE(r.reason().find("cells"), std::string::npos) << r.reason();
+  EXPECT_EQ(node_->server().count(msg::RESPONSE_OVER_LIMIT), 1u);
+  // A good request right after is still served.
+  EXPECT_EQ(ask(protocol::make_query_request(header(41), config::bev_grid_of(scenario_), {{0, {5}}})).status(), msg::RESPONSE_OK);
+}
+
+}  // namespace
+}  // namespace actformer::testing

@@ -238,6 +238,19 @@ TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
          r.cameras(cams);
        },
        "rejected:unexpected_camera"},
+      {[](msg::FeatureResponse& r) {
+         auto cams = r.cameras();
+         cams[0].codec(static_cast<msg::FeatureCodec>(7));  // once: SIGSEGV in the int8 path
+         r.cameras(cams);
+       },
+       "rejected:unknown_codec"},
+      {[](msg::FeatureResponse& r) {
+         auto cams = r.cameras();
+         cams[0].layout(static_cast<msg::PayloadLayout>(9));
+         r.cameras(cams);
+       },
+       "rejected:unknown_layout"},
+      {[](msg::FeatureResponse& r) { r.status(static_cast<msg::ResponseStatus>(99)); }, "error:unknown"},
       {[](msg::FeatureResponse& r) { r.request_id(r.request_id() + 1000); }, "timeout"},  // stray: not ours
   };
   for (const Case& c : cases) {
@@ -250,6 +263,87 @@ TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
     }
   }
   EXPECT_EQ(ego_->counters().stray_responses, 1u);
+}
+
+TEST_F(EgoProtocol, ForgedFarFuturePosesDoNotSilenceAPartner) {
+  // Once: eight well-formed poses of agent 1 with frame ids near 2^62 filled
+  // its 8-entry history (largest ids kept) and agent 1 was "no_pose" for
+  // the rest of the run.
+  pubsub::InProcessBus agent2_bus{"agent_2", hub_}, forger{"forger", hub_};
+  auto a1 = make_agent(agent1_bus_, 1);
+  auto a2 = make_agent(agent2_bus, 2);
+  run_frame();
+  ASSERT_EQ(outcome_of(1), "ok");
+  msg::AgentPose forged;
+  auto real = *forger.subscribe(pubsub::topics::kAgentPose, [&](const msg::AgentPose& p, const pubsub::SampleInfo&) {
+    if (p.agent_id() == 1) forged = p;
+  });
+  run_frame();
+  auto poses = *forger.publisher(pubsub::topics::kAgentPose);
+  for (uint64_t k = 0; k < 8; ++k) {
+    forged.frame_id((1ull << 62) + k);
+    ASSERT_TRUE(poses.write(forged).is_ok());
+  }
+  hub_->drain();
+  EXPECT_EQ(ego_->counters().partner_outcomes.at("pose_out_of_window"), 8u);
+  for (int f = 0; f < 5; ++f) {
+    run_frame();
+    EXPECT_EQ(outcome_of(1), "ok") << "frame " << f << " after the forgery";
+    EXPECT_EQ(outcome_of(2), "ok");
+  }
+}
+
+TEST_F(EgoProtocol, PartnersContributeAgainRightAfterAWorldRestart) {
+  // Once: after frame ids went backwards the history kept the old, larger
+  // ids; new poses were evicted and partners were "no_pose" for ~17 s.
+  pubsub::InProcessBus agent2_bus{"agent_2", hub_};
+  auto a1 = make_agent(agent1_bus_, 1);
+  auto a2 = make_agent(agent2_bus, 2);
+  frame_ = 500;
+  for (int f = 0; f < 10; ++f) run_frame();
+  frame_ = 0;  // the world restarts
+  const double ms = run_frame();
+  EXPECT_EQ(outcome_of(1), "ok");
+  EXPECT_EQ(outcome_of(2), "ok");
+  EXPECT_LE(ms, 1.0) << "the restarted frame must not wait for a pose deadline";
+  EXPECT_EQ(ego_->counters().world_restarts, 1u);
+  run_frame();
+  EXPECT_EQ(outcome_of(1), "ok");
+}
+
+TEST_F(EgoProtocol, AnEmptyWholeMapResponseIsNotOk) {
+  // Once: an OK feature_map response with zero cameras counted as "ok".
+  EgoOptions options = base_options();
+  options.mode = Mode::kFeatureMap;
+  pubsub::InProcessBus ego_bus{"ego_0", hub_};
+  ego_.reset();
+  ego_ = make_ego(ego_bus, options);
+  ASSERT_TRUE(ego_);
+  auto private_hub = std::make_shared<pubsub::InProcessHub>();
+  pubsub::InProcessBus agent1_private{"agent_1", private_hub}, tap{"tap", private_hub}, agent1_public{"agent_1", hub_};
+  pubsub::InProcessBus agent2_bus{"agent_2", hub_};
+  auto a1 = make_agent(agent1_private, 1);
+  auto a2 = make_agent(agent2_bus, 2);
+  private_hubs_.push_back(private_hub);
+  auto requests_private = *tap.publisher(pubsub::topics::query_request_for(1));
+  auto poses_public = *agent1_public.publisher(pubsub::topics::kAgentPose);
+  auto responses_public = *agent1_public.publisher(pubsub::topics::feature_response_for(0));
+  auto pose_tap = *tap.subscribe(pubsub::topics::kAgentPose, [&](const msg::AgentPose& p, const pubsub::SampleInfo&) {
+    (void)poses_public.write(p);
+  });
+  auto response_tap = *tap.subscribe(pubsub::topics::feature_response_for(0), [&](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
+    msg::FeatureResponse empty = r;
+    empty.cameras({});
+    (void)responses_public.write(empty);
+  });
+  auto request_tap = *agent1_public.subscribe(pubsub::topics::query_request_for(1), [&](const msg::QueryRequest& q, const pubsub::SampleInfo&) {
+    (void)requests_private.write(q);
+    private_hub->drain();
+  });
+  run_frame();
+  EXPECT_EQ(outcome_of(1), "rejected:missing_camera");
+  EXPECT_EQ(outcome_of(2), "ok");
+  ego_.reset();  // before ego_bus goes
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <csignal>
 #include <mutex>
 #include <thread>
@@ -80,6 +81,32 @@ TEST(WorldServer, BadScenarioExitsWithTheReason) {
                                             ::testing::TempDir() + "/world_bad.log");
   ASSERT_TRUE(world.is_ok());
   EXPECT_EQ(world->wait_for(std::chrono::seconds(10)), 2);
+}
+
+
+TEST(WorldServer, AForeignReaderDoesNotOpenTheStartGate) {
+  // Once: the gate counted matched readers, so any reader (a monitor,
+  // another vendor) started the world before the ego existed.
+  const int domain = 54;
+  auto monitor = pubsub::DdsBus::create("monitor", transport(domain));
+  ASSERT_TRUE(monitor.is_ok());
+  std::atomic<int> seen_by_monitor{0};
+  auto monitor_sub = (*monitor)->subscribe(pubsub::topics::kWorldState,
+                                           [&](const msg::WorldState&, const pubsub::SampleInfo&) { ++seen_by_monitor; });
+  ASSERT_TRUE(monitor_sub.is_ok());
+  auto world = process::ChildProcess::spawn({ACTFORMER_WORLD, "--frames", "5", "--rate", "20", "--domain", std::to_string(domain),
+                                             "--wait-for", "ego_0", "--start-timeout", "30"},
+                                            ::testing::TempDir() + "/world_gate.log");
+  ASSERT_TRUE(world.is_ok());
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  EXPECT_EQ(seen_by_monitor.load(), 0) << "the world started for a reader it does not expect";
+  auto ego = pubsub::DdsBus::create("ego_0", transport(domain));
+  ASSERT_TRUE(ego.is_ok());
+  std::atomic<int> seen_by_ego{0};
+  auto ego_sub = (*ego)->subscribe(pubsub::topics::kWorldState, [&](const msg::WorldState&, const pubsub::SampleInfo&) { ++seen_by_ego; });
+  ASSERT_TRUE(ego_sub.is_ok());
+  EXPECT_EQ(world->wait_for(std::chrono::seconds(20)), 0);
+  EXPECT_EQ(seen_by_ego.load(), 5) << "the expected node must see every frame from frame 0";
 }
 
 }  // namespace
