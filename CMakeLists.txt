@@ -13,6 +13,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ACTFORMER_BUILD_TESTS "Build the tests" ON)
 option(ACTFORMER_BUILD_BENCH "Build the benchmarks" ON)
+# libFuzzer targets (clang only; scripts/sanitize builds them with ASan and UBSan).
+option(ACTFORMER_FUZZ "Build the libFuzzer targets" OFF)
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
@@ -42,6 +44,10 @@ if(ACTFORMER_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(ACTFORMER_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(ACTFORMER_BUILD_BENCH)

@@ -116,9 +116,11 @@ int main(int argc, char** argv) {
     if (std::chrono::steady_clock::now() - last_frame_at > std::chrono::duration<double>(linger_s)) break;
   }
   const agent::AgentCounters& c = (*node)->counters();
-  spdlog::info("{} done: {} frames, {} skipped, {} bad world states, {} requests ({} ok), {} handler exceptions", name,
-               c.frames.load(), c.frames_skipped.load(), (*feed)->rejected(), c.requests.load(),
-               (*node)->server().count(msg::RESPONSE_OK), c.handler_exceptions.load());
+  spdlog::info("{} done: {} frames, {} skipped, {} bad world states, {} requests ({} ok), {} handler exceptions, "
+               "{} callback exceptions, {} malformed samples, {} requests from egos over the limit",
+               name, c.frames.load(), c.frames_skipped.load(), (*feed)->rejected(), c.requests.load(),
+               (*node)->server().count(msg::RESPONSE_OK), c.handler_exceptions.load(), (*bus)->callback_exceptions(),
+               pubsub::malformed_samples_total(), c.dropped_unknown_ego.load());
   if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), name, transport.traffic_json);
   return exit_code;
 }

@@ -91,6 +91,11 @@ msg::AgentPose AgentNode::pose_message(const vehicle::FrameFeatures& frame) cons
 
 pubsub::Publisher<msg::FeatureResponse>* AgentNode::response_writer(uint32_t ego_id) {
   std::lock_guard lock(response_mutex_);
+  if (!response_writers_.count(ego_id) && response_writers_.size() >= options_.max_egos) {
+    ++counters_.dropped_unknown_ego;
+    spdlog::warn("agent {}: request from ego {} dropped: already serving {} egos", options_.agent_id, ego_id, options_.max_egos);
+    return nullptr;
+  }
   auto& writer = response_writers_[ego_id];
   if (!writer) {
     auto opened = bus_.publisher(pubsub::topics::feature_response_for(ego_id));

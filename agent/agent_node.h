@@ -30,6 +30,7 @@ struct AgentOptions {
   uint32_t agent_id = 1;
   std::size_t ring_frames = 4;
   std::vector<uint32_t> egos = {0};  // response writers made up front (others on first request)
+  std::size_t max_egos = 64;         // response writers at most: requests from further egos are dropped, counted
   bool threaded = false;
 };
 
@@ -39,6 +40,7 @@ struct AgentCounters {
   std::atomic<uint64_t> capture_failures{0};
   std::atomic<uint64_t> requests{0};
   std::atomic<uint64_t> handler_exceptions{0};
+  std::atomic<uint64_t> dropped_unknown_ego{0};  // over max_egos
 };
 
 class AgentNode {

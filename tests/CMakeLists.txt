@@ -75,3 +75,13 @@ if(ACTFORMER_CYCLONE_FOUND)
     DEPENDS actformer_launch actformer_cyclone_peer
     TIMEOUT 300 SERIAL)
 endif()
+
+# A hostile peer against live processes over real Fast DDS, and a world
+# restart in the middle of a run.
+actformer_test(actformer_hostile_tests
+  SOURCES hostile/hostile_peer_test.cc hostile/hostile_messages.cc
+  LIBS actformer_config
+  DEFINES ACTFORMER_AGENT="$<TARGET_FILE:actformer_agent_bin>" ACTFORMER_EGO="$<TARGET_FILE:actformer_ego_bin>"
+          ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
+  DEPENDS actformer_agent_bin actformer_ego_bin actformer_world
+  TIMEOUT 400 SERIAL)

@@ -31,7 +31,9 @@ EncodedFeatures encode_features(msg::FeatureCodec codec, const float* values, st
   const std::size_t count = n * static_cast<std::size_t>(channels);
   EncodedFeatures out;
   out.payload.resize(count * bytes_per_value(codec));
-  if (codec == msg::CODEC_FP32) {
+  if (count == 0) {
+    // nothing to copy (values may be null)
+  } else if (codec == msg::CODEC_FP32) {
     std::memcpy(out.payload.data(), values, count * sizeof(float));
   } else if (codec == msg::CODEC_FP16) {
     for (std::size_t i = 0; i < count; ++i) {
@@ -72,7 +74,9 @@ Result<std::vector<float>> decode_features(msg::FeatureCodec codec, const std::v
     return Status::invalid_argument("feature scales do not match the codec");
   }
   std::vector<float> values(count);
-  if (codec == msg::CODEC_FP32) {
+  if (count == 0) {
+    // nothing to decode
+  } else if (codec == msg::CODEC_FP32) {
     std::memcpy(values.data(), payload.data(), count * sizeof(float));
   } else if (codec == msg::CODEC_FP16) {
     for (std::size_t i = 0; i < count; ++i) {

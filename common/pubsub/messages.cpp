@@ -87,6 +87,12 @@ class GeneratedTypeSupport final : public TypeSupport {
   }
   uint64_t malformed_samples() const override { return malformed_; }
 
+  std::vector<uint8_t> serialize(const void* sample) const override {
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(serialized_size(sample)));
+    if (!dds_type_.serialize(const_cast<void*>(sample), &payload)) return {};
+    return std::vector<uint8_t>(payload.data, payload.data + payload.length);
+  }
+
  private:
   std::string name_;
   // getKey and getSerializedSizeProvider are non-const in the generated API
@@ -114,5 +120,12 @@ ACTFORMER_TYPE_SUPPORT(LinkStats)
 ACTFORMER_TYPE_SUPPORT(FrameDone)
 
 #undef ACTFORMER_TYPE_SUPPORT
+
+uint64_t malformed_samples_total() {
+  return type_support<msg::WorldState>().malformed_samples() + type_support<msg::AgentPose>().malformed_samples() +
+         type_support<msg::QueryRequest>().malformed_samples() + type_support<msg::FeatureResponse>().malformed_samples() +
+         type_support<msg::Detections>().malformed_samples() + type_support<msg::LinkStats>().malformed_samples() +
+         type_support<msg::FrameDone>().malformed_samples();
+}
 
 }  // namespace actformer::pubsub

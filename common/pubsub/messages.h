@@ -30,6 +30,9 @@ inline Topic<msg::FeatureResponse> feature_response_for(uint32_t ego_id) {
 }
 }  // namespace topics
 
+// Samples of every topic type dropped as malformed in this process.
+uint64_t malformed_samples_total();
+
 template <> const TypeSupport& type_support<msg::WorldState>();
 template <> const TypeSupport& type_support<msg::AgentPose>();
 template <> const TypeSupport& type_support<msg::QueryRequest>();

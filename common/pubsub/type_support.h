@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace eprosima::fastdds::dds {
 class TopicDataType;
@@ -39,6 +40,8 @@ class TypeSupport {
   // Deserializes one serialized sample (encapsulation header first) exactly
   // as a DDS reader does; false (and counted) if it is malformed.
   virtual bool deserialize(const uint8_t* bytes, std::size_t size, void* sample) const = 0;
+  // The serialized sample (encapsulation header first), as a writer sends it.
+  virtual std::vector<uint8_t> serialize(const void* sample) const = 0;
   // Samples of this type dropped as malformed, by every reader in the process.
   virtual uint64_t malformed_samples() const = 0;
 };

@@ -1,0 +1,36 @@
+# libFuzzer targets, each with a seed corpus of real messages written by
+# fuzz_make_seeds. Configure with clang and the sanitizers, as
+# scripts/sanitize does:
+#   CXX=clang++ cmake -DACTFORMER_FUZZ=ON -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fsanitize=fuzzer-no-link" ...
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "ACTFORMER_FUZZ needs clang (libFuzzer)")
+endif()
+
+set(ACTFORMER_FUZZ_TARGETS "" CACHE INTERNAL "")
+function(actformer_fuzzer name)
+  cmake_parse_arguments(F "" "" "LIBS" ${ARGN})
+  add_executable(${name}_fuzz ${name}_fuzz.cc)
+  target_include_directories(${name}_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name}_fuzz PRIVATE ${ACTFORMER_WARNINGS})
+  target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${name}_fuzz PRIVATE ${F_LIBS} fastrtps)
+  set(ACTFORMER_FUZZ_TARGETS ${ACTFORMER_FUZZ_TARGETS} ${name} CACHE INTERNAL "")
+endfunction()
+
+actformer_fuzzer(mask_decoder LIBS actformer_common)
+actformer_fuzzer(feature_decoder LIBS actformer_common)
+actformer_fuzzer(support_pixels LIBS actformer_common)
+actformer_fuzzer(query_request LIBS actformer_agent actformer_ego)
+actformer_fuzzer(feature_response LIBS actformer_ego)
+actformer_fuzzer(agent_pose LIBS actformer_ego)
+actformer_fuzzer(world_state LIBS actformer_sim)
+actformer_fuzzer(scenario_text LIBS actformer_config)
+
+add_executable(fuzz_make_seeds make_seeds.cc)
+target_include_directories(fuzz_make_seeds PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(fuzz_make_seeds PRIVATE ACTFORMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fuzz_make_seeds PRIVATE actformer_agent actformer_ego actformer_sim fastrtps)
+add_custom_target(fuzzers DEPENDS fuzz_make_seeds)
+foreach(t ${ACTFORMER_FUZZ_TARGETS})
+  add_dependencies(fuzzers ${t}_fuzz)
+endforeach()

@@ -1,0 +1,195 @@
+// A hostile peer over real Fast DDS. A 3-car lockstep run (world, ego,
+// agents 1 and 2 as separate processes) is attacked by a process that
+// publishes every malformed kind of hostile_messages.h at the live agent
+// and the live ego: typed samples with hostile contents and raw bytes the
+// deserializers must refuse. Both stay up, answer or record the specific
+// reason, stay within an RSS bound, and the honest frames around the
+// attack all complete with both partners. A second test restarts the world
+// in the middle of a real-time run and counts the frames until the
+// partners contribute again.
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "common/config/record_io.h"
+#include "common/process/child_process.h"
+#include "common/pubsub/dds/dds_bus.h"
+#include "common/pubsub/messages.h"
+#include "tests/hostile/hostile_messages.h"
+#include "tests/hostile/raw_writer.h"
+#include "tests/support/inbox.h"
+
+namespace actformer {
+namespace {
+
+constexpr long kRssBoundKiB = 64 * 1024;  // growth an attack may cause in agent or ego
+
+const std::string kScenario = std::string(ACTFORMER_SOURCE_DIR) + "/tests/hostile/three_cars.pbtxt";
+
+long rss_kib(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct LiveRun {
+  std::string dir;
+  int domain;
+  std::vector<std::string> common() const { return {"--scenario", kScenario, "--domain", std::to_string(domain)}; }
+  Result<process::ChildProcess> spawn(const std::string& name, std::vector<std::string> args) const {
+    const std::vector<std::string> c = common();
+    args.insert(args.begin() + 1, c.begin(), c.end());
+    return process::ChildProcess::spawn(args, dir + "/" + name + ".log");
+  }
+};
+
+template <class T>
+void publish_all(pubsub::Bus& bus, const pubsub::Topic<T>& topic, const testing::Named<T>& samples) {
+  auto writer = bus.publisher(topic);
+  ASSERT_TRUE(writer.is_ok());
+  for (int wait = 0; wait < 100 && writer->matched_readers() == 0; ++wait) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  // Writes may fail on the hostile side (a keyed writer holds 256 instances); what arrives is what counts.
+  for (const auto& [name, sample] : samples) (void)writer->write(sample);
+  (void)writer->wait_for_acknowledgments(std::chrono::seconds(5));
+}
+
+TEST(HostilePeer, AgentAndEgoSurviveEveryMalformedKindAndHonestFramesComplete) {
+  LiveRun run{::testing::TempDir() + "/hostile", 81};
+  std::filesystem::create_directories(run.dir);
+
+  auto agent1 = run.spawn("agent_1", {ACTFORMER_AGENT, "--id", "1"});
+  auto agent2 = run.spawn("agent_2", {ACTFORMER_AGENT, "--id", "2"});
+  auto ego = run.spawn("ego", {ACTFORMER_EGO, "--mode", "active", "--pose-deadline-ms", "5000", "--frame-deadline-ms", "5000",
+                               "--stats", run.dir + "/ego_stats.json"});
+  // A long lockstep run, stopped after the attack: the attack happens while honest frames go on.
+  auto world = run.spawn("world", {ACTFORMER_WORLD, "--lockstep", "--frames", "1000000", "--wait-for", "ego_0,agent_1,agent_2"});
+  ASSERT_TRUE(agent1.is_ok() && agent2.is_ok() && ego.is_ok() && world.is_ok());
+
+  pubsub::TransportConfig transport;
+  transport.domain_id = run.domain;
+  auto bus = pubsub::DdsBus::create("hostile", transport);
+  ASSERT_TRUE(bus.is_ok());
+  testing::Inbox<msg::AgentPose> poses;
+  testing::Inbox<msg::WorldState> states;
+  auto pose_sub = (*bus)->subscribe(pubsub::topics::kAgentPose, [&](const msg::AgentPose& p, const pubsub::SampleInfo&) {
+    if (p.agent_id() == 1) poses.put(p.frame_id(), p);
+  });
+  auto state_sub = (*bus)->subscribe(pubsub::topics::kWorldState, [&](const msg::WorldState& s, const pubsub::SampleInfo&) { states.put(s.frame_id(), s); });
+  ASSERT_TRUE(pose_sub.is_ok() && state_sub.is_ok());
+  auto pose = poses.wait_any(std::chrono::seconds(60));
+  auto state = states.wait_any(std::chrono::seconds(10));
+  ASSERT_TRUE(pose && state) << "the run did not start; see " << run.dir;
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // warm up: buffers and histories reach their working size
+  pose = poses.wait_any(std::chrono::seconds(10));
+  state = states.wait_any(std::chrono::seconds(10));
+  const long agent_rss0 = rss_kib(agent1->pid()), ego_rss0 = rss_kib(ego->pid());
+
+  const msg::Mat4 ego_pose = pose->world_T_vehicle();  // any rigid pose will do for the hostile requests
+  const auto requests = testing::hostile_requests(*pose, ego_pose);
+  const auto request_bytes = pubsub::type_support<msg::QueryRequest>().serialize(&requests.front().second);
+  for (int round = 0; round < 3; ++round) {
+    publish_all(**bus, pubsub::topics::query_request_for(1), requests);
+    publish_all(**bus, pubsub::topics::feature_response_for(0), testing::hostile_responses(pose->frame_id()));
+    publish_all(**bus, pubsub::topics::kAgentPose, testing::hostile_poses(*pose));
+    publish_all(**bus, pubsub::topics::kWorldState, testing::hostile_world_states(*state));
+    testing::RawWriter raw(transport, pubsub::topics::query_request_for(1).name, "actformer::msg::QueryRequest", pubsub::TopicQos::kQueryRequest);
+    for (int wait = 0; wait < 100 && raw.matched() == 0; ++wait) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    for (const auto& [name, bytes] : testing::raw_garbage(request_bytes)) raw.write(bytes);
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // honest frames after the attack
+  const long agent_rss1 = rss_kib(agent1->pid()), ego_rss1 = rss_kib(ego->pid());
+  for (auto* p : {&*world, &*ego, &*agent1, &*agent2}) {
+    EXPECT_FALSE(p->wait_for(std::chrono::milliseconds(0)).has_value()) << "a process ended during the attack; see " << run.dir;
+  }
+  world->signal(SIGTERM);
+  EXPECT_EQ(world->wait_for(std::chrono::seconds(30)), 0) << "see " << run.dir << "/world.log";
+  for (auto* p : {&*ego, &*agent1, &*agent2}) p->signal(SIGTERM);
+  EXPECT_EQ(ego->wait_for(std::chrono::seconds(30)), 0) << "see " << run.dir << "/ego.log";
+  EXPECT_EQ(agent1->wait_for(std::chrono::seconds(30)), 0) << "see " << run.dir << "/agent_1.log";
+  EXPECT_EQ(agent2->wait_for(std::chrono::seconds(30)), 0);
+  std::printf("RSS KiB: agent_1 %ld -> %ld, ego %ld -> %ld (bound +%ld)\n", agent_rss0, agent_rss1, ego_rss0, ego_rss1, kRssBoundKiB);
+  ASSERT_GT(agent_rss1, 0) << "agent_1 was gone before the attack ended";
+  ASSERT_GT(ego_rss1, 0) << "the ego was gone before the attack ended";
+  EXPECT_LT(agent_rss1 - agent_rss0, kRssBoundKiB);
+  EXPECT_LT(ego_rss1 - ego_rss0, kRssBoundKiB);
+
+  // The honest frames all completed with both partners.
+  const nlohmann::json stats = nlohmann::json::parse(slurp(run.dir + "/ego_stats.json"));
+  const int frames = stats["frames"];
+  std::printf("honest frames during and around the attack: %d\n", frames);
+  EXPECT_GT(frames, 20);
+  EXPECT_EQ(stats["partner_outcomes"].value("ok", 0), 2 * frames) << stats.dump();
+  EXPECT_EQ(stats["handler_exceptions"], 0);
+  EXPECT_EQ(stats["callback_exceptions"], 0);
+  // The ego recorded why it refused what it refused.
+  // (AgentPose is keep-last 1 per agent: a burst for one agent may arrive as its last sample only.)
+  EXPECT_GE(stats["partner_outcomes"].value("pose_out_of_window", 0), 3) << stats.dump();
+  EXPECT_GE(stats["partner_outcomes"].value("bad_pose", 0), 3) << stats.dump();
+  EXPECT_GE(stats["bad_world_states"].get<int>(), 3) << stats.dump();
+  EXPECT_GE(stats["stray_responses"].get<int>(), 1);
+  // The agent answered every hostile request with its specific reason.
+  const std::string agent_log = slurp(run.dir + "/agent_1.log");
+  for (const char* reason : {"(over_limit)", "(bad_mask)", "(bad_request)", "(non_finite_pose)", "(wrong_target)", "(unknown_camera)",
+                             "(frame_evicted)", "already serving 64 egos", "WorldState frame", "malformed samples"}) {
+    EXPECT_NE(agent_log.find(reason), std::string::npos) << reason << " not in " << run.dir << "/agent_1.log";
+  }
+  EXPECT_EQ(agent_log.find(" 0 malformed samples"), std::string::npos) << "the raw garbage was not counted";
+}
+
+TEST(HostilePeer, PartnersContributeAgainSoonAfterAWorldRestart) {
+  LiveRun run{::testing::TempDir() + "/restart", 82};
+  std::filesystem::create_directories(run.dir);
+  auto agent1 = run.spawn("agent_1", {ACTFORMER_AGENT, "--id", "1"});
+  auto agent2 = run.spawn("agent_2", {ACTFORMER_AGENT, "--id", "2"});
+  auto ego = run.spawn("ego", {ACTFORMER_EGO, "--mode", "active", "--pose-deadline-ms", "150", "--frame-deadline-ms", "150",
+                               "--records", run.dir + "/records.pb"});
+  const std::vector<std::string> world_args = {ACTFORMER_WORLD, "--frames", "1000", "--wait-for", "ego_0,agent_1,agent_2"};
+  auto world = run.spawn("world", world_args);
+  ASSERT_TRUE(agent1.is_ok() && agent2.is_ok() && ego.is_ok() && world.is_ok());
+  std::this_thread::sleep_for(std::chrono::seconds(8));
+  world->signal(SIGTERM);
+  EXPECT_EQ(world->wait_for(std::chrono::seconds(10)), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  auto restarted = run.spawn("world_restarted", world_args);
+  ASSERT_TRUE(restarted.is_ok());
+  std::this_thread::sleep_for(std::chrono::seconds(6));
+  for (auto* p : {&*restarted, &*ego, &*agent1, &*agent2}) p->signal(SIGTERM);
+  for (auto* p : {&*restarted, &*ego, &*agent1, &*agent2}) EXPECT_EQ(p->wait_for(std::chrono::seconds(20)), 0);
+
+  auto records = config::read_records(run.dir + "/records.pb");
+  ASSERT_TRUE(records.is_ok()) << records.status().message();
+  std::size_t restart = 0;
+  for (std::size_t i = 1; i < records->size(); ++i) {
+    if ((*records)[i].frame_id() < (*records)[i - 1].frame_id()) restart = i;
+  }
+  ASSERT_GT(restart, 0u) << "no restart in the records";
+  std::optional<uint64_t> recovered;
+  for (std::size_t i = restart; i < records->size() && !recovered; ++i) {
+    int ok = 0;
+    for (const auto& p : (*records)[i].partners()) ok += p.outcome() == "ok";
+    if (ok == 2) recovered = (*records)[i].frame_id();
+  }
+  ASSERT_TRUE(recovered.has_value()) << "partners never contributed again after the restart";
+  std::printf("world restart: first frame with both partners is frame %llu of the new run (%.1f s at 5 Hz)\n",
+              static_cast<unsigned long long>(*recovered), (*recovered + 1) * 0.2);
+  EXPECT_LT(*recovered, 10u) << "more than 2 s (10 frames at 5 Hz) without partners";
+}
+
+}  // namespace
+}  // namespace actformer
