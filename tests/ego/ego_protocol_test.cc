@@ -162,6 +162,42 @@ struct SilentPartner {
   bool forward_poses = true;
 };
 
+// A real agent whose responses are rewritten on the way: it answers into a
+// private hub that only the rewriter hears; its poses and the requests to
+// it pass unchanged.
+struct InterceptedPartner {
+  InterceptedPartner(EgoProtocol& test, std::shared_ptr<pubsub::InProcessHub> public_hub, uint32_t id)
+      : private_hub(std::make_shared<pubsub::InProcessHub>()),
+        private_bus("agent_" + std::to_string(id), private_hub),
+        tap("tap", private_hub),
+        public_bus("agent_" + std::to_string(id), public_hub),
+        requests_in(*tap.publisher(pubsub::topics::query_request_for(id))),
+        poses_out(*public_bus.publisher(pubsub::topics::kAgentPose)),
+        responses_out(*public_bus.publisher(pubsub::topics::feature_response_for(0))) {
+    agent = test.make_agent(private_bus, id);
+    pose_tap.emplace(*tap.subscribe(pubsub::topics::kAgentPose, [this](const msg::AgentPose& p, const pubsub::SampleInfo&) {
+      (void)poses_out.write(p);
+    }));
+    response_tap.emplace(*tap.subscribe(pubsub::topics::feature_response_for(0), [this](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
+      msg::FeatureResponse rewritten = r;
+      if (rewrite) rewrite(rewritten);
+      (void)responses_out.write(rewritten);
+    }));
+    request_tap.emplace(*public_bus.subscribe(pubsub::topics::query_request_for(id), [this](const msg::QueryRequest& q, const pubsub::SampleInfo&) {
+      (void)requests_in.write(q);
+      private_hub->drain();
+    }));
+  }
+  std::shared_ptr<pubsub::InProcessHub> private_hub;
+  pubsub::InProcessBus private_bus, tap, public_bus;
+  pubsub::Publisher<msg::QueryRequest> requests_in;
+  pubsub::Publisher<msg::AgentPose> poses_out;
+  pubsub::Publisher<msg::FeatureResponse> responses_out;
+  std::unique_ptr<agent::AgentNode> agent;
+  std::optional<pubsub::Subscription> pose_tap, response_tap, request_tap;
+  std::function<void(msg::FeatureResponse&)> rewrite;
+};
+
 TEST_F(EgoProtocol, SilentPartnerCostsAtMostTheDeadline) {
   auto a1 = make_agent(agent1_bus_, 1);
   SilentPartner a2(*this, hub_, 2);
@@ -181,30 +217,10 @@ TEST_F(EgoProtocol, SilentPartnerCostsAtMostTheDeadline) {
 }
 
 TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
-  // Agent 2 is real but its responses are intercepted and corrupted on the way.
-  // Agent 2 answers into a private hub that only the corrupter hears.
-  auto private_hub_ptr = std::make_shared<pubsub::InProcessHub>();
-  pubsub::InProcessBus agent2_private{"agent_2", private_hub_ptr}, tap{"tap", private_hub_ptr};
-  pubsub::InProcessBus agent2_public{"agent_2", hub_};
+  // Agent 2 is real but its responses are corrupted on the way.
   auto a1 = make_agent(agent1_bus_, 1);
-  auto a2 = make_agent(agent2_private, 2);
-  private_hubs_.push_back(private_hub_ptr);
-  auto requests_private = *tap.publisher(pubsub::topics::query_request_for(2));
-  auto poses_public = *agent2_public.publisher(pubsub::topics::kAgentPose);
-  auto responses_public = *agent2_public.publisher(pubsub::topics::feature_response_for(0));
-  std::function<void(msg::FeatureResponse&)> corrupt;
-  auto pose_tap = *tap.subscribe(pubsub::topics::kAgentPose, [&](const msg::AgentPose& p, const pubsub::SampleInfo&) {
-    (void)poses_public.write(p);
-  });
-  auto response_tap = *tap.subscribe(pubsub::topics::feature_response_for(0), [&](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
-    msg::FeatureResponse bad = r;
-    corrupt(bad);
-    (void)responses_public.write(bad);
-  });
-  auto request_tap = *agent2_public.subscribe(pubsub::topics::query_request_for(2), [&](const msg::QueryRequest& q, const pubsub::SampleInfo&) {
-    (void)requests_private.write(q);
-    private_hub_ptr->drain();
-  });
+  InterceptedPartner a2(*this, hub_, 2);
+  private_hubs_.push_back(a2.private_hub);
 
   struct Case {
     std::function<void(msg::FeatureResponse&)> corrupt;
@@ -254,7 +270,7 @@ TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
       {[](msg::FeatureResponse& r) { r.request_id(r.request_id() + 1000); }, "timeout"},  // stray: not ours
   };
   for (const Case& c : cases) {
-    corrupt = c.corrupt;
+    a2.rewrite = c.corrupt;
     const double ms = run_frame();
     EXPECT_EQ(outcome_of(1), "ok");
     EXPECT_EQ(outcome_of(2), c.outcome);
@@ -319,27 +335,11 @@ TEST_F(EgoProtocol, AnEmptyWholeMapResponseIsNotOk) {
   ego_.reset();
   ego_ = make_ego(ego_bus, options);
   ASSERT_TRUE(ego_);
-  auto private_hub = std::make_shared<pubsub::InProcessHub>();
-  pubsub::InProcessBus agent1_private{"agent_1", private_hub}, tap{"tap", private_hub}, agent1_public{"agent_1", hub_};
+  InterceptedPartner a1(*this, hub_, 1);
+  a1.rewrite = [](msg::FeatureResponse& r) { r.cameras({}); };
+  private_hubs_.push_back(a1.private_hub);
   pubsub::InProcessBus agent2_bus{"agent_2", hub_};
-  auto a1 = make_agent(agent1_private, 1);
   auto a2 = make_agent(agent2_bus, 2);
-  private_hubs_.push_back(private_hub);
-  auto requests_private = *tap.publisher(pubsub::topics::query_request_for(1));
-  auto poses_public = *agent1_public.publisher(pubsub::topics::kAgentPose);
-  auto responses_public = *agent1_public.publisher(pubsub::topics::feature_response_for(0));
-  auto pose_tap = *tap.subscribe(pubsub::topics::kAgentPose, [&](const msg::AgentPose& p, const pubsub::SampleInfo&) {
-    (void)poses_public.write(p);
-  });
-  auto response_tap = *tap.subscribe(pubsub::topics::feature_response_for(0), [&](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
-    msg::FeatureResponse empty = r;
-    empty.cameras({});
-    (void)responses_public.write(empty);
-  });
-  auto request_tap = *agent1_public.subscribe(pubsub::topics::query_request_for(1), [&](const msg::QueryRequest& q, const pubsub::SampleInfo&) {
-    (void)requests_private.write(q);
-    private_hub->drain();
-  });
   run_frame();
   EXPECT_EQ(outcome_of(1), "rejected:missing_camera");
   EXPECT_EQ(outcome_of(2), "ok");
