@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <thread>
 
@@ -58,6 +59,14 @@ TEST(EndToEnd, ThreeCarsAllModesOverDds) {
   EXPECT_TRUE(std::filesystem::exists(out + "/3cars_active/png/frame_00000_bev.png"));
   EXPECT_TRUE(std::filesystem::exists(out + "/3cars_active/ego.log"));
   EXPECT_TRUE(std::filesystem::exists(out + "/tables.md"));
+  // The ego waits until its last FrameDone is acknowledged before it exits:
+  // the world never waits out a lockstep timeout for it (once, under load, it
+  // did, and the launcher then blamed an agent).
+  for (const auto& [mode, run] : by_mode) {
+    std::ifstream log(out + "/3cars_" + mode + "/world.log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("(0 lockstep timeouts)"), std::string::npos) << mode << ": see " << out << "/3cars_" << mode << "/world.log";
+  }
 }
 
 // SIGINT on the launcher stops every child it started: none is left running.
