@@ -9,7 +9,7 @@ namespace actformer::pubsub {
 
 enum class TopicQos {
   kWorldState,       // reliable, keep-last 4
-  kAgentPose,        // reliable, transient-local, keep-last 1 per key, liveliness
+  kAgentPose,        // reliable, transient-local, liveliness; writer keep-last 1 (each agent its own), reader keep-last 256
   kQueryRequest,     // reliable, transient-local, keep-last 16
   kFeatureResponse,  // reliable, transient-local, keep-last 4, large samples
   kDetections,       // best effort, keep-last 1

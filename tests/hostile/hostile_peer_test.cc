@@ -28,7 +28,7 @@
 namespace actformer {
 namespace {
 
-constexpr long kRssBoundKiB = 64 * 1024;  // growth an attack may cause in agent or ego
+constexpr long kRssBoundKiB = 96 * 1024;  // growth an attack may cause in agent or ego (bounded histories and tables)
 
 const std::string kScenario = std::string(ACTFORMER_SOURCE_DIR) + "/tests/hostile/three_cars.pbtxt";
 
@@ -58,14 +58,20 @@ struct LiveRun {
   }
 };
 
+// A writer opened once and matched before the attack, so the samples reach
+// the victims while the frames they name are still held.
 template <class T>
-void publish_all(pubsub::Bus& bus, const pubsub::Topic<T>& topic, const testing::Named<T>& samples) {
+pubsub::Publisher<T> matched_writer(pubsub::Bus& bus, const pubsub::Topic<T>& topic) {
   auto writer = bus.publisher(topic);
-  ASSERT_TRUE(writer.is_ok());
-  for (int wait = 0; wait < 100 && writer->matched_readers() == 0; ++wait) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  // Writes may fail on the hostile side (a keyed writer holds 256 instances); what arrives is what counts.
-  for (const auto& [name, sample] : samples) (void)writer->write(sample);
-  (void)writer->wait_for_acknowledgments(std::chrono::seconds(5));
+  EXPECT_TRUE(writer.is_ok());
+  for (int wait = 0; wait < 250 && writer->matched_readers() == 0; ++wait) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  return std::move(writer).value();
+}
+
+// Writes may fail on the hostile side (a writer's history is bounded); what arrives is what counts.
+template <class T>
+void publish_all(pubsub::Publisher<T>& writer, const testing::Named<T>& samples) {
+  for (const auto& [name, sample] : samples) (void)writer.write(sample);
 }
 
 TEST(HostilePeer, AgentAndEgoSurviveEveryMalformedKindAndHonestFramesComplete) {
@@ -94,21 +100,26 @@ TEST(HostilePeer, AgentAndEgoSurviveEveryMalformedKindAndHonestFramesComplete) {
   auto pose = poses.wait_any(std::chrono::seconds(60));
   auto state = states.wait_any(std::chrono::seconds(10));
   ASSERT_TRUE(pose && state) << "the run did not start; see " << run.dir;
-  std::this_thread::sleep_for(std::chrono::seconds(3));  // warm up: buffers and histories reach their working size
+  std::this_thread::sleep_for(std::chrono::seconds(5));  // warm up: buffers and histories reach their working size
   pose = poses.wait_any(std::chrono::seconds(10));
   state = states.wait_any(std::chrono::seconds(10));
   const long agent_rss0 = rss_kib(agent1->pid()), ego_rss0 = rss_kib(ego->pid());
 
-  const msg::Mat4 ego_pose = pose->world_T_vehicle();  // any rigid pose will do for the hostile requests
-  const auto requests = testing::hostile_requests(*pose, ego_pose);
-  const auto request_bytes = pubsub::type_support<msg::QueryRequest>().serialize(&requests.front().second);
+  auto requests_out = matched_writer(**bus, pubsub::topics::query_request_for(1));
+  auto responses_out = matched_writer(**bus, pubsub::topics::feature_response_for(0));
+  auto poses_out = matched_writer(**bus, pubsub::topics::kAgentPose);
+  auto states_out = matched_writer(**bus, pubsub::topics::kWorldState);
+  testing::RawWriter raw(transport, pubsub::topics::query_request_for(1).name, "actformer::msg::QueryRequest", pubsub::TopicQos::kQueryRequest);
+  for (int wait = 0; wait < 250 && raw.matched() == 0; ++wait) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   for (int round = 0; round < 3; ++round) {
-    publish_all(**bus, pubsub::topics::query_request_for(1), requests);
-    publish_all(**bus, pubsub::topics::feature_response_for(0), testing::hostile_responses(pose->frame_id()));
-    publish_all(**bus, pubsub::topics::kAgentPose, testing::hostile_poses(*pose));
-    publish_all(**bus, pubsub::topics::kWorldState, testing::hostile_world_states(*state));
-    testing::RawWriter raw(transport, pubsub::topics::query_request_for(1).name, "actformer::msg::QueryRequest", pubsub::TopicQos::kQueryRequest);
-    for (int wait = 0; wait < 100 && raw.matched() == 0; ++wait) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    pose = poses.wait_any(std::chrono::seconds(10));  // the newest frame: requests about it find it held
+    // Any rigid pose will do for the ego pose of the hostile requests.
+    const auto requests = testing::hostile_requests(*pose, pose->world_T_vehicle());
+    publish_all(requests_out, requests);
+    publish_all(responses_out, testing::hostile_responses(pose->frame_id()));
+    publish_all(poses_out, testing::hostile_poses(*pose));
+    publish_all(states_out, testing::hostile_world_states(*state));
+    const auto request_bytes = pubsub::type_support<msg::QueryRequest>().serialize(&requests.front().second);
     for (const auto& [name, bytes] : testing::raw_garbage(request_bytes)) raw.write(bytes);
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }

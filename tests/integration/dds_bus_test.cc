@@ -56,23 +56,33 @@ TEST(DdsBus, LateReaderGetsLastPosePerAgentWithPeerNames) {
   EXPECT_EQ((*agent)->meter().snapshot().sum(accounting::Direction::kSent, "AgentPose").samples, 3u);
 }
 
-// Fast DDS keeps 10 instances per keyed reader by default; a fleet has more agents.
-TEST(DdsBus, AgentPoseReaderHoldsMoreThanTenAgents) {
+// A late reader gets the last pose of every agent of a fleet: each agent has
+// its own writer (AgentPose is not keyed; once, with a keyed topic, Fast DDS's
+// default of 10 instances per reader lost agents past the tenth).
+TEST(DdsBus, LateReaderGetsTheLastPoseOfEveryAgent) {
   auto fleet = DdsBus::create("fleet", config(45));
   ASSERT_TRUE(fleet.is_ok());
-  auto pub = (*fleet)->publisher(topics::kAgentPose);
-  ASSERT_TRUE(pub.is_ok());
+  std::vector<Publisher<msg::AgentPose>> writers;
   for (uint32_t agent = 0; agent < 25; ++agent) {
-    msg::AgentPose pose;
-    pose.agent_id(agent);
-    ASSERT_TRUE(pub->write(pose).is_ok());
+    auto pub = (*fleet)->publisher(topics::kAgentPose);
+    ASSERT_TRUE(pub.is_ok());
+    for (uint64_t frame = 0; frame < 2; ++frame) {
+      msg::AgentPose pose;
+      pose.agent_id(agent);
+      pose.frame_id(frame);
+      ASSERT_TRUE(pub->write(pose).is_ok());
+    }
+    writers.push_back(std::move(pub).value());
   }
   auto ego = DdsBus::create("ego_0", config(45));
   std::mutex mutex;
   std::set<uint32_t> agents;
+  std::size_t samples = 0;
   auto sub = (*ego)->subscribe(topics::kAgentPose, [&](const msg::AgentPose& p, const SampleInfo&) {
     std::lock_guard lock(mutex);
     agents.insert(p.agent_id());
+    ++samples;
+    EXPECT_EQ(p.frame_id(), 1u) << "a late reader gets each agent's last pose only";
   });
   ASSERT_TRUE(sub.is_ok());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
@@ -83,8 +93,10 @@ TEST(DdsBus, AgentPoseReaderHoldsMoreThanTenAgents) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // nothing more should follow
   std::lock_guard lock(mutex);
   EXPECT_EQ(agents.size(), 25u);
+  EXPECT_EQ(samples, 25u);
 }
 
 TEST(DdsBus, RejectsBadConfigAndTypeMismatch) {

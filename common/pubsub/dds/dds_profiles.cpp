@@ -16,8 +16,9 @@ constexpr int32_t kMaxInstances = 256;  // agents one reader can hear
 struct Profile {
   bool reliable;
   bool transient_local;
-  int32_t depth;
-  bool liveliness;  // automatic liveliness with a short lease, so a dead writer is noticed
+  int32_t depth;        // writer history (what a late joiner gets)
+  bool liveliness;
+  int32_t reader_depth = 0;  // 0: as the writer  // automatic liveliness with a short lease, so a dead writer is noticed
 };
 
 // Requests, responses and FrameDone are transient-local: discovery matches
@@ -27,7 +28,9 @@ struct Profile {
 Profile profile_of(TopicQos qos) {
   switch (qos) {
     case TopicQos::kWorldState: return {true, false, 4, false};
-    case TopicQos::kAgentPose: return {true, true, 1, true};
+    // Each agent its own writer keeping its last pose; one reader hears them
+    // all, so its history must hold a burst from every agent.
+    case TopicQos::kAgentPose: return {true, true, 1, true, 256};
     case TopicQos::kQueryRequest: return {true, true, 16, false};
     case TopicQos::kFeatureResponse: return {true, true, 4, false};
     case TopicQos::kDetections: return {false, false, 1, false};
@@ -48,8 +51,8 @@ void apply(const Profile& p, EntityQos& qos) {
     qos.liveliness().lease_duration = eprosima::fastrtps::Duration_t(2, 0);
     qos.liveliness().announcement_period = eprosima::fastrtps::Duration_t(0, 500'000'000);
   }
-  // Fast DDS defaults to 10 instances per keyed reader: a fleet has more
-  // agents than that (AgentPose is keyed by agent id).
+  // Fast DDS defaults to 10 instances per keyed reader; no topic is keyed
+  // today (see idl/agent_pose.idl), the limit stays for any that will be.
   qos.resource_limits().max_instances = kMaxInstances;
   qos.resource_limits().max_samples_per_instance = p.depth;
   qos.resource_limits().max_samples = kMaxInstances * p.depth;
@@ -101,7 +104,9 @@ dds::DataWriterQos writer_qos(TopicQos profile) {
 
 dds::DataReaderQos reader_qos(TopicQos profile) {
   dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
-  apply(profile_of(profile), qos);
+  Profile p = profile_of(profile);
+  if (p.reader_depth > 0) p.depth = p.reader_depth;
+  apply(p, qos);
   return qos;
 }
 

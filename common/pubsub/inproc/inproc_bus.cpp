@@ -31,7 +31,7 @@ void InProcessHub::publish(const TopicSpec& spec, const void* sample, const std:
   std::lock_guard lock(mutex_);
   TopicState& topic = topics_.at(spec.name);
   if (topic.qos == TopicQos::kAgentPose) {
-    const std::string key = spec.type->key(sample).value_or("");
+    const std::string key = source + "/" + spec.type->key(sample).value_or("");  // the last sample of each writer
     topic.last_by_key[key] = copy;
     topic.source_by_key[key] = source;
   }
