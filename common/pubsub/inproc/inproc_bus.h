@@ -4,8 +4,8 @@
 // sample and queues one delivery per subscribed reader; nothing is
 // delivered until drain(), which runs callbacks in FIFO order (including
 // deliveries queued by callbacks) until the queue is empty. Topics with the
-// AgentPose profile keep the last sample per key for late subscribers
-// (transient-local). Accounting uses the UDP wire model unless told otherwise.
+// AgentPose profile keep each writer's last sample for late subscribers
+// (transient-local, as the DDS profile's writer keep-last 1). Accounting uses the UDP wire model unless told otherwise.
 
 #include <cstdint>
 #include <deque>
