@@ -147,8 +147,8 @@ void EgoNode::on_pose(const msg::AgentPose& pose) {
     }
     if (*added == PoseTable::Added::kHeldAside) {
       ++counters_.partner_outcomes["pose_out_of_window"];
-      spdlog::warn("ego: pose of agent {} for frame {} is far from frame {}; held aside", pose.agent_id(), pose.frame_id(),
-                   frame_ ? frame_->tick.frame_id : 0);
+      spdlog::warn("ego: pose of agent {} for frame {} is far from the ego's frame {}; held aside", pose.agent_id(), pose.frame_id(),
+                   poses_.current().value_or(0));
       return;
     }
     if (frame_ && frame_->stage == FrameState::Stage::kWaitPoses) advance();

@@ -39,6 +39,8 @@ class PoseTable {
   // frame went backwards and the table was cleared.
   bool advance_to(uint64_t frame);
   const msg::AgentPose* find(uint32_t agent, uint64_t frame) const;
+  // The ego's current frame, once advance_to was called.
+  std::optional<uint64_t> current() const { return current_; }
   std::size_t size() const;
 
  private:
