@@ -81,11 +81,4 @@ const msg::AgentPose* PoseTable::find(uint32_t agent, uint64_t frame) const {
   return it == history->second.end() ? nullptr : &it->second;
 }
 
-std::size_t PoseTable::size() const {
-  std::size_t n = 0;
-  for (const auto& [agent, history] : poses_) n += history.size();
-  for (const auto& [agent, held] : aside_) n += held.size();
-  return n;
-}
-
 }  // namespace actformer::ego

@@ -41,7 +41,6 @@ class PoseTable {
   const msg::AgentPose* find(uint32_t agent, uint64_t frame) const;
   // The ego's current frame, once advance_to was called.
   std::optional<uint64_t> current() const { return current_; }
-  std::size_t size() const;
 
  private:
   bool in_window(uint64_t frame) const;

@@ -11,19 +11,14 @@
 #include "ego/frame_state.h"
 #include "ego/selection.h"
 #include "tests/support/fake_vehicle.h"
+#include "tests/support/wire_helpers.h"
 
 namespace actformer::fuzz {
 
 inline constexpr uint64_t kFrame = 3;
 inline constexpr uint64_t kSampledRequestId = 1, kWholeMapRequestId = 2;
 
-inline geometry::BevGridSpec grid() {
-  geometry::BevGridSpec g;
-  g.rows = g.cols = 50;
-  g.x_min = g.y_min = -51.2;
-  g.x_max = g.y_max = 51.2;
-  return g;
-}
+inline geometry::BevGridSpec grid() { return testing::grid_50(); }
 // The scenario of the WorldState target: the intersection with small images.
 inline config::Scenario world_scenario(config::Scenario intersection) {
   intersection.mutable_rig()->set_image_width(64);

@@ -17,7 +17,6 @@ class Backbone {
  public:
   virtual ~Backbone() = default;
   virtual Result<std::vector<CameraFeatures>> run(const CameraFrame& frame) = 0;
-  virtual int stride() const = 0;
 };
 
 }  // namespace actformer::vehicle

@@ -14,7 +14,6 @@ class OnnxBackbone final : public Backbone {
   // Fails if the file cannot be read as an ONNX network.
   static Result<std::unique_ptr<OnnxBackbone>> load(const std::string& path, int stride);
   Result<std::vector<CameraFeatures>> run(const CameraFrame& frame) override;
-  int stride() const override { return stride_; }
 
  private:
   OnnxBackbone(cv::dnn::Net net, int stride) : net_(std::move(net)), stride_(stride) {}

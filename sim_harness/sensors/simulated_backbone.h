@@ -52,7 +52,6 @@ class SimulatedBackbone {
   explicit SimulatedBackbone(features::FeatureModel model) : model_(std::move(model)) {}
   Result<std::vector<vehicle::CameraFeatures>> run(const RenderedFrame& input) const;
   int stride() const { return model_.stride(); }
-  int served_channels() const { return model_.channels(); }
 
  private:
   vehicle::CameraFeatures run_camera(const RenderedFrame& input, const RenderedCamera& view) const;

@@ -52,7 +52,6 @@ Status WorldFeed::accept(const msg::WorldState& state) {
   auto frame = std::make_shared<WorldFrame>();
   frame->frame_id = state.frame_id();
   frame->sim_time_ns = state.sim_time_ns();
-  frame->last_frame = state.last_frame();
   frame->actors.reserve(state.actors().size());
   for (const msg::Actor& a : state.actors()) frame->actors.push_back(from_message(a));
   const WorldHistory::Push pushed = history_->push(frame);

@@ -8,10 +8,7 @@ WorldHistory::Push WorldHistory::push(std::shared_ptr<const WorldFrame> frame) {
     if (held->frame_id == frame->frame_id) return Push::kDuplicate;
   }
   const bool restart = !frames_.empty() && frame->frame_id <= frames_.back()->frame_id;
-  if (restart) {
-    frames_.clear();
-    ++restarts_;
-  }
+  if (restart) frames_.clear();
   frames_.push_back(std::move(frame));
   while (frames_.size() > capacity_) frames_.pop_front();
   return restart ? Push::kRestarted : Push::kStored;
@@ -23,16 +20,6 @@ std::shared_ptr<const WorldFrame> WorldHistory::find(uint64_t frame_id) const {
     if (frame->frame_id == frame_id) return frame;
   }
   return nullptr;
-}
-
-std::size_t WorldHistory::size() const {
-  std::lock_guard lock(mutex_);
-  return frames_.size();
-}
-
-uint64_t WorldHistory::restarts() const {
-  std::lock_guard lock(mutex_);
-  return restarts_;
 }
 
 }  // namespace actformer::sim

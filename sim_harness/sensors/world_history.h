@@ -21,7 +21,6 @@ namespace actformer::sim {
 struct WorldFrame {
   uint64_t frame_id = 0;
   uint64_t sim_time_ns = 0;
-  bool last_frame = false;
   std::vector<ActorBox> actors;  // index = actor id
 };
 
@@ -34,14 +33,11 @@ class WorldHistory {
   // already held is not stored again (kDuplicate).
   Push push(std::shared_ptr<const WorldFrame> frame);
   std::shared_ptr<const WorldFrame> find(uint64_t frame_id) const;
-  std::size_t size() const;
-  uint64_t restarts() const;
 
  private:
   std::size_t capacity_;
   mutable std::mutex mutex_;
   std::deque<std::shared_ptr<const WorldFrame>> frames_;
-  uint64_t restarts_ = 0;
 };
 
 }  // namespace actformer::sim

@@ -10,20 +10,13 @@
 #include "common/pubsub/inproc/inproc_bus.h"
 #include "ego/ego_node.h"
 #include "tests/support/fake_vehicle.h"
+#include "tests/support/wire_helpers.h"
 
 namespace actformer::ego {
 namespace {
 
 using testing::FakeSensors;
 using testing::pose_at;
-
-geometry::BevGridSpec test_grid() {
-  geometry::BevGridSpec grid;
-  grid.rows = grid.cols = 50;
-  grid.x_min = grid.y_min = -51.2;
-  grid.x_max = grid.y_max = 51.2;
-  return grid;
-}
 
 // The partners stand 12 m ahead and 12 m to the left of the ego.
 geometry::Mat4 vehicle_pose(uint32_t id) { return id == 0 ? pose_at(3, 4, 0.2) : id == 1 ? pose_at(15, 4, 1.0) : pose_at(3, 16, -2.0); }
@@ -40,7 +33,7 @@ class EgoProtocol : public ::testing::Test {
   EgoOptions base_options() {
     EgoOptions options;
     options.partners = {1, 2};
-    options.grid = test_grid();
+    options.grid = testing::grid_50();
     options.model = model_;
     options.mode = Mode::kAllHit;
     options.pose_deadline_ms = 100;

@@ -4,23 +4,12 @@
 
 #include "common/codec/mask_codec.h"
 #include "common/protocol/messages_io.h"
+#include "tests/support/wire_helpers.h"
 
 namespace actformer::testing {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::vector<uint8_t> varints(std::initializer_list<uint64_t> values) {
-  std::vector<uint8_t> out;
-  for (uint64_t v : values) {
-    while (v >= 0x80) {
-      out.push_back(static_cast<uint8_t>(v | 0x80));
-      v >>= 7;
-    }
-    out.push_back(static_cast<uint8_t>(v));
-  }
-  return out;
-}
 
 msg::BevSpec bev(uint32_t side, uint32_t n_ref = 4) {
   msg::BevSpec b;

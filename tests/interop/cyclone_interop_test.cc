@@ -23,6 +23,7 @@
 #include "common/pubsub/messages.h"
 #include "common/sampling/pillar_samples.h"
 #include "tests/support/inbox.h"
+#include "tests/support/wire_helpers.h"
 
 namespace actformer {
 namespace {
@@ -86,14 +87,7 @@ PeerReport read_report(const std::string& path) {
 }
 
 // The request the peer builds (interop/cyclone_peer.c): a 50 x 50 grid over
-// +-51.2 m, camera 0, rows 22..27 x columns 27..39.
-geometry::BevGridSpec peer_grid() {
-  geometry::BevGridSpec grid;
-  grid.rows = grid.cols = 50;
-  grid.x_min = grid.y_min = -51.2;
-  grid.x_max = grid.y_max = 51.2;
-  return grid;
-}
+// +-51.2 m (testing::grid_50), camera 0, rows 22..27 x columns 27..39.
 
 std::vector<uint32_t> peer_cells() {
   std::vector<uint32_t> cells;
@@ -158,7 +152,7 @@ TEST(CycloneInterop, ForeignEgoReadsPosesAndDetectionsAndGetsFeatures) {
   const msg::CameraInfo& info = pose->cameras()[0];
   auto projector = geometry::CameraProjector::create(protocol::camera_of(info), protocol::from_msg(pose->world_T_vehicle()), report.world_T_ego);
   ASSERT_TRUE(projector.is_ok());
-  const sampling::PillarSamples expected = sampling::project_pillars(peer_grid(), *projector, peer_cells());
+  const sampling::PillarSamples expected = sampling::project_pillars(testing::grid_50(), *projector, peer_cells());
   EXPECT_EQ(report.validity, expected.validity);
   ASSERT_GT(expected.points.size(), 0u) << "the request should hit the front camera";
   // Cyclone's decoded values equal the project's decoding of the same sample.

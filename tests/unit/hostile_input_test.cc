@@ -13,17 +13,12 @@
 #include "common/config/config_file.h"
 #include "common/config/scenario_loader.h"
 #include "common/sampling/pillar_samples.h"
+#include "tests/support/wire_helpers.h"
 
 namespace actformer {
 namespace {
 
-void put_varint(uint64_t value, std::vector<uint8_t>& out) {
-  while (value >= 0x80) {
-    out.push_back(static_cast<uint8_t>(value | 0x80));
-    value >>= 7;
-  }
-  out.push_back(static_cast<uint8_t>(value));
-}
+using testing::varints;
 
 TEST(HostileFeatures, OutOfRangeCodecIsRefusedNotDecoded) {
   // Once: bytes_per_value fell back to 4, the scale check passed, and the
@@ -45,8 +40,7 @@ TEST(HostileFeatures, SizesThatWouldOverflowAreRefused) {
 TEST(HostileMask, RunNearTwoToTheSixtyFourIsRefused) {
   // 11 bytes: an unset run of 5, then a set run of 2^64 - 3 (a 10-byte
   // varint). cell + run wrapped past the bound and bad_alloc followed.
-  std::vector<uint8_t> data = {5};
-  put_varint(~0ull - 2, data);
+  const std::vector<uint8_t> data = varints({5, ~0ull - 2});
   ASSERT_EQ(data.size(), 11u);
   auto cells = codec::decode_mask(msg::MASK_RUN_LENGTH, data, 2500);
   ASSERT_FALSE(cells.is_ok());
@@ -56,10 +50,7 @@ TEST(HostileMask, RunNearTwoToTheSixtyFourIsRefused) {
 TEST(HostileMask, UnsetRunThatWrapsBackwardsIsRefused) {
   // unset 10, set 5, then an unset run of 2^64 - 8: the cursor wrapped back
   // to cell 7 and the next set run repeated cells 7..16 out of order.
-  std::vector<uint8_t> data = {10, 5};
-  put_varint(~0ull - 7, data);
-  put_varint(10, data);
-  put_varint(2500 - 17, data);
+  const std::vector<uint8_t> data = varints({10, 5, ~0ull - 7, 10, 2500 - 17});
   EXPECT_FALSE(codec::decode_mask(msg::MASK_RUN_LENGTH, data, 2500).is_ok());
 }
 
