@@ -22,6 +22,9 @@ add_library(actformer_common STATIC
   pubsub/dds/dds_profiles.cpp
   pubsub/dds/dds_bus.cpp
   pubsub/dds/transport_cli.cpp
+  pubsub/faults/fault_spec.cpp
+  pubsub/faults/fault_injector.cpp
+  pubsub/faults/fault_transport.cpp
   process/child_process.cpp
 )
 target_include_directories(actformer_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -51,7 +51,11 @@ target_compile_options(actformer_render_frame PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_render_frame PRIVATE actformer_sim CLI11::CLI11)
 
 # The launcher: the main job (world + ego + agents on localhost, all modes, summary).
-add_executable(actformer_launch launcher/launcher_main.cpp launcher/launcher.cpp launcher/run_summary.cpp launcher/sweep_report.cpp)
+add_library(actformer_launcher STATIC launcher/launcher.cpp launcher/child_set.cpp launcher/fault_schedule.cpp
+  launcher/run_summary.cpp launcher/sweep_report.cpp)
+target_compile_options(actformer_launcher PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_launcher PUBLIC actformer_sim)
+add_executable(actformer_launch launcher/launcher_main.cpp)
 target_compile_options(actformer_launch PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(actformer_launch PRIVATE actformer_sim CLI11::CLI11)
+target_link_libraries(actformer_launch PRIVATE actformer_launcher CLI11::CLI11)
 add_dependencies(actformer_launch actformer_world actformer_agent_bin actformer_ego_bin)

@@ -13,7 +13,7 @@ extern char** environ;
 
 namespace actformer::process {
 
-Result<ChildProcess> ChildProcess::spawn(const std::vector<std::string>& argv, const std::string& log_path) {
+Result<ChildProcess> ChildProcess::spawn(const std::vector<std::string>& argv, const std::string& log_path, bool append_log) {
   if (argv.empty()) return Status::invalid_argument("spawn needs at least the executable path");
   std::vector<char*> args;
   for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
@@ -22,7 +22,7 @@ Result<ChildProcess> ChildProcess::spawn(const std::vector<std::string>& argv, c
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   if (!log_path.empty()) {
-    posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | (append_log ? O_APPEND : O_TRUNC), 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
   }
   // The child inherits stdin/out/err only: never the parent's sockets (a

@@ -1,6 +1,6 @@
 #pragma once
 // A child process started with posix_spawn: argv[0] is the executable path;
-// stdout and stderr optionally go to a file. The destructor kills (SIGKILL)
+// stdout and stderr optionally go to a file (truncated, or appended to). The destructor kills (SIGKILL)
 // and reaps a child that is still running, so no test leaves orphans.
 
 #include <sys/types.h>
@@ -16,7 +16,8 @@ namespace actformer::process {
 
 class ChildProcess {
  public:
-  static Result<ChildProcess> spawn(const std::vector<std::string>& argv, const std::string& log_path = "");
+  static Result<ChildProcess> spawn(const std::vector<std::string>& argv, const std::string& log_path = "",
+                                    bool append_log = false);
   ChildProcess(ChildProcess&& other) noexcept;
   ChildProcess& operator=(ChildProcess&& other) noexcept;
   ChildProcess(const ChildProcess&) = delete;

@@ -17,13 +17,12 @@
 #include "common/process/child_process.h"
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/messages.h"
+#include "sim_harness/launcher/child_set.h"
 #include "sim_harness/launcher/run_summary.h"
 
 namespace actformer::launcher {
 namespace fs = std::filesystem;
 namespace {
-
-using Children = std::vector<std::pair<std::string, process::ChildProcess>>;
 
 using Clock = std::chrono::steady_clock;
 
@@ -35,44 +34,56 @@ std::string find_binary(const std::string& bin_dir, const std::string& name) {
   return (fs::path(bin_dir) / name).string();
 }
 
-void stop_all(Children& children) {
-  for (auto& [name, child] : children) child.signal(SIGTERM);
-  const auto deadline = Clock::now() + std::chrono::seconds(5);
-  for (auto& [name, child] : children) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-    if (!child.wait_for(std::max(left, std::chrono::milliseconds(1)))) child.signal(SIGKILL);
+// Where agent K's namespace reaches the ego's (scripts/v2x-links makes them).
+std::string ego_side_address(int k) { return "10.77." + std::to_string(k) + ".1"; }
+std::string agent_side_address(int k) { return "10.77." + std::to_string(k) + ".2"; }
+
+std::string find_ip_tool() {
+  for (const char* path : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
+    if (fs::exists(path)) return path;
   }
+  return "ip";
 }
 
-// The world waits this long for a FrameDone in lockstep; the launcher's grace
-// for the world to follow the other children must cover it.
-constexpr int kLockstepTimeoutS = 10;
-constexpr int kWorldGraceS = kLockstepTimeoutS + 5;
+// Fires the scheduled faults that are due, logging each to fault_events.jsonl.
+class FaultRunner {
+ public:
+  FaultRunner(const std::vector<ProcessFault>& schedule, const std::string& out_dir)
+      : pending_(schedule), log_(out_dir + "/fault_events.jsonl") {
+    nlohmann::json planned = nlohmann::json::array();
+    for (const ProcessFault& f : schedule) planned.push_back(f.to_json());
+    if (!schedule.empty()) std::ofstream(out_dir + "/fault_schedule.json") << planned.dump(2) << "\n";
+  }
 
-// Why the run failed, or "" while it is healthy. A child that exits non-zero
-// is named. Children that end cleanly before the world are fine (they stop
-// after the last frame they saw) as long as the world follows within its
-// grace; if it does not, the world is the one that is stuck.
-std::string check_children(Children& children, bool world_done, bool all_frames_done,
-                           std::optional<std::chrono::steady_clock::time_point>& early_exit, const std::string& out_dir) {
-  for (auto& [name, child] : children) {
-    const auto code = child.wait_for(std::chrono::milliseconds(0));
-    if (code && *code != 0) return name + " exited with " + std::to_string(*code) + " (see " + out_dir + "/" + name + ".log)";
-  }
-  for (auto& [name, child] : children) {
-    if (world_done || all_frames_done || !child.wait_for(std::chrono::milliseconds(0))) continue;
-    if (!early_exit) {
-      early_exit = std::chrono::steady_clock::now();
-      spdlog::info("launcher: {} ended before the world; waiting up to {} s for the world", name, kWorldGraceS);
+  // The error of a fault that could not be applied, or "".
+  std::string fire_due(ChildSet& children, uint64_t frames_done, double elapsed_s) {
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      if (!it->due(frames_done, elapsed_s)) {
+        ++it;
+        continue;
+      }
+      int pid = -1;
+      if (Status s = children.apply(*it, &pid); !s.is_ok()) return s.message();
+      nlohmann::json event = it->to_json();
+      event["frames_done"] = frames_done;
+      event["elapsed_s"] = elapsed_s;
+      event["wall_time_ns"] = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                  std::chrono::system_clock::now().time_since_epoch()).count();
+      event["pid"] = pid;
+      spdlog::info("launcher: fault {} {} at {:.2f} s, frame {}", action_name(it->action), it->target, elapsed_s, frames_done);
+      log_ << event.dump() << std::endl;
+      events_.push_back(event);
+      it = pending_.erase(it);
     }
-    if (std::chrono::steady_clock::now() - *early_exit > std::chrono::seconds(kWorldGraceS)) {
-      return "the world did not finish within " + std::to_string(kWorldGraceS) + " s after " + name +
-             " ended (see " + out_dir + "/world.log)";
-    }
-    break;
+    return "";
   }
-  return "";
-}
+  const nlohmann::json& events() const { return events_; }
+
+ private:
+  std::vector<ProcessFault> pending_;
+  std::ofstream log_;
+  nlohmann::json events_ = nlohmann::json::array();
+};
 
 }  // namespace
 
@@ -88,7 +99,76 @@ config::Scenario with_cars(config::Scenario scenario, int cars) {
   return scenario;
 }
 
+namespace {
+
+struct Command {
+  std::string name;
+  std::vector<std::string> args;
+};
+
+// Every child's command line, agents first, then the ego, then the world
+// (which waits for the others' readers before its first frame).
+std::vector<Command> child_commands(const RunSpec& spec, const std::string& scenario_path) {
+  const int cars = spec.scenario.connected().count();
+  const int agents = spec.mode == "single" ? 0 : cars - 1;  // single: the partners drive but nobody asks them
+  const std::string pose_deadline = std::to_string(spec.pose_deadline_ms > 0 ? spec.pose_deadline_ms : spec.lockstep ? 2000 : 100);
+  const std::string frame_deadline = std::to_string(spec.frame_deadline_ms > 0 ? spec.frame_deadline_ms : spec.lockstep ? 2000 : 80);
+  std::vector<std::string> common = {"--scenario", scenario_path, "--domain", std::to_string(spec.transport.domain_id),
+                                     "--transport", pubsub::transport_kind_name(spec.transport.kind)};
+  if (spec.transport.faults.any()) common.insert(common.end(), {"--faults", spec.transport.faults.to_string()});
+  std::vector<Command> commands;
+  for (int k = 1; k <= agents; ++k) {
+    std::vector<std::string> args = {find_binary(spec.bin_dir, "actformer_agent"), "--id", std::to_string(k)};
+    args.insert(args.end(), spec.agent_args.begin(), spec.agent_args.end());
+    commands.push_back({"agent_" + std::to_string(k), args});
+  }
+  std::vector<std::string> ego = {find_binary(spec.bin_dir, "actformer_ego"), "--mode", spec.mode, "--eps", std::to_string(spec.eps),
+                                  "--codec", spec.codec, "--pose-deadline-ms", pose_deadline, "--frame-deadline-ms", frame_deadline,
+                                  "--records", spec.out_dir + "/records.pb", "--pictures", spec.out_dir + "/png",
+                                  "--picture-every", std::to_string(spec.picture_every), "--stats", spec.out_dir + "/ego_stats.json",
+                                  "--idle-exit", "60"};
+  ego.insert(ego.end(), spec.ego_args.begin(), spec.ego_args.end());
+  commands.push_back({"ego", ego});
+  std::string expected = "ego_0";
+  for (int k = 1; k <= agents; ++k) expected += ",agent_" + std::to_string(k);
+  std::vector<std::string> world = {find_binary(spec.bin_dir, "actformer_world"), "--wait-for", expected, "--start-timeout", "60"};
+  if (spec.lockstep) world.insert(world.end(), {"--lockstep", "--lockstep-timeout", std::to_string(ChildSet::kLockstepTimeoutS)});
+  commands.push_back({"world", world});
+
+  std::vector<std::string> ego_side_peers = {"127.0.0.1"};
+  for (int k = 1; k <= agents; ++k) ego_side_peers.push_back(agent_side_address(k));
+  for (Command& c : commands) {
+    c.args.insert(c.args.begin() + 1, common.begin(), common.end());
+    c.args.insert(c.args.end(), {"--traffic-json", spec.out_dir + "/" + c.name + ".traffic.json"});
+    if (auto extra = spec.child_args.find(c.name); extra != spec.child_args.end()) {
+      c.args.insert(c.args.end(), extra->second.begin(), extra->second.end());
+    }
+    if (spec.link_netns.empty()) continue;
+    const bool agent = c.name.rfind("agent_", 0) == 0;
+    const std::string k = agent ? c.name.substr(6) : "";
+    c.args.push_back("--peers");
+    if (agent) c.args.push_back(ego_side_address(std::stoi(k)));
+    else c.args.insert(c.args.end(), ego_side_peers.begin(), ego_side_peers.end());
+    c.args.insert(c.args.begin(), {find_ip_tool(), "netns", "exec", spec.link_netns + (agent ? "_a" + k : "_ego")});
+  }
+  return commands;
+}
+
+void show_progress(const RunSpec& spec, uint64_t done, double elapsed, bool tty) {
+  const int frames = spec.scenario.frames();
+  const double fps = done / std::max(elapsed, 1e-3);
+  std::fprintf(stderr, "%s[%-11s %2d cars] frame %4llu/%d  %5.1f fps  ETA %5.0f s%s", tty ? "\r" : "", spec.mode.c_str(),
+               spec.scenario.connected().count(), static_cast<unsigned long long>(done), frames, fps,
+               fps > 0 && done < static_cast<uint64_t>(frames) ? (frames - done) / fps : 0.0, tty ? " " : "\n");
+}
+
+}  // namespace
+
 Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
+  if (Status s = spec.transport.validate(); !s.is_ok()) return s;
+  if (!spec.link_netns.empty() && spec.transport.kind != pubsub::TransportConfig::Kind::kUdp) {
+    return Status::invalid_argument("network-namespace links need the UDP transport");
+  }
   fs::create_directories(spec.out_dir);
   const std::string scenario_path = spec.out_dir + "/scenario.pbtxt";
   {
@@ -96,88 +176,49 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
     google::protobuf::TextFormat::PrintToString(spec.scenario, &text);
     std::ofstream(scenario_path) << text;
   }
-  const int cars = spec.scenario.connected().count();
   const int frames = spec.scenario.frames();
-  const std::string domain = std::to_string(spec.transport.domain_id);
-  const std::string transport = pubsub::transport_kind_name(spec.transport.kind);
-  const std::string pose_deadline = std::to_string(spec.pose_deadline_ms > 0 ? spec.pose_deadline_ms : spec.lockstep ? 2000 : 100);
-  const std::string frame_deadline = std::to_string(spec.frame_deadline_ms > 0 ? spec.frame_deadline_ms : spec.lockstep ? 2000 : 80);
-  const std::vector<std::string> common = {"--scenario", scenario_path, "--domain", domain, "--transport", transport};
-  auto with_common = [&](std::vector<std::string> args) {
-    args.insert(args.begin() + 1, common.begin(), common.end());
-    return args;
-  };
 
-  // Watch progress on FrameDone.
-  auto bus = pubsub::DdsBus::create("launcher", spec.transport);
+  // Watch progress on FrameDone; the launcher's own traffic is never faulted.
+  pubsub::TransportConfig watch_transport = spec.transport;
+  watch_transport.faults = {};
+  auto bus = pubsub::DdsBus::create("launcher", watch_transport);
   if (!bus.is_ok()) return bus.status();
   std::atomic<uint64_t> done{0};
   auto progress = (*bus)->subscribe(pubsub::topics::kFrameDone, [&](const msg::FrameDone&, const pubsub::SampleInfo&) { ++done; });
   if (!progress.is_ok()) return progress.status();
 
-  Children children;
-  auto start = [&](const std::string& name, std::vector<std::string> args) -> Status {
-    args.insert(args.end(), {"--traffic-json", spec.out_dir + "/" + name + ".traffic.json"});
-    auto child = process::ChildProcess::spawn(args, spec.out_dir + "/" + name + ".log");
-    if (!child.is_ok()) return child.status();
-    children.emplace_back(name, std::move(child).value());
-    return Status::ok();
-  };
-  Status started = Status::ok();
-  const int agents = spec.mode == "single" ? 0 : cars - 1;  // single: the partners drive but nobody asks them
-  for (int k = 1; k <= agents && started.is_ok(); ++k) {
-    started = start("agent_" + std::to_string(k), with_common({find_binary(spec.bin_dir, "actformer_agent"), "--id", std::to_string(k)}));
+  ChildSet children(spec.out_dir);
+  for (const Command& command : child_commands(spec, scenario_path)) {
+    if (Status s = children.start(command.name, command.args); !s.is_ok()) return s;
   }
-  if (started.is_ok()) {
-    std::vector<std::string> ego_args = with_common({find_binary(spec.bin_dir, "actformer_ego"), "--mode", spec.mode, "--eps", std::to_string(spec.eps),
-                                        "--codec", spec.codec, "--pose-deadline-ms", pose_deadline, "--frame-deadline-ms", frame_deadline,
-                                        "--records", spec.out_dir + "/records.pb", "--pictures", spec.out_dir + "/png",
-                                        "--picture-every", std::to_string(spec.picture_every), "--stats", spec.out_dir + "/ego_stats.json",
-                                        "--idle-exit", "60"});
-    ego_args.insert(ego_args.end(), spec.ego_args.begin(), spec.ego_args.end());
-    started = start("ego", ego_args);
-  }
-  if (started.is_ok()) {
-    std::string expected = "ego_0";
-    for (int k = 1; k <= agents; ++k) expected += ",agent_" + std::to_string(k);
-    std::vector<std::string> world = with_common({find_binary(spec.bin_dir, "actformer_world"), "--wait-for", expected,
-                                                  "--start-timeout", "60"});
-    if (spec.lockstep) world.insert(world.end(), {"--lockstep", "--lockstep-timeout", std::to_string(kLockstepTimeoutS)});
-    started = start("world", world);
-  }
-  if (!started.is_ok()) {
-    stop_all(children);
-    return started;
-  }
+  FaultRunner faults(spec.process_faults, spec.out_dir);
 
   const auto t0 = Clock::now();
   std::string failure;
-  const std::size_t ego_index = static_cast<std::size_t>(agents), world_index = ego_index + 1;
   const bool tty = isatty(fileno(stderr));
-  std::optional<Clock::time_point> early_exit;
   uint64_t shown = ~0ull;
   bool world_done = false;
   while (failure.empty()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
     if (stop) {
       failure = "interrupted";
       break;
     }
     const uint64_t now_done = done;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     if (now_done != shown && (tty || now_done % 10 == 0 || now_done == static_cast<uint64_t>(frames))) {
       shown = now_done;
-      const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-      const double fps = now_done / std::max(elapsed, 1e-3);
-      std::fprintf(stderr, "%s[%-11s %2d cars] frame %4llu/%d  %5.1f fps  ETA %5.0f s%s", tty ? "\r" : "", spec.mode.c_str(), cars,
-                   static_cast<unsigned long long>(now_done), frames, fps, fps > 0 ? (frames - now_done) / fps : 0.0, tty ? " " : "\n");
+      show_progress(spec, now_done, elapsed, tty);
     }
+    failure = faults.fire_due(children, now_done, elapsed);
+    if (!failure.empty()) break;
     // The world first: the others may end just before it does.
-    if (!world_done && children[world_index].second.wait_for(std::chrono::milliseconds(0)) == 0) world_done = true;
-    failure = check_children(children, world_done, done >= static_cast<uint64_t>(frames), early_exit, spec.out_dir);
-    if (world_done && children[ego_index].second.wait_for(std::chrono::milliseconds(0)) == 0) break;
+    if (!world_done && children.exit_code("world") == 0) world_done = true;
+    failure = children.check(world_done, now_done >= static_cast<uint64_t>(frames));
+    if (world_done && children.exit_code("ego") == 0) break;
   }
   if (tty) std::fprintf(stderr, "\n");
-  stop_all(children);
+  children.stop_all();
   (void)accounting::write_traffic_json((*bus)->meter(), "launcher", spec.out_dir + "/launcher.traffic.json");
   if (!failure.empty()) return Status::io(failure);
 
@@ -188,6 +229,8 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
   if (in) stats = nlohmann::json::parse(in, nullptr, false);
   nlohmann::json summary = summarize(*records, stats.is_discarded() ? nlohmann::json::object() : stats, frames);
   summary["wall_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!spec.process_faults.empty()) summary["process_faults"] = faults.events();
+  if (spec.transport.faults.any()) summary["transport_faults"] = spec.transport.faults.to_string();
   std::ofstream(spec.out_dir + "/summary.json") << summary.dump(2) << "\n";
   return summary;
 }

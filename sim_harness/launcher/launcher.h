@@ -5,16 +5,20 @@
 // then SIGKILL after a grace period). Shows progress (frames done, frames
 // per second, ETA) from the FrameDone topic. Writes into `out_dir`: the
 // scenario used, every process's log, the ego's records and pictures, and
-// summary.json.
+// summary.json. With a fault schedule, the schedule (fault_schedule.json)
+// and the events as they happened (fault_events.jsonl, also in the summary).
 
 #include <atomic>
+#include <map>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "actformer/config/scenario.pb.h"
 #include "common/core/status.h"
 #include "common/pubsub/dds/transport_config.h"
+#include "sim_harness/launcher/fault_schedule.h"
 
 namespace actformer::launcher {
 
@@ -30,7 +34,13 @@ struct RunSpec {
   double pose_deadline_ms = 0;   // 0: 2000 in lockstep, 100 in real time
   double frame_deadline_ms = 0;  // 0: 2000 in lockstep, 80 in real time
   int picture_every = 10;
-  std::vector<std::string> ego_args;  // passed through to actformer_ego
+  std::vector<std::string> ego_args;    // passed through to actformer_ego
+  std::vector<std::string> agent_args;  // passed through to every actformer_agent
+  std::map<std::string, std::vector<std::string>> child_args;  // extra arguments by child name (agent_2, world, ...)
+  std::vector<ProcessFault> process_faults;  // kill / restart / stop / cont children during the run
+  // Non-empty: agent K runs in network namespace <link_netns>_a<K>, the ego,
+  // world and launcher in <link_netns>_ego (see scripts/v2x-links); UDP only.
+  std::string link_netns;
 };
 
 // The scenario with `cars` connected vehicles (spawns beyond that dropped).

@@ -6,6 +6,7 @@
 //   actformer_launch
 //   actformer_launch --modes active,all_hit --cars 3 --frames 50 --out runs/x
 //   actformer_launch --sweep-cars 1,2,3,4,5 --out runs/sweep   (CSV + Markdown tables)
+//   actformer_launch --modes active --faults drop=0.1,delay_ms=20 --fault-schedule "restart agent_2@frame=8"
 
 #include <atomic>
 #include <csignal>
@@ -74,7 +75,15 @@ int main(int argc, char** argv) {
   app.add_option("--eps", spec.eps, "selection threshold");
   app.add_option("--codec", spec.codec, "fp32, fp16 or int8")->check(CLI::IsMember({"fp32", "fp16", "int8"}));
   app.add_option("--ego-arg", spec.ego_args, "an extra argument for actformer_ego (repeatable), e.g. --ego-arg=--reliable-range-m=20");
-  app.add_option("--transport", transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
+  app.add_option("--agent-arg", spec.agent_args, "an extra argument for every actformer_agent (repeatable), e.g. --agent-arg=--pose-noise-m=0.4");
+  std::vector<std::string> child_args;
+  app.add_option("--child-arg", child_args, "NAME=ARG: an extra argument for one child, e.g. --child-arg agent_2=--answer-delay-frames=2");
+  std::string faults, fault_schedule;
+  app.add_option("--faults", faults, "transport faults for the children, e.g. drop=0.1,delay_ms=20,seed=7,peer=agent_2");
+  app.add_option("--fault-schedule", fault_schedule, "process faults, e.g. \"kill agent_2@frame=10; restart agent_2@t=8\"");
+  app.add_option("--link-netns", spec.link_netns, "run agent K in namespace PREFIX_aK, the rest in PREFIX_ego (made by scripts/v2x-links; UDP)");
+  auto* transport_option = app.add_option("--transport", transport, "shm or udp (default: udp with --faults or --link-netns, else shm)")
+                               ->check(CLI::IsMember({"shm", "udp"}));
   app.add_option("--domain", spec.transport.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--sweep-cars", sweep_cars, "run every mode for each of these car counts, write sweep.csv and tables.md");
   app.add_option("--sweep-eps", sweep_eps, "also run active mode for each of these eps (at --cars), write eps_sweep.csv");
@@ -85,6 +94,29 @@ int main(int argc, char** argv) {
   if (!scenario.is_ok()) {
     spdlog::error("{}", scenario.status().message());
     return 2;
+  }
+  if (!faults.empty()) {
+    auto parsed = pubsub::FaultSpec::parse(faults);
+    if (!parsed.is_ok()) {
+      spdlog::error("--faults: {}", parsed.status().message());
+      return 2;
+    }
+    spec.transport.faults = *parsed;
+  }
+  if ((!faults.empty() || !spec.link_netns.empty()) && transport_option->count() == 0) transport = "udp";
+  auto schedule = launcher::parse_fault_schedule(fault_schedule);
+  if (!schedule.is_ok()) {
+    spdlog::error("--fault-schedule: {}", schedule.status().message());
+    return 2;
+  }
+  spec.process_faults = *schedule;
+  for (const std::string& item : child_args) {
+    const std::size_t equals = item.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      spdlog::error("--child-arg '{}' is not NAME=ARG", item);
+      return 2;
+    }
+    spec.child_args[item.substr(0, equals)].push_back(item.substr(equals + 1));
   }
   auto prepare = [&](config::Scenario& s) {
     s.set_frames(frames);

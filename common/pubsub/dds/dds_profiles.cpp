@@ -4,6 +4,8 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include "common/pubsub/faults/fault_transport.h"
+
 namespace actformer::pubsub::dds_profiles {
 namespace dds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
@@ -66,6 +68,15 @@ rtps::Locator_t udp_locator(const std::string& address) {
   return locator;
 }
 
+// The transport itself, or wrapped by the fault injector when the config's
+// faults apply to this node.
+std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> faulty(
+    std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> transport, const std::string& node_name,
+    const TransportConfig& config) {
+  if (!config.faults.any() || !config.faults.applies_to(node_name)) return transport;
+  return with_faults(std::move(transport), config.faults, node_name);
+}
+
 }  // namespace
 
 dds::DomainParticipantQos participant_qos(const std::string& node_name, const TransportConfig& config) {
@@ -76,7 +87,7 @@ dds::DomainParticipantQos participant_qos(const std::string& node_name, const Tr
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
     shm->segment_size(config.shm_segment_bytes);
     shm->max_message_size(config.shm_max_message_bytes);
-    qos.transport().user_transports.push_back(shm);
+    qos.transport().user_transports.push_back(faulty(shm, node_name, config));
     return qos;
   }
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
@@ -84,7 +95,7 @@ dds::DomainParticipantQos participant_qos(const std::string& node_name, const Tr
   udp->receiveBufferSize = config.udp_socket_buffer_bytes;
   udp->maxInitialPeersRange = config.max_participants_per_host;
   for (const std::string& address : config.interfaces) udp->interfaceWhiteList.push_back(address);
-  qos.transport().user_transports.push_back(udp);
+  qos.transport().user_transports.push_back(faulty(udp, node_name, config));
   qos.transport().send_socket_buffer_size = config.udp_socket_buffer_bytes;
   qos.transport().listen_socket_buffer_size = config.udp_socket_buffer_bytes;
   for (const std::string& peer : config.initial_peers) {

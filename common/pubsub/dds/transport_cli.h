@@ -1,6 +1,6 @@
 #pragma once
 // The command-line options every process shares: --transport, --domain,
-// --peers, --traffic-json, on top of the environment (TransportConfig::
+// --peers, --faults, --traffic-json, on top of the environment (TransportConfig::
 // from_env); flags win. And SIGINT/SIGTERM as a stop request.
 
 #include <optional>
@@ -25,6 +25,7 @@ struct TransportOptions {
  private:
   std::optional<uint32_t> domain_;
   std::vector<std::string> peers_;
+  std::optional<std::string> faults_;
 };
 
 // Installs SIGINT and SIGTERM handlers that set the flag stop_requested() reads.

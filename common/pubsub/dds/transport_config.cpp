@@ -48,6 +48,11 @@ Status TransportConfig::validate() const {
   if (shm_max_message_bytes < 65536 || shm_segment_bytes < shm_max_message_bytes) {
     return Status::invalid_argument("shared-memory segment must hold at least one max-size message (>= 64 KiB)");
   }
+  if (faults.any() && kind == Kind::kSharedMemory) {
+    // Fast DDS 2.9 does not discover over a shared-memory transport that is
+    // wrapped in a ChainingTransport; faults act on UDP datagrams.
+    return Status::invalid_argument("transport faults need the UDP transport (--transport udp)");
+  }
   for (const auto& list : {initial_peers, interfaces}) {
     for (const std::string& address : list) {
       if (!is_ipv4(address)) return Status::invalid_argument("not a dotted IPv4 address: '" + address + "'");
@@ -77,6 +82,11 @@ Result<TransportConfig> TransportConfig::from_env() {
   }
   if (const char* peers = std::getenv("ACTFORMER_PEERS")) config.initial_peers = split_commas(peers);
   if (const char* interfaces = std::getenv("ACTFORMER_INTERFACES")) config.interfaces = split_commas(interfaces);
+  if (const char* faults = std::getenv("ACTFORMER_FAULTS")) {
+    auto parsed = FaultSpec::parse(faults);
+    if (!parsed.is_ok()) return Status::invalid_argument("ACTFORMER_FAULTS: " + parsed.status().message());
+    config.faults = *parsed;
+  }
   if (Status s = config.validate(); !s.is_ok()) return s;
   return config;
 }

@@ -1,0 +1,90 @@
+#include "common/pubsub/faults/fault_injector.h"
+
+#include <spdlog/spdlog.h>
+
+namespace actformer::pubsub {
+namespace {
+
+// The seed mixed with the node name (FNV-1a), so that processes given the
+// same spec draw different, but reproducible, streams.
+uint64_t node_seed(uint64_t seed, const std::string& node_name) {
+  uint64_t hash = 1469598103934665603ull ^ seed;
+  for (unsigned char c : node_name) hash = (hash ^ c) * 1099511628211ull;
+  return hash;
+}
+
+}  // namespace
+
+FaultInjector::FaultInjector(FaultSpec spec, std::string node_name, Clock::time_point start)
+    : spec_(std::move(spec)), node_name_(std::move(node_name)), start_(start), random_(node_seed(spec_.seed, node_name_)) {}
+
+bool FaultInjector::partitioned(Clock::time_point now) {
+  if (spec_.partition_s <= 0) return false;
+  const double t = std::chrono::duration<double>(now - start_).count();
+  const int phase = t < spec_.partition_at_s ? 0 : t < spec_.partition_at_s + spec_.partition_s ? 1 : 2;
+  if (phase != partition_phase_) {
+    spdlog::warn("faults[{}]: partition {} at {:.2f} s", node_name_, phase == 1 ? "begins" : "heals", t);
+    partition_phase_ = phase;
+  }
+  return phase == 1;
+}
+
+FaultInjector::Verdict FaultInjector::on_receive(std::size_t size, Clock::time_point now) {
+  std::lock_guard lock(mutex_);
+  ++counts_.received;
+  Verdict verdict;
+  if (partitioned(now)) {
+    ++counts_.partitioned_in;
+    verdict.drop = true;
+    return verdict;
+  }
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (spec_.drop > 0 && unit(random_) < spec_.drop) {
+    ++counts_.dropped;
+    verdict.drop = true;
+    return verdict;
+  }
+  if (spec_.corrupt > 0 && size > 0 && unit(random_) < spec_.corrupt) {
+    ++counts_.corrupted;
+    verdict.corrupt_at = std::uniform_int_distribution<std::size_t>(0, size - 1)(random_);
+    verdict.corrupt_xor = static_cast<uint8_t>(std::uniform_int_distribution<int>(1, 255)(random_));
+  }
+  if (spec_.dup > 0 && unit(random_) < spec_.dup) {
+    ++counts_.duplicated;
+    verdict.duplicate = true;
+  }
+  const double delay_ms = spec_.delay_ms + (spec_.jitter_ms > 0 ? unit(random_) * spec_.jitter_ms : 0.0);
+  if (delay_ms > 0) {
+    ++counts_.delayed;
+    verdict.delay = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(delay_ms));
+  }
+  return verdict;
+}
+
+bool FaultInjector::blocks_send(Clock::time_point now) {
+  std::lock_guard lock(mutex_);
+  ++counts_.sent;
+  if (!partitioned(now)) return false;
+  ++counts_.partitioned_out;
+  return true;
+}
+
+void FaultInjector::count_delay_overflow() {
+  std::lock_guard lock(mutex_);
+  ++counts_.delay_overflow;
+}
+
+FaultCounts FaultInjector::counts() const {
+  std::lock_guard lock(mutex_);
+  return counts_;
+}
+
+std::string FaultInjector::summary() const {
+  const FaultCounts c = counts();
+  return fmt::format("faults[{}] {}: received {}, dropped {}, corrupted {}, duplicated {}, delayed {}, "
+                     "partition swallowed {} in / {} out of {} sent, delay-line overflow {}",
+                     node_name_, spec_.to_string(), c.received, c.dropped, c.corrupted, c.duplicated, c.delayed,
+                     c.partitioned_in, c.partitioned_out, c.sent, c.delay_overflow);
+}
+
+}  // namespace actformer::pubsub

@@ -1,0 +1,64 @@
+#pragma once
+// The decisions of the transport fault injector, apart from any transport:
+// for each datagram, drop it, corrupt one byte, duplicate it, or hold it
+// back, drawn from one random stream seeded by the spec's seed and the node
+// name, plus the partition window.
+// Counts what it did. Thread-safe: transports receive on several threads.
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+#include <random>
+#include <string>
+
+#include "common/pubsub/faults/fault_spec.h"
+
+namespace actformer::pubsub {
+
+struct FaultCounts {
+  uint64_t received = 0, sent = 0;
+  uint64_t dropped = 0, duplicated = 0, corrupted = 0, delayed = 0;
+  uint64_t partitioned_in = 0, partitioned_out = 0;
+  uint64_t delay_overflow = 0;  // held back beyond the delay line's bound: dropped
+};
+
+class FaultInjector {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  struct Verdict {
+    bool drop = false;
+    bool duplicate = false;
+    std::size_t corrupt_at = SIZE_MAX;  // SIZE_MAX: intact
+    uint8_t corrupt_xor = 0;            // non-zero: the byte at corrupt_at is xor-ed with it
+    Clock::duration delay{0};
+  };
+
+  FaultInjector(FaultSpec spec, std::string node_name, Clock::time_point start = Clock::now());
+
+  // What to do with one received datagram of `size` bytes.
+  Verdict on_receive(std::size_t size, Clock::time_point now = Clock::now());
+  // True when a datagram sent now must be swallowed (partition).
+  bool blocks_send(Clock::time_point now = Clock::now());
+  void count_delay_overflow();
+
+  FaultCounts counts() const;
+  // One line: the spec and the counts, for the log.
+  std::string summary() const;
+  const FaultSpec& spec() const { return spec_; }
+
+ private:
+  bool partitioned(Clock::time_point now);
+
+  const FaultSpec spec_;
+  const std::string node_name_;
+  const Clock::time_point start_;
+  mutable std::mutex mutex_;
+  std::mt19937_64 random_;
+  FaultCounts counts_;
+  int partition_phase_ = 0;  // 0 before, 1 during, 2 healed (for the log)
+};
+
+}  // namespace actformer::pubsub
