@@ -16,6 +16,7 @@
 #include "common/pubsub/dds/transport_cli.h"
 #include "common/pubsub/link_stats_publisher.h"
 #include "common/vehicle/backbone_sensor_source.h"
+#include "common/vehicle/faulty_sensor_source.h"
 #include "common/vehicle/onnx_backbone.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 #include "sim_harness/sensors/simulated_sensors.h"
@@ -37,6 +38,17 @@ int main(int argc, char** argv) {
   app.add_option("--linger", linger_s, "seconds to keep serving after the last frame");
   app.add_option("--no-world-exit", no_world_exit_s, "exit with 3 when no frame arrived for this many seconds (0: never)")
       ->check(CLI::NonNegativeNumber);
+  vehicle::ApplicationFaults faults;
+  std::string noise_kind = "gauss";
+  app.add_option("--pose-noise-m", faults.position_std_m, "application fault: std of the published pose's x and y error (m)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--pose-noise-deg", faults.yaw_std_deg, "application fault: std of the published pose's yaw error (deg)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--pose-noise-kind", noise_kind, "gauss or laplace")->check(CLI::IsMember({"gauss", "laplace"}));
+  app.add_option("--pose-noise-seed", faults.seed, "seed of the pose noise (mixed with the agent id)");
+  app.add_option("--answer-delay-frames", faults.delay_frames, "application fault: answer frame f with the frame captured k frames earlier")
+      ->check(CLI::Range(0, 10));
+  app.add_option("--clock-skew-ms", faults.clock_skew_ms, "application fault: shift published capture stamps by this much");
   pubsub::TransportOptions transport;
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
@@ -68,6 +80,17 @@ int main(int argc, char** argv) {
         std::make_unique<sim::SimulatedCameras>(*scenario, options.agent_id, history), std::move(onnx).value());
   } else {
     sensors = std::make_shared<sim::SimulatedSensors>(*scenario, options.agent_id, history, *model);
+  }
+  faults.noise = noise_kind == "laplace" ? vehicle::ApplicationFaults::Noise::kLaplace : vehicle::ApplicationFaults::Noise::kGaussian;
+  faults.seed = faults.seed * 1000003 + options.agent_id;
+  if (Status s = faults.validate(); !s.is_ok()) {
+    spdlog::error("{}", s.message());
+    return 2;
+  }
+  if (faults.any()) {
+    spdlog::warn("agent_{}: application faults: pose noise {} m / {} deg ({}), answer delay {} frames, clock skew {} ms",
+                 options.agent_id, faults.position_std_m, faults.yaw_std_deg, noise_kind, faults.delay_frames, faults.clock_skew_ms);
+    sensors = std::make_shared<vehicle::FaultySensorSource>(sensors, faults);
   }
   auto transport_config = transport.resolve();
   if (!transport_config.is_ok()) {
@@ -117,10 +140,10 @@ int main(int argc, char** argv) {
   }
   const agent::AgentCounters& c = (*node)->counters();
   spdlog::info("{} done: {} frames, {} skipped, {} bad world states, {} requests ({} ok), {} handler exceptions, "
-               "{} callback exceptions, {} malformed samples, {} requests from egos over the limit",
+               "{} callback exceptions, {} malformed samples, {} corrupt samples, {} requests from egos over the limit, {} stale requests dropped",
                name, c.frames.load(), c.frames_skipped.load(), (*feed)->rejected(), c.requests.load(),
                (*node)->server().count(msg::RESPONSE_OK), c.handler_exceptions.load(), (*bus)->callback_exceptions(),
-               pubsub::malformed_samples_total(), c.dropped_unknown_ego.load());
+               pubsub::malformed_samples_total(), pubsub::corrupt_samples_total(), c.dropped_unknown_ego.load(), c.stale_requests.load());
   if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), name, transport.traffic_json);
   return exit_code;
 }

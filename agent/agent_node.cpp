@@ -60,6 +60,7 @@ void AgentNode::perceive(const vehicle::FrameTick& tick) {
     auto frame = std::make_shared<vehicle::FrameFeatures>(std::move(features).value());
     ring_.push(frame);
     ++counters_.frames;
+    announce(frame->frame_id);
     if (Status s = pose_writer_->write(pose_message(*frame)); !s.is_ok()) spdlog::warn("agent {}: {}", options_.agent_id, s.message());
     if (tick.last_frame) saw_last_frame_ = true;
   });
@@ -68,11 +69,29 @@ void AgentNode::perceive(const vehicle::FrameTick& tick) {
 void AgentNode::serve(const msg::QueryRequest& request) {
   guarded("agent request", counters_.handler_exceptions, [&] {
     ++counters_.requests;
+    if (!announced(request.frame_id())) {
+      if (counters_.stale_requests++ < 3) {
+        spdlog::info("agent {}: request {} of ego {} for frame {} is stale (not announced since this agent started); dropped",
+                     options_.agent_id, request.request_id(), request.ego_id(), request.frame_id());
+      }
+      return;
+    }
     const msg::FeatureResponse response = server_.serve(request, ring_);
     pubsub::Publisher<msg::FeatureResponse>* writer = response_writer(request.ego_id());
     if (writer == nullptr) return;
     if (Status s = writer->write(response); !s.is_ok()) spdlog::warn("agent {}: {}", options_.agent_id, s.message());
   });
+}
+
+void AgentNode::announce(uint64_t frame_id) {
+  std::lock_guard lock(announced_mutex_);
+  if (!announced_ || frame_id < announced_->second) announced_.emplace(frame_id, frame_id);
+  announced_->second = frame_id;
+}
+
+bool AgentNode::announced(uint64_t frame_id) const {
+  std::lock_guard lock(announced_mutex_);
+  return announced_ && frame_id >= announced_->first && frame_id <= announced_->second;
 }
 
 msg::AgentPose AgentNode::pose_message(const vehicle::FrameFeatures& frame) const {

@@ -11,6 +11,12 @@
 // agent skips frames) and requests on a FIFO worker, so neither blocks the
 // transport or the other. A handler that throws is counted and logged; the
 // node keeps serving.
+//
+// A request is answered only for a frame this node announced since it
+// started (or since the frames last went back, a world restart): an ego asks
+// only after it saw the pose. Anything else is a stale replay, for example
+// a transient-local request written before this process restarted; it is
+// dropped and counted, never answered.
 
 #include <atomic>
 #include <map>
@@ -41,6 +47,7 @@ struct AgentCounters {
   std::atomic<uint64_t> requests{0};
   std::atomic<uint64_t> handler_exceptions{0};
   std::atomic<uint64_t> dropped_unknown_ego{0};  // over max_egos
+  std::atomic<uint64_t> stale_requests{0};       // for a frame not announced in this run of frames
 };
 
 class AgentNode {
@@ -65,6 +72,8 @@ class AgentNode {
   void perceive(const vehicle::FrameTick& tick);
   void serve(const msg::QueryRequest& request);
   msg::AgentPose pose_message(const vehicle::FrameFeatures& frame) const;
+  void announce(uint64_t frame_id);
+  bool announced(uint64_t frame_id) const;
   pubsub::Publisher<msg::FeatureResponse>* response_writer(uint32_t ego_id);
 
   pubsub::Bus& bus_;
@@ -74,6 +83,8 @@ class AgentNode {
   RequestServer server_;
   AgentCounters counters_;
   std::atomic<bool> saw_last_frame_{false};
+  mutable std::mutex announced_mutex_;
+  std::optional<std::pair<uint64_t, uint64_t>> announced_;  // [first, last] frame announced since the frames last went back
 
   std::optional<pubsub::Publisher<msg::AgentPose>> pose_writer_;
   std::mutex response_mutex_;

@@ -16,3 +16,10 @@ target_link_libraries(bench_request_serving PRIVATE actformer_agent benchmark::b
 add_executable(bench_selection selection_bench.cc)
 target_compile_options(bench_selection PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(bench_selection PRIVATE actformer_ego benchmark::benchmark)
+
+# Not Google Benchmark: a driver that runs the system under each fault and
+# prints one table row per fault (faults.md).
+add_executable(bench_faults fault_bench.cc)
+target_compile_options(bench_faults PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(bench_faults PRIVATE actformer_launcher CLI11::CLI11)
+add_dependencies(bench_faults actformer_world actformer_agent_bin actformer_ego_bin)

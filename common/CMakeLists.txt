@@ -31,7 +31,7 @@ target_include_directories(actformer_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(actformer_common PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_common
   PUBLIC actformer_msgs Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog CLI11::CLI11 Threads::Threads
-  PRIVATE fastrtps)
+  PRIVATE fastrtps ZLIB::ZLIB)
 add_subdirectory(config)
 
 # The vehicle seam both nodes use: feature frames, the frame ring, sensor
@@ -40,6 +40,7 @@ add_library(actformer_vehicle STATIC
   vehicle/camera_features.cpp
   vehicle/frame_ring.cpp
   vehicle/backbone_sensor_source.cpp
+  vehicle/faulty_sensor_source.cpp
   vehicle/onnx_backbone.cpp)
 target_compile_options(actformer_vehicle PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_vehicle PUBLIC actformer_common ${OpenCV_LIBS})

@@ -165,7 +165,8 @@ int main(int argc, char** argv) {
                           {"handler_exceptions", ego->counters().handler_exceptions.load()},
                           {"ungraded_frames", grader->ungraded_frames()},
                           {"callback_exceptions", (*bus)->callback_exceptions()},
-                          {"malformed_samples", pubsub::malformed_samples_total()}};
+                          {"malformed_samples", pubsub::malformed_samples_total()},
+                          {"corrupt_samples", pubsub::corrupt_samples_total()}};
   spdlog::info("ego done: {}", stats.dump());
   if (!stats_path.empty()) std::ofstream(stats_path) << stats.dump(2) << "\n";
   if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), "ego_0", transport.traffic_json);

@@ -164,12 +164,18 @@ void EgoNode::tick() {
 void EgoNode::advance() {
   FrameState& f = *frame_;
   if (f.stage == FrameState::Stage::kWaitPoses) {
-    std::size_t have = 0;
+    std::size_t missing_present = 0, missing_absent = 0;
     if (options_.mode != Mode::kSingle) {
-      for (uint32_t agent : options_.partners) have += poses_.find(agent, f.tick.frame_id) != nullptr;
+      for (uint32_t agent : options_.partners) {
+        if (poses_.find(agent, f.tick.frame_id) != nullptr) continue;
+        ++(frames_without_pose_[agent] >= options_.absent_after_frames ? missing_absent : missing_present);
+      }
     }
-    const bool all = options_.mode == Mode::kSingle || have == options_.partners.size();
-    if (!all && ms_between(f.started_ns, now()) < options_.pose_deadline_ms) return;
+    const double waited_ms = ms_between(f.started_ns, now());
+    const bool go = (missing_present == 0 &&
+                     (missing_absent == 0 || waited_ms >= options_.absent_wait_fraction * options_.pose_deadline_ms)) ||
+                    waited_ms >= options_.pose_deadline_ms;
+    if (!go) return;
     select_and_request();
   }
   bool all_done = true;
@@ -208,8 +214,10 @@ void EgoNode::select_and_request() {
     const msg::AgentPose* pose = poses_.find(agent, f.tick.frame_id);
     if (pose == nullptr) {
       f.outcome[agent] = "no_pose";
+      ++frames_without_pose_[agent];
       continue;
     }
+    frames_without_pose_[agent] = 0;
     f.poses[agent] = *pose;
     for (const msg::CameraInfo& info : pose->cameras()) {
       PartnerCamera pc{car, agent, info.camera_id(), protocol::camera_of(info), protocol::from_msg(pose->world_T_vehicle())};
@@ -314,6 +322,7 @@ void EgoNode::finish() {
   msg::FrameDone done;
   done.ego_id(options_.ego_id);
   done.frame_id(f.tick.frame_id);
+  done.run_id(f.tick.run_id);
   (void)done_writer_->write(done);
   frame_.reset();
 }

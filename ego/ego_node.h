@@ -13,6 +13,12 @@
 // validated before use (pose_table.h, response_decoder.h). The node knows
 // no simulator and no ground truth.
 //
+// A partner whose pose was missing for absent_after_frames frames in a row
+// is absent: the ego waits for its pose only absent_wait_fraction of the
+// pose deadline, so a dead partner stops costing the whole deadline every
+// frame, while one that comes back is heard again as soon as its pose
+// arrives within that wait.
+//
 // The node is a state machine driven by on_* events and tick(); all calls
 // must come from one thread (a worker, or a test). Time comes from the
 // clock in the options, so tests can drive deadlines by hand. A handler
@@ -54,6 +60,8 @@ struct EgoOptions {
   double reliable_range_m = 15;  // beyond this the ego's own centre estimates are too coarse
   int max_partner_cameras_per_cell = 2;  // active mode: ask at most this many partner cameras per cell
   uint64_t pose_window_frames = 8;       // poses further than this from the current frame are refused
+  int absent_after_frames = 3;           // consecutive frames without a pose that make a partner absent
+  double absent_wait_fraction = 0.1;     // of pose_deadline_ms, how long to wait for an absent partner's pose
   std::vector<std::shared_ptr<FrameObserver>> observers;  // run in order on every finished frame
   std::function<int64_t()> now_ns;  // default: steady clock
   // Runs a bus event on the node's thread; default: inline (tests).
@@ -109,6 +117,7 @@ class EgoNode {
   PoseTable poses_;
   std::unique_ptr<FrameState> frame_;
   uint64_t next_request_id_ = 1;
+  std::map<uint32_t, int> frames_without_pose_;  // per partner, consecutive
   EgoCounters counters_;
   config::FrameRecord last_record_;
   bool saw_last_frame_ = false;

@@ -1,5 +1,7 @@
 #include "ego/frame_outputs.h"
 
+#include <chrono>
+
 #include "common/features/semantic_layout.h"
 #include "common/sampling/bilinear_sampler.h"
 #include "common/sampling/pillar_samples.h"
@@ -110,6 +112,7 @@ config::FrameRecord build_record(const FrameState& f, const RecordInputs& in) {
   record.set_mode(in.mode);
   record.set_n_cars(static_cast<uint32_t>(in.partners->size() + 1));  // the cars of the run, whatever the mode uses
   record.set_frame_id(f.tick.frame_id);
+  record.set_wall_time_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
   add_partners(f, in, record);
   for (const auto& [key, count] : in.bytes) {
     config::TopicBytes* b = record.add_bytes();

@@ -4,6 +4,7 @@
 //
 //   fuzz_make_seeds OUT_DIR
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -30,7 +31,11 @@ void write(const fs::path& dir, const std::string& name, const std::vector<uint8
 
 template <class T>
 void write_sample(const fs::path& dir, const std::string& name, const T& sample) {
-  write(dir, name, pubsub::type_support<T>().serialize(&sample));
+  // Checksum 0 ("not computed"): mutations then reach the decoders instead of
+  // stopping at the checksum; the checksum path has its own unit test.
+  std::vector<uint8_t> bytes = pubsub::type_support<T>().serialize(&sample);
+  if (bytes.size() >= 8) std::fill(bytes.end() - 4, bytes.end(), 0);
+  write(dir, name, bytes);
 }
 
 template <class V>

@@ -1,9 +1,9 @@
 include(GoogleTest)
 
-# actformer_test(NAME SOURCES... LIBS libs... [TIMEOUT s] [SERIAL]): a GoogleTest
+# actformer_test(NAME SOURCES... LIBS libs... [TIMEOUT s] [LABEL l] [SERIAL]): a GoogleTest
 # executable whose cases ctest runs one by one.
 function(actformer_test name)
-  cmake_parse_arguments(T "SERIAL" "TIMEOUT" "SOURCES;LIBS;DEFINES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "TIMEOUT;LABEL" "SOURCES;LIBS;DEFINES;DEPENDS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${ACTFORMER_WARNINGS})
@@ -19,7 +19,10 @@ function(actformer_test name)
   if(T_SERIAL)
     set(serial TRUE)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${T_TIMEOUT} RUN_SERIAL ${serial})
+  if(NOT T_LABEL)
+    set(T_LABEL default)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${T_TIMEOUT} RUN_SERIAL ${serial} LABELS ${T_LABEL})
 endfunction()
 
 # Unit tests: geometry and sampling against OpenCV oracles, accounting, the
@@ -27,7 +30,7 @@ endfunction()
 actformer_test(actformer_unit_tests
   SOURCES unit/projection_test.cc unit/hit_set_test.cc unit/bilinear_sampler_test.cc unit/geometry_validation_test.cc
           unit/bandwidth_meter_test.cc unit/inproc_bus_test.cc unit/onnx_backbone_test.cc
-          unit/hostile_input_test.cc
+          unit/hostile_input_test.cc unit/faults_test.cc unit/faulty_sensor_source_test.cc
   LIBS actformer_vehicle actformer_config ${OpenCV_LIBS})
 
 # Integration tests over real Fast DDS (several processes where it matters).
@@ -85,3 +88,12 @@ actformer_test(actformer_hostile_tests
           ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
   DEPENDS actformer_agent_bin actformer_ego_bin actformer_world
   TIMEOUT 400 SERIAL)
+
+# The fault suite: process, transport and application faults against live
+# processes over real Fast DDS (label "faults").
+actformer_test(actformer_fault_tests
+  SOURCES faults/fault_suite_test.cc
+  LIBS actformer_launcher
+  DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>"
+  DEPENDS actformer_launch
+  TIMEOUT 300 LABEL faults SERIAL)

@@ -32,6 +32,8 @@ inline Topic<msg::FeatureResponse> feature_response_for(uint32_t ego_id) {
 
 // Samples of every topic type dropped as malformed in this process.
 uint64_t malformed_samples_total();
+// Samples of any topic type dropped for a checksum mismatch, in this process.
+uint64_t corrupt_samples_total();
 
 template <> const TypeSupport& type_support<msg::WorldState>();
 template <> const TypeSupport& type_support<msg::AgentPose>();

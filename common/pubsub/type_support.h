@@ -40,10 +40,13 @@ class TypeSupport {
   // Deserializes one serialized sample (encapsulation header first) exactly
   // as a DDS reader does; false (and counted) if it is malformed.
   virtual bool deserialize(const uint8_t* bytes, std::size_t size, void* sample) const = 0;
-  // The serialized sample (encapsulation header first), as a writer sends it.
+  // The serialized sample (encapsulation header first, checksum last), as a
+  // writer sends it.
   virtual std::vector<uint8_t> serialize(const void* sample) const = 0;
   // Samples of this type dropped as malformed, by every reader in the process.
   virtual uint64_t malformed_samples() const = 0;
+  // Samples of this type dropped because their crc32 field did not match.
+  virtual uint64_t corrupt_samples() const = 0;
 };
 
 template <class T>

@@ -20,6 +20,7 @@ struct FrameTick {
   uint64_t frame_id = 0;
   uint64_t stamp_ns = 0;    // capture time on the shared clock
   bool last_frame = false;  // the run ends after this frame
+  uint64_t run_id = 0;      // which run of frames (a restarted world starts another); echoed in FrameDone
 };
 
 class SensorSource {

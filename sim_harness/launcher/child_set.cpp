@@ -32,6 +32,8 @@ Status ChildSet::apply(const ProcessFault& fault, int* pid) {
     case Action::kTerm: child->process.signal(SIGTERM); child->faulted = true; break;
     case Action::kStop: child->process.signal(SIGSTOP); break;
     case Action::kCont: child->process.signal(SIGCONT); break;
+    case Action::kPartition: child->process.signal(SIGUSR1); break;
+    case Action::kHeal: child->process.signal(SIGUSR2); break;
     case Action::kRestart: {
       child->process.signal(SIGKILL);
       child->process.wait_for(std::chrono::seconds(5));

@@ -3,7 +3,9 @@
 // Text form, events separated by ';':
 //   "kill agent_2@frame=10; restart agent_2@frame=20; stop agent_3@t=4; cont agent_3@t=9"
 // Actions: kill (SIGKILL), term (SIGTERM), stop (SIGSTOP), cont (SIGCONT),
-// restart (SIGKILL if running, then the same command again). Targets: world,
+// restart (SIGKILL if running, then the same command again), partition and
+// heal (cut the child off the network and back: the launcher gives it a
+// transport fault injector that SIGUSR1 / SIGUSR2 toggle). Targets: world,
 // ego or agent_K. Triggers: frame=N (once N frames are done) or t=S
 // (S seconds after the children started).
 
@@ -17,7 +19,7 @@
 namespace actformer::launcher {
 
 struct ProcessFault {
-  enum class Action { kKill, kTerm, kStop, kCont, kRestart };
+  enum class Action { kKill, kTerm, kStop, kCont, kRestart, kPartition, kHeal };
   enum class Trigger { kFrame, kSeconds };
   Action action = Action::kKill;
   std::string target;

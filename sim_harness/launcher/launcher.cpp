@@ -106,6 +106,18 @@ struct Command {
   std::vector<std::string> args;
 };
 
+// The transport faults of one child: the run's, where they apply to it, and
+// the partition signals when the schedule partitions it.
+pubsub::FaultSpec faults_of(const RunSpec& spec, const std::string& child) {
+  const std::string node = child == "ego" ? "ego_0" : child;
+  pubsub::FaultSpec faults = spec.transport.faults.applies_to(node) ? spec.transport.faults : pubsub::FaultSpec{};
+  faults.peers.clear();
+  for (const ProcessFault& f : spec.process_faults) {
+    if (f.target == child && (f.action == ProcessFault::Action::kPartition || f.action == ProcessFault::Action::kHeal)) faults.signals = true;
+  }
+  return faults;
+}
+
 // Every child's command line, agents first, then the ego, then the world
 // (which waits for the others' readers before its first frame).
 std::vector<Command> child_commands(const RunSpec& spec, const std::string& scenario_path) {
@@ -115,7 +127,6 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
   const std::string frame_deadline = std::to_string(spec.frame_deadline_ms > 0 ? spec.frame_deadline_ms : spec.lockstep ? 2000 : 80);
   std::vector<std::string> common = {"--scenario", scenario_path, "--domain", std::to_string(spec.transport.domain_id),
                                      "--transport", pubsub::transport_kind_name(spec.transport.kind)};
-  if (spec.transport.faults.any()) common.insert(common.end(), {"--faults", spec.transport.faults.to_string()});
   std::vector<Command> commands;
   for (int k = 1; k <= agents; ++k) {
     std::vector<std::string> args = {find_binary(spec.bin_dir, "actformer_agent"), "--id", std::to_string(k)};
@@ -139,6 +150,7 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
   for (int k = 1; k <= agents; ++k) ego_side_peers.push_back(agent_side_address(k));
   for (Command& c : commands) {
     c.args.insert(c.args.begin() + 1, common.begin(), common.end());
+    if (const pubsub::FaultSpec faults = faults_of(spec, c.name); faults.any()) c.args.insert(c.args.end(), {"--faults", faults.to_string()});
     c.args.insert(c.args.end(), {"--traffic-json", spec.out_dir + "/" + c.name + ".traffic.json"});
     if (auto extra = spec.child_args.find(c.name); extra != spec.child_args.end()) {
       c.args.insert(c.args.end(), extra->second.begin(), extra->second.end());

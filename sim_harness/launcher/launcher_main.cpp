@@ -8,6 +8,7 @@
 //   actformer_launch --sweep-cars 1,2,3,4,5 --out runs/sweep   (CSV + Markdown tables)
 //   actformer_launch --modes active --faults drop=0.1,delay_ms=20 --fault-schedule "restart agent_2@frame=8"
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <ctime>
@@ -103,13 +104,16 @@ int main(int argc, char** argv) {
     }
     spec.transport.faults = *parsed;
   }
-  if ((!faults.empty() || !spec.link_netns.empty()) && transport_option->count() == 0) transport = "udp";
   auto schedule = launcher::parse_fault_schedule(fault_schedule);
   if (!schedule.is_ok()) {
     spdlog::error("--fault-schedule: {}", schedule.status().message());
     return 2;
   }
   spec.process_faults = *schedule;
+  const bool partitions = std::any_of(schedule->begin(), schedule->end(), [](const launcher::ProcessFault& f) {
+    return f.action == launcher::ProcessFault::Action::kPartition || f.action == launcher::ProcessFault::Action::kHeal;
+  });
+  if ((!faults.empty() || partitions || !spec.link_netns.empty()) && transport_option->count() == 0) transport = "udp";
   for (const std::string& item : child_args) {
     const std::size_t equals = item.find('=');
     if (equals == std::string::npos || equals == 0) {

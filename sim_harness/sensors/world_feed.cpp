@@ -52,13 +52,14 @@ Status WorldFeed::accept(const msg::WorldState& state) {
   auto frame = std::make_shared<WorldFrame>();
   frame->frame_id = state.frame_id();
   frame->sim_time_ns = state.sim_time_ns();
+  frame->run_id = state.run_id();
   frame->actors.reserve(state.actors().size());
   for (const msg::Actor& a : state.actors()) frame->actors.push_back(from_message(a));
   const WorldHistory::Push pushed = history_->push(frame);
   if (pushed == WorldHistory::Push::kDuplicate) return Status::ok();
   if (pushed == WorldHistory::Push::kRestarted) spdlog::info("vehicle {}: frame ids went back to {}: the world restarted", vehicle_id_, state.frame_id());
   ++accepted_;
-  if (sink_) sink_({state.frame_id(), state.sim_time_ns(), state.last_frame()});
+  if (sink_) sink_({state.frame_id(), state.sim_time_ns(), state.last_frame(), state.run_id()});
   return Status::ok();
 }
 

@@ -4,10 +4,11 @@ namespace actformer::sim {
 
 WorldHistory::Push WorldHistory::push(std::shared_ptr<const WorldFrame> frame) {
   std::lock_guard lock(mutex_);
+  const bool same_run = !frames_.empty() && frames_.back()->run_id == frame->run_id;
   for (const auto& held : frames_) {
-    if (held->frame_id == frame->frame_id) return Push::kDuplicate;
+    if (same_run && held->frame_id == frame->frame_id) return Push::kDuplicate;
   }
-  const bool restart = !frames_.empty() && frame->frame_id <= frames_.back()->frame_id;
+  const bool restart = !frames_.empty() && (!same_run || frame->frame_id <= frames_.back()->frame_id);
   if (restart) frames_.clear();
   frames_.push_back(std::move(frame));
   while (frames_.size() > capacity_) frames_.pop_front();

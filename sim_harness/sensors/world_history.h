@@ -21,6 +21,7 @@ namespace actformer::sim {
 struct WorldFrame {
   uint64_t frame_id = 0;
   uint64_t sim_time_ns = 0;
+  uint64_t run_id = 0;           // the world server's run; another run is a restart
   std::vector<ActorBox> actors;  // index = actor id
 };
 
@@ -29,8 +30,9 @@ class WorldHistory {
   explicit WorldHistory(std::size_t capacity = 16) : capacity_(capacity == 0 ? 1 : capacity) {}
 
   enum class Push { kStored, kRestarted, kDuplicate };
-  // Stores the frame (kRestarted: the history was reset first); a frame id
-  // already held is not stored again (kDuplicate).
+  // Stores the frame (kRestarted: the history was reset first, because the
+  // frame ids went back or the run id changed); a frame id already held for
+  // the same run is not stored again (kDuplicate).
   Push push(std::shared_ptr<const WorldFrame> frame);
   std::shared_ptr<const WorldFrame> find(uint64_t frame_id) const;
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <random>
 #include <thread>
 
 #include <spdlog/fmt/ranges.h>
@@ -24,11 +25,18 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The newest frame the ego reported done.
+// The newest frame the ego reported done in this world's run. FrameDone is
+// transient-local, so a restarted world hears the FrameDones of its earlier
+// run; their run id tells them apart.
 class DoneTracker {
  public:
-  void report(uint64_t frame) {
+  explicit DoneTracker(uint64_t run_id) : run_id_(run_id) {}
+  void report(uint64_t frame, uint64_t run_id) {
     std::lock_guard lock(mutex_);
+    if (run_id != run_id_) {
+      ++stale_;
+      return;
+    }
     if (!done_ || frame > *done_) done_ = frame;
     cv_.notify_all();
   }
@@ -42,11 +50,17 @@ class DoneTracker {
     }
     return true;
   }
+  uint64_t stale() {
+    std::lock_guard lock(mutex_);
+    return stale_;
+  }
 
  private:
+  const uint64_t run_id_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::optional<uint64_t> done_;
+  uint64_t stale_ = 0;
 };
 
 // The expected nodes that have no matched WorldState reader yet. Readers of
@@ -107,9 +121,10 @@ int main(int argc, char** argv) {
   if (link_stats.is_ok()) (*link_stats)->start();
   auto publisher = (*bus)->publisher(pubsub::topics::kWorldState);
   if (!publisher.is_ok()) return 2;
-  DoneTracker done;
+  const uint64_t run_id = std::random_device{}() * 0x100000000ull + std::random_device{}();
+  DoneTracker done(run_id);
   auto done_sub = (*bus)->subscribe(pubsub::topics::kFrameDone,
-                                    [&](const msg::FrameDone& d, const pubsub::SampleInfo&) { done.report(d.frame_id()); });
+                                    [&](const msg::FrameDone& d, const pubsub::SampleInfo&) { done.report(d.frame_id(), d.run_id()); });
   if (!done_sub.is_ok()) return 2;
 
   pubsub::install_stop_handlers();
@@ -130,7 +145,9 @@ int main(int argc, char** argv) {
   auto next = Clock::now();
   int missed = 0;
   for (int f = 0; f < scenario->frames() && !pubsub::stop_requested(); ++f) {
-    if (Status s = publisher->write(world->to_message()); !s.is_ok()) spdlog::warn("{}", s.to_string());
+    msg::WorldState state = world->to_message();
+    state.run_id(run_id);
+    if (Status s = publisher->write(state); !s.is_ok()) spdlog::warn("{}", s.to_string());
     if (lockstep) {
       if (!done.wait(world->frame_id(), lockstep_timeout) && !pubsub::stop_requested()) {
         ++missed;
@@ -144,7 +161,8 @@ int main(int argc, char** argv) {
     world->step();
   }
   (void)publisher->wait_for_acknowledgments(std::chrono::seconds(2));
-  spdlog::info("{} after frame {} ({} lockstep timeouts)", pubsub::stop_requested() ? "stopped" : "done", world->frame_id(), missed);
+  spdlog::info("{} after frame {} ({} lockstep timeouts, {} FrameDones of an earlier run ignored)",
+               pubsub::stop_requested() ? "stopped" : "done", world->frame_id(), missed, done.stale());
   if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), "world", transport.traffic_json);
   return 0;
 }

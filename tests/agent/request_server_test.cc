@@ -177,6 +177,9 @@ TEST_F(RequestServing, WholeMapsCarryEveryCamera) {
 TEST_F(RequestServing, BadRequestsGetTheirReasonAndDoNotStallGoodOnes) {
   const geometry::BevGridSpec grid = config::bev_grid_of(scenario_);
   const std::vector<uint32_t> some = {0, 1, 2};
+  const uint64_t evicted = frame_;  // announced, then pushed out of the 2-frame ring
+  publish_frame();
+  frame_ = publish_frame();
   struct Case {
     msg::QueryRequest request;
     msg::ResponseStatus status;
@@ -190,7 +193,7 @@ TEST_F(RequestServing, BadRequestsGetTheirReasonAndDoNotStallGoodOnes) {
   short_mask.cameras(masks);
   cases.push_back({short_mask, msg::RESPONSE_BAD_MASK});
   protocol::RequestHeader old = header(12);
-  old.frame_id = frame_ + 1000;
+  old.frame_id = evicted;
   cases.push_back({protocol::make_query_request(old, grid, {{0, some}}), msg::RESPONSE_FRAME_EVICTED});
   protocol::RequestHeader nan_pose = header(13);
   nan_pose.world_T_ego(1, 3) = std::numeric_limits<double>::quiet_NaN();
@@ -211,6 +214,15 @@ TEST_F(RequestServing, BadRequestsGetTheirReasonAndDoNotStallGoodOnes) {
     EXPECT_TRUE(r.cameras().empty());
     EXPECT_EQ(node_->server().count(c.status), 1u);
   }
+  // Frames never announced (a replay from before a restart, or made up) get no answer at all.
+  for (uint64_t stale_frame : {frame_ + 1, frame_ + 1000}) {
+    protocol::RequestHeader stale = header(30 + stale_frame - frame_);
+    stale.frame_id = stale_frame;
+    ASSERT_TRUE(request_pub_->write(protocol::make_query_request(stale, grid, {{0, some}})).is_ok());
+    hub_->drain();
+    EXPECT_EQ(responses_.count(stale.request_id), 0u) << "a stale request was answered";
+  }
+  EXPECT_EQ(node_->counters().stale_requests, 2u);
   const msg::FeatureResponse& good = ask(protocol::make_query_request(header(20), grid, {{0, some}}));
   EXPECT_EQ(good.status(), msg::RESPONSE_OK);
 }

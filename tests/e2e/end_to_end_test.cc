@@ -65,7 +65,7 @@ TEST(EndToEnd, ThreeCarsAllModesOverDds) {
   for (const auto& [mode, run] : by_mode) {
     std::ifstream log(out + "/3cars_" + mode + "/world.log");
     const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-    EXPECT_NE(text.find("(0 lockstep timeouts)"), std::string::npos) << mode << ": see " << out << "/3cars_" << mode << "/world.log";
+    EXPECT_NE(text.find("(0 lockstep timeouts"), std::string::npos) << mode << ": see " << out << "/3cars_" << mode << "/world.log";
   }
 }
 

@@ -85,7 +85,7 @@ Named<msg::QueryRequest> hostile_requests(const msg::AgentPose& pose, const msg:
   add("duplicate_camera", [](msg::QueryRequest& r) {
     r.cameras({mask(0, msg::MASK_RUN_LENGTH, varints({0, 2500})), mask(0, msg::MASK_RUN_LENGTH, varints({0, 2500}))});
   });
-  add("evicted_frame", [](msg::QueryRequest& r) { r.frame_id(1ull << 62); });
+  add("never_announced_frame", [](msg::QueryRequest& r) { r.frame_id(1ull << 62); });
   for (uint32_t ego = 100; ego < 200; ++ego) {  // more egos than an agent serves
     add("stranger_ego_" + std::to_string(ego), [ego](msg::QueryRequest& r) {
       r.ego_id(ego);

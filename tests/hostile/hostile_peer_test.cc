@@ -157,7 +157,7 @@ TEST(HostilePeer, AgentAndEgoSurviveEveryMalformedKindAndHonestFramesComplete) {
   // The agent answered every hostile request with its specific reason.
   const std::string agent_log = slurp(run.dir + "/agent_1.log");
   for (const char* reason : {"(over_limit)", "(bad_mask)", "(bad_request)", "(non_finite_pose)", "(wrong_target)", "(unknown_camera)",
-                             "(frame_evicted)", "already serving 64 egos", "WorldState frame", "malformed samples"}) {
+                             "is stale", "already serving 64 egos", "WorldState frame", "malformed samples"}) {
     EXPECT_NE(agent_log.find(reason), std::string::npos) << reason << " not in " << run.dir << "/agent_1.log";
   }
   EXPECT_EQ(agent_log.find(" 0 malformed samples"), std::string::npos) << "the raw garbage was not counted";

@@ -21,6 +21,8 @@ pubsub::TransportConfig transport(int domain) {
   return c;
 }
 
+// ... of its own run: a FrameDone echoing another run id (an earlier world's,
+// replayed to a restarted one) does not advance it.
 TEST(WorldServer, LockstepAdvancesOnlyOnFrameDone) {
   const int domain = 51;
   auto bus = pubsub::DdsBus::create("ego_0", transport(domain));
@@ -30,9 +32,11 @@ TEST(WorldServer, LockstepAdvancesOnlyOnFrameDone) {
   std::mutex mutex;
   std::vector<uint64_t> frames;
   std::vector<bool> last;
+  uint64_t run_id = 0;
   auto sub = (*bus)->subscribe(pubsub::topics::kWorldState, [&](const msg::WorldState& s, const pubsub::SampleInfo& info) {
     std::lock_guard lock(mutex);
     frames.push_back(s.frame_id());
+    run_id = s.run_id();
     last.push_back(s.last_frame());
     EXPECT_EQ(info.source, "world");
     EXPECT_GT(s.actors().size(), 5u);
@@ -53,10 +57,16 @@ TEST(WorldServer, LockstepAdvancesOnlyOnFrameDone) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     ASSERT_EQ(frames_seen(), f + 1) << "frame " << f << " (log: " << log << ")";
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    EXPECT_EQ(frames_seen(), f + 1) << "the world advanced without FrameDone";
     msg::FrameDone d;
     d.frame_id(f);
+    {
+      std::lock_guard lock(mutex);
+      d.run_id(run_id + 1);  // another run's
+    }
+    ASSERT_TRUE(done->write(d).is_ok());
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    EXPECT_EQ(frames_seen(), f + 1) << "the world advanced without a FrameDone of its run";
+    d.run_id(d.run_id() - 1);
     ASSERT_TRUE(done->write(d).is_ok());
   }
   EXPECT_EQ(world->wait_for(std::chrono::seconds(10)), 0);

@@ -1,5 +1,7 @@
 #include "common/pubsub/faults/fault_injector.h"
 
+#include <csignal>
+
 #include <spdlog/spdlog.h>
 
 namespace actformer::pubsub {
@@ -13,15 +15,27 @@ uint64_t node_seed(uint64_t seed, const std::string& node_name) {
   return hash;
 }
 
+std::atomic<bool> g_partitioned_by_signal{false};
+void on_partition_signal(int signal) { g_partitioned_by_signal = signal == SIGUSR1; }
+
 }  // namespace
 
+void FaultInjector::partition_by_signal(bool partitioned) { g_partitioned_by_signal = partitioned; }
+
 FaultInjector::FaultInjector(FaultSpec spec, std::string node_name, Clock::time_point start)
-    : spec_(std::move(spec)), node_name_(std::move(node_name)), start_(start), random_(node_seed(spec_.seed, node_name_)) {}
+    : spec_(std::move(spec)), node_name_(std::move(node_name)), start_(start), random_(node_seed(spec_.seed, node_name_)) {
+  if (spec_.signals) {
+    std::signal(SIGUSR1, on_partition_signal);
+    std::signal(SIGUSR2, on_partition_signal);
+  }
+}
 
 bool FaultInjector::partitioned(Clock::time_point now) {
-  if (spec_.partition_s <= 0) return false;
+  const bool by_signal = spec_.signals && g_partitioned_by_signal;
+  if (spec_.partition_s <= 0 && !spec_.signals) return false;
   const double t = std::chrono::duration<double>(now - start_).count();
-  const int phase = t < spec_.partition_at_s ? 0 : t < spec_.partition_at_s + spec_.partition_s ? 1 : 2;
+  const bool in_window = spec_.partition_s > 0 && t >= spec_.partition_at_s && t < spec_.partition_at_s + spec_.partition_s;
+  const int phase = by_signal || in_window ? 1 : partition_phase_ == 1 ? 2 : partition_phase_;
   if (phase != partition_phase_) {
     spdlog::warn("faults[{}]: partition {} at {:.2f} s", node_name_, phase == 1 ? "begins" : "heals", t);
     partition_phase_ = phase;

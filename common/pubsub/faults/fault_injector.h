@@ -38,6 +38,10 @@ class FaultInjector {
 
   FaultInjector(FaultSpec spec, std::string node_name, Clock::time_point start = Clock::now());
 
+  // With spec.signals: SIGUSR1 starts a partition of this process, SIGUSR2
+  // heals it (handlers installed by the first such injector).
+  static void partition_by_signal(bool partitioned);
+
   // What to do with one received datagram of `size` bytes.
   Verdict on_receive(std::size_t size, Clock::time_point now = Clock::now());
   // True when a datagram sent now must be swallowed (partition).

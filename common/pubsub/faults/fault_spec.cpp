@@ -26,6 +26,11 @@ Status set(FaultSpec& spec, const std::string& key, const std::string& value) {
     spec.peers.push_back(value);
     return Status::ok();
   }
+  if (key == "signals") {
+    if (value != "0" && value != "1") return Status::invalid_argument("fault 'signals' must be 0 or 1, got '" + value + "'");
+    spec.signals = value == "1";
+    return Status::ok();
+  }
   if (key == "seed") {
     char* end = nullptr;
     const unsigned long long seed = std::strtoull(value.c_str(), &end, 10);
@@ -50,7 +55,7 @@ Status set(FaultSpec& spec, const std::string& key, const std::string& value) {
     return Status::ok();
   }
   return Status::invalid_argument("unknown fault '" + key +
-                                  "' (known: drop, dup, corrupt, delay_ms, jitter_ms, partition_at_s, partition_s, seed, peer)");
+                                  "' (known: drop, dup, corrupt, delay_ms, jitter_ms, partition_at_s, partition_s, signals, seed, peer)");
 }
 
 }  // namespace
@@ -69,7 +74,7 @@ Result<FaultSpec> FaultSpec::parse(const std::string& text) {
 }
 
 bool FaultSpec::any() const {
-  return drop > 0 || dup > 0 || corrupt > 0 || delay_ms > 0 || jitter_ms > 0 || partition_s > 0;
+  return drop > 0 || dup > 0 || corrupt > 0 || delay_ms > 0 || jitter_ms > 0 || partition_s > 0 || signals;
 }
 
 bool FaultSpec::applies_to(const std::string& node_name) const {
@@ -79,7 +84,7 @@ bool FaultSpec::applies_to(const std::string& node_name) const {
 std::string FaultSpec::to_string() const {
   std::ostringstream text;
   text << std::setprecision(12) << "drop=" << drop << ",dup=" << dup << ",corrupt=" << corrupt << ",delay_ms=" << delay_ms << ",jitter_ms=" << jitter_ms
-       << ",partition_at_s=" << partition_at_s << ",partition_s=" << partition_s << ",seed=" << seed;
+       << ",partition_at_s=" << partition_at_s << ",partition_s=" << partition_s << ",signals=" << signals << ",seed=" << seed;
   for (const std::string& peer : peers) text << ",peer=" << peer;
   return text.str();
 }

@@ -9,6 +9,8 @@
 //                         reorders), both in [0, 10000]
 //   partition_at_s,       from partition_at_s after the participant starts,
 //   partition_s           for partition_s, nothing is sent or received
+//   signals=1             SIGUSR1 starts a partition, SIGUSR2 heals it (the
+//                         launcher's partition / heal fault events)
 //   seed                  the random stream (default 1)
 //   peer                  a node name the faults apply to (repeatable);
 //                         without one they apply to every process
@@ -27,6 +29,7 @@ struct FaultSpec {
   double delay_ms = 0, jitter_ms = 0;
   double partition_at_s = 0, partition_s = 0;
   uint64_t seed = 1;
+  bool signals = false;
   std::vector<std::string> peers;
 
   static Result<FaultSpec> parse(const std::string& text);

@@ -1,0 +1,162 @@
+// The fault injector's parts, without any transport: the spec text, the
+// verdicts' rates and bounds from a seeded stream, the partition window,
+// and the payload checksum every topic type carries.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/pubsub/faults/fault_injector.h"
+#include "common/pubsub/messages.h"
+
+namespace actformer::pubsub {
+namespace {
+
+TEST(FaultSpec, ParsesEveryKeyAndRoundTrips) {
+  auto spec = FaultSpec::parse("drop=0.1, delay_ms=20,jitter_ms=10,dup=0.01,corrupt=0.001,seed=7,peer=agent_2,peer=ego_0,"
+                               "partition_at_s=3,partition_s=5");
+  ASSERT_TRUE(spec.is_ok()) << spec.status().message();
+  EXPECT_DOUBLE_EQ(spec->drop, 0.1);
+  EXPECT_DOUBLE_EQ(spec->delay_ms, 20);
+  EXPECT_DOUBLE_EQ(spec->jitter_ms, 10);
+  EXPECT_DOUBLE_EQ(spec->dup, 0.01);
+  EXPECT_DOUBLE_EQ(spec->corrupt, 0.001);
+  EXPECT_DOUBLE_EQ(spec->partition_at_s, 3);
+  EXPECT_DOUBLE_EQ(spec->partition_s, 5);
+  EXPECT_EQ(spec->seed, 7u);
+  EXPECT_TRUE(spec->applies_to("agent_2"));
+  EXPECT_TRUE(spec->applies_to("ego_0"));
+  EXPECT_FALSE(spec->applies_to("agent_1"));
+  auto again = FaultSpec::parse(spec->to_string());
+  ASSERT_TRUE(again.is_ok());
+  EXPECT_EQ(again->to_string(), spec->to_string());
+}
+
+TEST(FaultSpec, EmptyMeansNoFaultsForAnyone) {
+  auto spec = FaultSpec::parse("");
+  ASSERT_TRUE(spec.is_ok());
+  EXPECT_FALSE(spec->any());
+  EXPECT_TRUE(spec->applies_to("world"));
+}
+
+TEST(FaultSpec, BadTextIsRefusedWithTheKeyNamed) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"drop=1.5", "drop"},          {"drop=-0.1", "drop"},        {"drop=abc", "drop"},      {"delay_ms=nan", "delay_ms"},
+      {"jitter_ms=1e9", "jitter_ms"}, {"loss=0.1", "unknown fault"}, {"drop", "needs a value"}, {"seed=-3", "seed"},
+      {"peer=", "peer"},
+  };
+  for (const auto& [text, named] : cases) {
+    auto spec = FaultSpec::parse(text);
+    ASSERT_FALSE(spec.is_ok()) << text;
+    EXPECT_NE(spec.status().message().find(named), std::string::npos) << text << ": " << spec.status().message();
+  }
+}
+
+// Counts over n draws must fall within 5 standard deviations of n p.
+void expect_rate(uint64_t count, int n, double p, const char* what) {
+  const double sigma = std::sqrt(n * p * (1 - p));
+  EXPECT_NEAR(static_cast<double>(count), n * p, 5 * sigma + 1) << what;
+}
+
+TEST(FaultInjector, DrawsEachFaultAtItsRateAndWithinItsBounds) {
+  FaultSpec spec = *FaultSpec::parse("drop=0.1,dup=0.05,corrupt=0.02,delay_ms=20,jitter_ms=10,seed=3");
+  FaultInjector injector(spec, "agent_1");
+  const int n = 100000;
+  const std::size_t size = 1400;
+  for (int i = 0; i < n; ++i) {
+    const FaultInjector::Verdict v = injector.on_receive(size);
+    if (v.drop) {
+      EXPECT_EQ(v.corrupt_at, SIZE_MAX);
+      continue;
+    }
+    if (v.corrupt_at != SIZE_MAX) {
+      EXPECT_LT(v.corrupt_at, size);
+      EXPECT_NE(v.corrupt_xor, 0);  // the byte really changes
+    }
+    const double ms = std::chrono::duration<double, std::milli>(v.delay).count();
+    EXPECT_GE(ms, 20.0);
+    EXPECT_LT(ms, 30.0);
+  }
+  const FaultCounts c = injector.counts();
+  EXPECT_EQ(c.received, static_cast<uint64_t>(n));
+  expect_rate(c.dropped, n, 0.1, "dropped");
+  const int kept = n - static_cast<int>(c.dropped);
+  expect_rate(c.corrupted, kept, 0.02, "corrupted");
+  expect_rate(c.duplicated, kept, 0.05, "duplicated");
+  EXPECT_EQ(c.delayed, static_cast<uint64_t>(kept));
+}
+
+TEST(FaultInjector, SameSeedAndNodeGiveTheSameStreamOtherNodesAnother) {
+  FaultSpec spec = *FaultSpec::parse("drop=0.5,seed=11");
+  FaultInjector a(spec, "agent_1"), b(spec, "agent_1"), other(spec, "agent_2");
+  int same = 0, differs = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const bool da = a.on_receive(100).drop;
+    same += da == b.on_receive(100).drop;
+    differs += da != other.on_receive(100).drop;
+  }
+  EXPECT_EQ(same, 1000);
+  EXPECT_GT(differs, 300);
+}
+
+TEST(FaultInjector, PartitionSwallowsBothDirectionsOnlyInsideItsWindow) {
+  using Clock = FaultInjector::Clock;
+  const Clock::time_point t0 = Clock::now();
+  FaultInjector injector(*FaultSpec::parse("partition_at_s=2,partition_s=3"), "agent_2", t0);
+  auto at = [&](double s) { return t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); };
+  for (double s : {0.0, 1.99, 5.01, 9.0}) {
+    EXPECT_FALSE(injector.on_receive(10, at(s)).drop) << s;
+    EXPECT_FALSE(injector.blocks_send(at(s))) << s;
+  }
+  for (double s : {2.0, 3.5, 4.99}) {
+    EXPECT_TRUE(injector.on_receive(10, at(s)).drop) << s;
+    EXPECT_TRUE(injector.blocks_send(at(s))) << s;
+  }
+  EXPECT_EQ(injector.counts().partitioned_in, 3u);
+  EXPECT_EQ(injector.counts().partitioned_out, 3u);
+}
+
+msg::AgentPose some_pose() {
+  msg::AgentPose pose;
+  pose.agent_id(3);
+  pose.frame_id(41);
+  msg::CameraInfo cam;
+  cam.name("CAM_FRONT");
+  cam.width(1600);
+  pose.cameras({cam, cam});
+  return pose;
+}
+
+TEST(PayloadChecksum, EveryFlippedByteIsCaughtAndCounted) {
+  const TypeSupport& type = type_support<msg::AgentPose>();
+  const msg::AgentPose pose = some_pose();
+  const std::vector<uint8_t> bytes = type.serialize(&pose);
+  ASSERT_GE(bytes.size(), 8u);
+  msg::AgentPose decoded;
+  ASSERT_TRUE(type.deserialize(bytes.data(), bytes.size(), &decoded));
+  EXPECT_EQ(decoded.frame_id(), 41u);
+  const uint64_t corrupt_before = type.corrupt_samples();
+  int accepted = 0;
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::vector<uint8_t> bad = bytes;
+    bad[i] ^= 0x20;
+    accepted += type.deserialize(bad.data(), bad.size(), &decoded);
+  }
+  EXPECT_EQ(accepted, 0) << "a corrupted sample was decoded";
+  EXPECT_GE(type.corrupt_samples() - corrupt_before, bytes.size() - 8);  // header flips may fail parsing instead
+}
+
+TEST(PayloadChecksum, ZeroMeansNotComputedAndIsAccepted) {
+  const TypeSupport& type = type_support<msg::FeatureResponse>();
+  msg::FeatureResponse response;
+  response.request_id(9);
+  std::vector<uint8_t> bytes = type.serialize(&response);
+  std::fill(bytes.end() - 4, bytes.end(), 0);  // a peer that does not compute checksums
+  bytes[4] ^= 1;                               // so this change goes unnoticed
+  msg::FeatureResponse decoded;
+  ASSERT_TRUE(type.deserialize(bytes.data(), bytes.size(), &decoded));
+  EXPECT_EQ(decoded.request_id(), 8u);
+}
+
+}  // namespace
+}  // namespace actformer::pubsub
