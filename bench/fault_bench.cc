@@ -9,6 +9,7 @@
 // noise per mode), delay (answer delay per mode, at 10 Hz so that 100 ms is
 // one frame). Writes faults.md and faults.json into --out.
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -74,10 +75,24 @@ std::string fmt_ap(const json& s, const json& reference, const char* key) {
   return buffer;
 }
 
+// The slowest frame (ms, ego latency) finished after the run's first process
+// fault, or over the whole run when it has none.
+double worst_frame_ms(const Measured& m) {
+  int64_t since = 0;
+  const json events = m.summary.value("process_faults", json::array());
+  if (!events.empty()) since = events[0].value("wall_time_ns", int64_t{0});
+  double worst = 0;
+  for (const config::FrameRecord& r : m.records) {
+    if (r.wall_time_ns() > since) worst = std::max(worst, r.latency().total_ms());
+  }
+  return worst;
+}
+
 struct BasicRow {
   std::string name, faults, schedule, note;
   int cars_less = 0;
   uint32_t watch_agent = 0;  // outage reported for this agent (0: none)
+  std::string child_arg = "";  // NAME=ARG for one child
 };
 
 void basic_section(Bench& bench, int cars, std::ostream& md, json& out) {
@@ -93,14 +108,20 @@ void basic_section(Bench& bench, int cars, std::ostream& md, json& out) {
       {"1% of datagrams corrupted", "corrupt=0.01,seed=7", "", ""},
       {"partition of agent_2 (frames 5-10)", "", "partition agent_2@frame=5; heal agent_2@frame=10", "", 0, 2},
       {"world server restarted (frame 8)", "", "restart world@frame=8", ""},
+      {"agent_2 clock 100 ms ahead", "", "", "", 0, 0, "agent_2=--clock-skew-ms=100"},
+      {"agent_2 clock 500 ms ahead (past the 250 ms age gate)", "", "", "", 0, 0, "agent_2=--clock-skew-ms=500"},
   };
-  md << "| fault | frames complete | partner outcomes | recovery s | longest outage s | AP@0.5 (pts vs fault-free) | AP@0.7 | "
-        "bytes/frame | detections identical to fault-free |\n|---|---|---|---|---|---|---|---|---|\n";
+  md << "| fault | frames complete | partner outcomes | recovery s | longest outage s | worst frame ms (after the fault) | "
+        "AP@0.5 (pts vs fault-free) | AP@0.7 | bytes/frame | detections identical to fault-free |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BasicRow& row : rows) {
     launcher::RunSpec spec = bench.spec("active");
     if (row.cars_less > 0) spec.scenario = launcher::with_cars(spec.scenario, cars - row.cars_less);
     if (!row.faults.empty()) spec.transport.faults = *pubsub::FaultSpec::parse(row.faults);
     if (!row.schedule.empty()) spec.process_faults = *launcher::parse_fault_schedule(row.schedule);
+    if (const std::size_t eq = row.child_arg.find('='); eq != std::string::npos) {
+      spec.child_args[row.child_arg.substr(0, eq)].push_back(row.child_arg.substr(eq + 1));
+    }
     const Measured m = row.name == "fault-free" ? clean : bench.run("basic_" + std::to_string(&row - rows.data()), spec);
     std::string recovery;
     for (const launcher::Recovery& r : launcher::recoveries(m.summary.value("process_faults", json::array()), m.records)) {
@@ -112,9 +133,10 @@ void basic_section(Bench& bench, int cars, std::ostream& md, json& out) {
     launcher::DetectionAgreement same = launcher::compare_detections(m.records, clean.records);
     if (row.cars_less > 0) same = {};  // another scene: nothing to compare
     char line[512];
-    std::snprintf(line, sizeof line, "| %s | %d/%d | %s | %s | %s | %s | %s | %.2f MB | %d/%d |\n", row.name.c_str(),
+    std::snprintf(line, sizeof line, "| %s | %d/%d | %s | %s | %s | %.0f | %s | %s | %.2f MB | %d/%d |\n", row.name.c_str(),
                   m.summary["frames_complete"].get<int>(), m.summary["frames_recorded"].get<int>(), outcomes_text(m.summary).c_str(),
                   recovery.empty() ? "—" : recovery.c_str(), row.watch_agent ? std::to_string(outage).substr(0, 4).c_str() : "—",
+                  worst_frame_ms(m),
                   fmt_ap(m.summary, clean.summary, "ap50").c_str(), fmt_ap(m.summary, clean.summary, "ap70").c_str(),
                   m.summary["bytes_per_frame"]["total"].get<double>() / 1e6, same.identical, same.compared);
     md << line << std::flush;
@@ -180,7 +202,8 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out);
   std::ofstream md(out + "/faults.md");
   json results;
-  std::printf("%d cars, %d lockstep frames per run, UDP\n", cars, frames);
+  std::printf("%d cars, %d lockstep frames per run, UDP, pose and frame deadlines 2000 ms each\n", cars, frames);
+  md << cars << " cars, " << frames << " lockstep frames per run, UDP, pose and frame deadlines 2000 ms each (`bench_faults`)\n\n";
   if (sections.find("basic") != std::string::npos) basic_section(bench, cars, md, results);
   if (sections.find("noise") != std::string::npos) {
     level_section(bench, "pose noise (m / deg)",

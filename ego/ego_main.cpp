@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_option("--selector-weights", weights_path, "trained SelectorWeights (Protobuf); default: the geometric prior");
   app.add_option("--pose-deadline-ms", options.pose_deadline_ms, "wait this long for partners' poses");
+  app.add_option("--max-partner-age-ms", options.max_partner_age_ms,
+                 "do not ask a partner whose capture is this much older or newer than the ego's (needs synchronized clocks)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--frame-deadline-ms", options.frame_deadline_ms, "wait this long for responses after the requests");
   app.add_option("--records", recorder_options.record_path, "length-delimited FrameRecord file");
   app.add_option("--pictures", recorder_options.picture_dir, "folder for PNGs");

@@ -1,5 +1,6 @@
 #include "ego/ego_node.h"
 
+#include <cmath>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -218,6 +219,11 @@ void EgoNode::select_and_request() {
       continue;
     }
     frames_without_pose_[agent] = 0;
+    const double age_ms = (static_cast<double>(f.tick.stamp_ns) - static_cast<double>(pose->capture_stamp_ns())) * 1e-6;
+    if (std::abs(age_ms) > options_.max_partner_age_ms) {
+      f.outcome[agent] = age_ms > 0 ? "stale_pose" : "future_pose";
+      continue;
+    }
     f.poses[agent] = *pose;
     for (const msg::CameraInfo& info : pose->cameras()) {
       PartnerCamera pc{car, agent, info.camera_id(), protocol::camera_of(info), protocol::from_msg(pose->world_T_vehicle())};

@@ -19,6 +19,11 @@
 // frame, while one that comes back is heard again as soon as its pose
 // arrives within that wait.
 //
+// A partner whose pose was captured more than max_partner_age_ms before the
+// ego's own frame ("stale_pose") or after it ("future_pose": its clock runs
+// ahead) is not asked: fusing old features of moving objects costs more AP
+// than it adds. This gate needs clocks synchronized to well within it.
+//
 // The node is a state machine driven by on_* events and tick(); all calls
 // must come from one thread (a worker, or a test). Time comes from the
 // clock in the options, so tests can drive deadlines by hand. A handler
@@ -60,6 +65,7 @@ struct EgoOptions {
   double reliable_range_m = 15;  // beyond this the ego's own centre estimates are too coarse
   int max_partner_cameras_per_cell = 2;  // active mode: ask at most this many partner cameras per cell
   uint64_t pose_window_frames = 8;       // poses further than this from the current frame are refused
+  double max_partner_age_ms = 250;        // a partner's capture this much older (or newer) than the ego's is not asked
   int absent_after_frames = 3;           // consecutive frames without a pose that make a partner absent
   double absent_wait_fraction = 0.1;     // of pose_deadline_ms, how long to wait for an absent partner's pose
   std::vector<std::shared_ptr<FrameObserver>> observers;  // run in order on every finished frame

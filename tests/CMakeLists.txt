@@ -92,7 +92,7 @@ actformer_test(actformer_hostile_tests
 # The fault suite: process, transport and application faults against live
 # processes over real Fast DDS (label "faults").
 actformer_test(actformer_fault_tests
-  SOURCES faults/fault_suite_test.cc
+  SOURCES faults/fault_suite_test.cc faults/link_test.cc
   LIBS actformer_launcher
   DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>"
   DEPENDS actformer_launch

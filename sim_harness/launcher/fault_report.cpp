@@ -42,7 +42,7 @@ std::vector<Recovery> recoveries(const nlohmann::json& fault_events, const std::
   if (!fault_events.is_array()) return out;
   for (const nlohmann::json& event : fault_events) {
     const std::string action = event.value("action", "");
-    if (action != "restart" && action != "cont") continue;
+    if (action != "restart" && action != "cont" && action != "heal") continue;
     Recovery r{action, event.value("target", "")};
     const int64_t at = event.value("wall_time_ns", int64_t{0});
     for (const config::FrameRecord& record : records) {

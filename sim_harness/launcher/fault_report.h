@@ -1,7 +1,7 @@
 #pragma once
 // What a run under faults did, from its records (each stamped with the
 // wall time the ego finished it) and the launcher's fault events:
-//   - recovery: seconds from a restart or cont event until the target
+//   - recovery: seconds from a restart, cont or heal event until the target
 //     contributed again (an agent: its outcome ok; the world or the ego:
 //     every partner ok), or -1 if it never did;
 //   - outage: the longest stretch during which a partner did not contribute,

@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <optional>
 #include <fstream>
+#include <condition_variable>
+#include <mutex>
+#include <set>
 #include <thread>
 
 #include <google/protobuf/text_format.h>
@@ -34,9 +37,10 @@ std::string find_binary(const std::string& bin_dir, const std::string& name) {
   return (fs::path(bin_dir) / name).string();
 }
 
-// Where agent K's namespace reaches the ego's (scripts/v2x-links makes them).
-std::string ego_side_address(int k) { return "10.77." + std::to_string(k) + ".1"; }
-std::string agent_side_address(int k) { return "10.77." + std::to_string(k) + ".2"; }
+// The addresses scripts/v2x-links assigns: the ego's namespace (a bridge)
+// and agent K's.
+std::string ego_side_address(int) { return "10.77.0.1"; }
+std::string agent_side_address(int k) { return "10.77.0." + std::to_string(k + 1); }
 
 std::string find_ip_tool() {
   for (const char* path : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
@@ -55,10 +59,13 @@ class FaultRunner {
     if (!schedule.empty()) std::ofstream(out_dir + "/fault_schedule.json") << planned.dump(2) << "\n";
   }
 
-  // The error of a fault that could not be applied, or "".
+  // The error of a fault that could not be applied, or "". One event per
+  // target per call: when progress jumped past two events of one target
+  // (partition, then heal), the second waits for the next call.
   std::string fire_due(ChildSet& children, uint64_t frames_done, double elapsed_s) {
+    std::set<std::string> acted_on;
     for (auto it = pending_.begin(); it != pending_.end();) {
-      if (!it->due(frames_done, elapsed_s)) {
+      if (!it->due(frames_done, elapsed_s) || !acted_on.insert(it->target).second) {
         ++it;
         continue;
       }
@@ -196,7 +203,12 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
   auto bus = pubsub::DdsBus::create("launcher", watch_transport);
   if (!bus.is_ok()) return bus.status();
   std::atomic<uint64_t> done{0};
-  auto progress = (*bus)->subscribe(pubsub::topics::kFrameDone, [&](const msg::FrameDone&, const pubsub::SampleInfo&) { ++done; });
+  std::mutex done_mutex;
+  std::condition_variable done_changed;  // wakes the watch loop at once, so frame-triggered faults fire on time
+  auto progress = (*bus)->subscribe(pubsub::topics::kFrameDone, [&](const msg::FrameDone&, const pubsub::SampleInfo&) {
+    ++done;
+    done_changed.notify_all();
+  });
   if (!progress.is_ok()) return progress.status();
 
   ChildSet children(spec.out_dir);
@@ -211,7 +223,11 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
   uint64_t shown = ~0ull;
   bool world_done = false;
   while (failure.empty()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    {
+      std::unique_lock lock(done_mutex);
+      const uint64_t seen = done;
+      done_changed.wait_for(lock, std::chrono::milliseconds(100), [&] { return done != seen; });
+    }
     if (stop) {
       failure = "interrupted";
       break;

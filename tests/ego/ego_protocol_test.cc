@@ -209,6 +209,27 @@ TEST_F(EgoProtocol, SilentPartnerCostsAtMostTheDeadline) {
   EXPECT_EQ(ego_->counters().partner_outcomes.at("no_pose"), 1u);
 }
 
+// A partner without a pose for absent_after_frames frames in a row is
+// waited for only a tenth of the pose deadline; its first pose back is used.
+TEST_F(EgoProtocol, AnAbsentPartnerStopsCostingThePoseDeadlineAndIsHeardWhenBack) {
+  auto a1 = make_agent(agent1_bus_, 1);
+  SilentPartner a2(*this, hub_, 2);
+  private_hubs_.push_back(a2.private_hub);
+  a2.forward_poses = false;
+  for (int f = 0; f < 3; ++f) {
+    EXPECT_GE(run_frame(), 100.0) << "frame " << f << ": not yet absent, the whole pose deadline";
+    EXPECT_EQ(outcome_of(2), "no_pose");
+  }
+  const double absent_ms = run_frame();
+  EXPECT_EQ(outcome_of(1), "ok");
+  EXPECT_EQ(outcome_of(2), "no_pose");
+  EXPECT_GE(absent_ms, 10.0);
+  EXPECT_LT(absent_ms, 100.0) << "an absent partner still cost the whole pose deadline";
+  a2.forward_poses = true;  // back: its pose is there when the frame starts
+  run_frame();
+  EXPECT_NE(outcome_of(2), "no_pose");
+}
+
 TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
   // Agent 2 is real but its responses are corrupted on the way.
   auto a1 = make_agent(agent1_bus_, 1);

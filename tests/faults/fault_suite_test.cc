@@ -152,13 +152,20 @@ TEST(Faults, RestartedWorldIsFollowedByEveryone) {
   EXPECT_TRUE(launcher::frame_complete(run.records.back()));
 }
 
-TEST(Faults, ApplicationFaultsRunEndToEnd) {
+// Pose noise everywhere; agent 1 answers one frame (200 ms) late, within the
+// ego's 250 ms age gate, and is used; agent 2's clock runs 1 s ahead, so its
+// captures look like the future and it is not asked.
+TEST(Faults, ApplicationFaultsAreAppliedAndTheAgeGateHolds) {
   const FaultRun run = launch("application", 119, {"--agent-arg=--pose-noise-m=0.4", "--agent-arg=--pose-noise-deg=0.4",
-                                              "--child-arg", "agent_1=--answer-delay-frames=1", "--child-arg", "agent_2=--clock-skew-ms=250"});
+                                                   "--child-arg", "agent_1=--answer-delay-frames=1", "--child-arg",
+                                                   "agent_2=--clock-skew-ms=1000"});
   ASSERT_EQ(run.records.size(), static_cast<std::size_t>(kFrames));
-  EXPECT_EQ(run.summary["frames_complete"], kFrames);
+  for (const config::FrameRecord& r : run.records) {
+    EXPECT_EQ(outcome_of(r, 1), "ok") << "frame " << r.frame_id();
+    EXPECT_EQ(outcome_of(r, 2), "future_pose") << "frame " << r.frame_id();
+  }
   EXPECT_NE(slurp(run.dir + "/agent_1.log").find("answer delay 1 frames"), std::string::npos);
-  EXPECT_NE(slurp(run.dir + "/agent_2.log").find("clock skew 250 ms"), std::string::npos);
+  EXPECT_NE(slurp(run.dir + "/agent_2.log").find("clock skew 1000 ms"), std::string::npos);
 }
 
 }  // namespace

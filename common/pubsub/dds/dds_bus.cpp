@@ -201,7 +201,7 @@ Result<std::unique_ptr<RawWriter>> DdsBus::open_writer(const TopicSpec& spec) {
   if (!topic.is_ok()) return topic.status();
   auto writer = std::make_unique<DdsWriter>(participant_);
   dds::DataWriter* dds_writer = participant_->publisher()->create_datawriter(
-      *topic, dds_profiles::writer_qos(spec.qos), writer.get(), dds::StatusMask::publication_matched());
+      *topic, dds_profiles::writer_qos(spec.qos, config_), writer.get(), dds::StatusMask::publication_matched());
   if (dds_writer == nullptr) return Status::transport("cannot create a writer on " + spec.name);
   writer->attach(dds_writer);
   return std::unique_ptr<RawWriter>(std::move(writer));

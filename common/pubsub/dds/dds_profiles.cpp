@@ -2,6 +2,7 @@
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastdds/rtps/flowcontrol/FlowControllerDescriptor.hpp>
 #include <fastrtps/utils/IPLocator.h>
 
 #include "common/pubsub/faults/fault_transport.h"
@@ -13,6 +14,8 @@ namespace rtps = eprosima::fastrtps::rtps;
 namespace {
 
 constexpr uint32_t kUdpMaxMessage = 65500;
+constexpr const char* kLinkPacer = "link_pacer";
+constexpr uint64_t kPacerPeriodMs = 10;
 constexpr int32_t kMaxInstances = 256;  // agents one reader can hear
 
 struct Profile {
@@ -82,6 +85,13 @@ std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> faulty(
 dds::DomainParticipantQos participant_qos(const std::string& node_name, const TransportConfig& config) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(node_name);
+  if (config.rate_limit_mbps > 0) {
+    auto pacer = std::make_shared<eprosima::fastdds::rtps::FlowControllerDescriptor>();
+    pacer->name = kLinkPacer;
+    pacer->period_ms = kPacerPeriodMs;
+    pacer->max_bytes_per_period = static_cast<int32_t>(config.rate_limit_mbps * 1e6 / 8 * kPacerPeriodMs / 1000);
+    qos.flow_controllers().push_back(pacer);
+  }
   qos.transport().use_builtin_transports = false;
   if (config.kind == TransportConfig::Kind::kSharedMemory) {
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
@@ -104,9 +114,15 @@ dds::DomainParticipantQos participant_qos(const std::string& node_name, const Tr
   return qos;
 }
 
-dds::DataWriterQos writer_qos(TopicQos profile) {
+dds::DataWriterQos writer_qos(TopicQos profile, const TransportConfig& config) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   apply(profile_of(profile), qos);
+  // Only the bulk topic is paced: poses, requests and world states are small
+  // and must not queue behind megabytes of features.
+  if (config.rate_limit_mbps > 0 && profile == TopicQos::kFeatureResponse) {
+    qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+    qos.publish_mode().flow_controller_name = kLinkPacer;
+  }
   // Frames last 200 ms: a lost fragment must be repaired well within a frame,
   // not after the default 3 s heartbeat.
   qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);

@@ -13,7 +13,10 @@
 namespace actformer::pubsub::dds_profiles {
 
 eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& node_name, const TransportConfig& config);
-eprosima::fastdds::dds::DataWriterQos writer_qos(TopicQos profile);
+// With config.rate_limit_mbps, FeatureResponse writers publish
+// asynchronously through the participant's flow controller, paced to that
+// rate; the small topics stay synchronous.
+eprosima::fastdds::dds::DataWriterQos writer_qos(TopicQos profile, const TransportConfig& config = {});
 eprosima::fastdds::dds::DataReaderQos reader_qos(TopicQos profile);
 // What one sample costs on this transport (for the bandwidth meter).
 accounting::WireModel wire_model(const TransportConfig& config);

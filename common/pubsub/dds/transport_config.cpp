@@ -82,6 +82,13 @@ Result<TransportConfig> TransportConfig::from_env() {
   }
   if (const char* peers = std::getenv("ACTFORMER_PEERS")) config.initial_peers = split_commas(peers);
   if (const char* interfaces = std::getenv("ACTFORMER_INTERFACES")) config.interfaces = split_commas(interfaces);
+  if (const char* rate = std::getenv("ACTFORMER_RATE_LIMIT_MBPS")) {
+    char* end = nullptr;
+    config.rate_limit_mbps = std::strtod(rate, &end);
+    if (*rate == '\0' || *end != '\0' || !(config.rate_limit_mbps >= 0 && config.rate_limit_mbps <= 100000)) {
+      return Status::invalid_argument(std::string("ACTFORMER_RATE_LIMIT_MBPS must be a number in [0, 100000], got '") + rate + "'");
+    }
+  }
   if (const char* faults = std::getenv("ACTFORMER_FAULTS")) {
     auto parsed = FaultSpec::parse(faults);
     if (!parsed.is_ok()) return Status::invalid_argument("ACTFORMER_FAULTS: " + parsed.status().message());

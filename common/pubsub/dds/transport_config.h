@@ -10,7 +10,7 @@
 //
 // from_env() reads ACTFORMER_TRANSPORT (shm|udp), ACTFORMER_DOMAIN,
 // ACTFORMER_PEERS and ACTFORMER_INTERFACES (comma-separated IPv4),
-// ACTFORMER_SHM_SEGMENT_MB and ACTFORMER_FAULTS (a FaultSpec: injected
+// ACTFORMER_SHM_SEGMENT_MB, ACTFORMER_RATE_LIMIT_MBPS and ACTFORMER_FAULTS (a FaultSpec: injected
 // drops, delays, corruption, partitions); unset variables keep the defaults.
 
 #include <cstdint>
@@ -33,6 +33,7 @@ struct TransportConfig {
   std::vector<std::string> initial_peers = {"127.0.0.1"};
   std::vector<std::string> interfaces;  // empty: all
   uint32_t max_participants_per_host = 64;  // unicast discovery probes this many ports per peer
+  double rate_limit_mbps = 0;  // > 0: FeatureResponse writers paced to this many Mbit/s (a shaped link); 0: unpaced
   FaultSpec faults;  // injected on the datagrams of the nodes it applies to; none by default
 
   // Ok iff domain_id <= 232 (the RTPS port formula's limit), the segment
