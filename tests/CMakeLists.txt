@@ -43,7 +43,8 @@ actformer_test(actformer_dds_tests
 # The simulated world: scenarios, kinematics, renderer, world server.
 actformer_test(actformer_sim_tests
   SOURCES sim/scenario_config_test.cc sim/world_test.cc sim/render_test.cc sim/world_server_test.cc sim/evaluation_test.cc
-  LIBS actformer_grading
+          sim/fault_schedule_test.cc
+  LIBS actformer_grading actformer_launcher
   DEFINES ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
   DEPENDS actformer_world)
 
