@@ -30,12 +30,15 @@ std::string command_output(const std::string& command) {
   return out;
 }
 
+// True when a namespace can be made and a process run in it (a chroot, for
+// one, cannot: `ip netns exec` needs / to be a mount point).
 bool namespaces_work() {
   if (geteuid() != 0) return false;
   const std::string probe = "afprobe" + std::to_string(getpid());
-  const bool made = std::system(("ip netns add " + probe + " 2>/dev/null").c_str()) == 0;
-  if (made) (void)std::system(("ip netns delete " + probe).c_str());
-  return made;
+  if (std::system(("ip netns add " + probe + " 2>/dev/null").c_str()) != 0) return false;
+  const bool runs = std::system(("ip netns exec " + probe + " true 2>/dev/null").c_str()) == 0;
+  (void)std::system(("ip netns delete " + probe).c_str());
+  return runs;
 }
 
 int run_links(const std::vector<std::string>& args, const std::string& log) {
@@ -50,7 +53,7 @@ int run_links(const std::vector<std::string>& args, const std::string& log) {
 std::string our_namespaces() { return command_output("ip netns list | grep -E '^af[0-9]+_' || true"); }
 
 TEST(V2xLinks, ShapedRunCompletesAndLeavesNoNamespace) {
-  if (!namespaces_work()) GTEST_SKIP() << "network namespaces cannot be made here (needs root and iproute2)";
+  if (!namespaces_work()) GTEST_SKIP() << "cannot run processes in a network namespace here (needs root, iproute2, and / as a mount point)";
   const std::string out = ::testing::TempDir() + "/links_run";
   std::filesystem::remove_all(out);
   const int code = run_links({"run", "v2x27", "3", "--modes", "active", "--frames", "8", "--domain", "121", "--scenario",
@@ -69,7 +72,7 @@ TEST(V2xLinks, ShapedRunCompletesAndLeavesNoNamespace) {
 }
 
 TEST(V2xLinks, FailedRunStillRemovesItsNamespaces) {
-  if (!namespaces_work()) GTEST_SKIP() << "network namespaces cannot be made here (needs root and iproute2)";
+  if (!namespaces_work()) GTEST_SKIP() << "cannot run processes in a network namespace here (needs root, iproute2, and / as a mount point)";
   const std::string out = ::testing::TempDir() + "/links_fail";
   const int code = run_links({"run", "dsrc6", "3", "--modes", "no_such_mode", "--out", out}, out + ".log");
   EXPECT_NE(code, 0);
