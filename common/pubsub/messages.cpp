@@ -167,18 +167,22 @@ ACTFORMER_TYPE_SUPPORT(FrameDone)
 
 #undef ACTFORMER_TYPE_SUPPORT
 
-uint64_t corrupt_samples_total() {
-  return type_support<msg::WorldState>().corrupt_samples() + type_support<msg::AgentPose>().corrupt_samples() +
-         type_support<msg::QueryRequest>().corrupt_samples() + type_support<msg::FeatureResponse>().corrupt_samples() +
-         type_support<msg::Detections>().corrupt_samples() + type_support<msg::LinkStats>().corrupt_samples() +
-         type_support<msg::FrameDone>().corrupt_samples();
+namespace {
+
+// `count` summed over every topic type's support.
+uint64_t sum_over_types(uint64_t (TypeSupport::*count)() const) {
+  const TypeSupport* types[] = {&type_support<msg::WorldState>(), &type_support<msg::AgentPose>(),
+                                &type_support<msg::QueryRequest>(), &type_support<msg::FeatureResponse>(),
+                                &type_support<msg::Detections>(), &type_support<msg::LinkStats>(),
+                                &type_support<msg::FrameDone>()};
+  uint64_t total = 0;
+  for (const TypeSupport* type : types) total += (type->*count)();
+  return total;
 }
 
-uint64_t malformed_samples_total() {
-  return type_support<msg::WorldState>().malformed_samples() + type_support<msg::AgentPose>().malformed_samples() +
-         type_support<msg::QueryRequest>().malformed_samples() + type_support<msg::FeatureResponse>().malformed_samples() +
-         type_support<msg::Detections>().malformed_samples() + type_support<msg::LinkStats>().malformed_samples() +
-         type_support<msg::FrameDone>().malformed_samples();
-}
+}  // namespace
+
+uint64_t corrupt_samples_total() { return sum_over_types(&TypeSupport::corrupt_samples); }
+uint64_t malformed_samples_total() { return sum_over_types(&TypeSupport::malformed_samples); }
 
 }  // namespace actformer::pubsub

@@ -43,10 +43,13 @@ Result<FrameFeatures> FaultySensorSource::capture(const FrameTick& tick) {
   auto captured = inner_->capture(tick);
   if (!captured.is_ok() || !faults_.any()) return captured;
   std::lock_guard lock(mutex_);
-  if (!captured_.empty() && tick.frame_id < captured_.back().frame_id) captured_.clear();  // the frames went back
-  captured_.push_back(std::move(captured).value());
-  while (captured_.size() > faults_.delay_frames + 1) captured_.pop_front();
-  FrameFeatures frame = captured_.front();  // k ticks old once k + 1 are held
+  FrameFeatures frame = std::move(captured).value();
+  if (faults_.delay_frames > 0) {
+    if (!captured_.empty() && tick.frame_id < captured_.back().frame_id) captured_.clear();  // the frames went back
+    captured_.push_back(std::move(frame));
+    while (captured_.size() > faults_.delay_frames + 1) captured_.pop_front();
+    frame = captured_.front();  // k ticks old once k + 1 are held
+  }
   frame.frame_id = tick.frame_id;
   if (faults_.clock_skew_ms != 0) {
     frame.capture_stamp_ns = static_cast<uint64_t>(static_cast<int64_t>(frame.capture_stamp_ns) +

@@ -49,7 +49,7 @@ class FaultySensorSource final : public SensorSource {
   const ApplicationFaults faults_;
   std::mutex mutex_;
   std::mt19937_64 random_;
-  std::deque<FrameFeatures> captured_;  // the last delay_frames + 1 frames, oldest first
+  std::deque<FrameFeatures> captured_;  // with a delay: the last delay_frames + 1 frames, oldest first
 };
 
 }  // namespace actformer::vehicle

@@ -26,6 +26,8 @@ struct ProcessFault {
   Trigger trigger = Trigger::kFrame;
   double at = 0;
 
+  // True for partition and heal, which need the target's fault transport.
+  bool cuts_network() const { return action == Action::kPartition || action == Action::kHeal; }
   // True once the trigger has passed.
   bool due(uint64_t frames_done, double elapsed_s) const;
   nlohmann::json to_json() const;

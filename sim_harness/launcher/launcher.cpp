@@ -120,7 +120,7 @@ pubsub::FaultSpec faults_of(const RunSpec& spec, const std::string& child) {
   pubsub::FaultSpec faults = spec.transport.faults.applies_to(node) ? spec.transport.faults : pubsub::FaultSpec{};
   faults.peers.clear();
   for (const ProcessFault& f : spec.process_faults) {
-    if (f.target == child && (f.action == ProcessFault::Action::kPartition || f.action == ProcessFault::Action::kHeal)) faults.signals = true;
+    if (f.target == child && f.cuts_network()) faults.signals = true;
   }
   return faults;
 }

@@ -110,9 +110,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   spec.process_faults = *schedule;
-  const bool partitions = std::any_of(schedule->begin(), schedule->end(), [](const launcher::ProcessFault& f) {
-    return f.action == launcher::ProcessFault::Action::kPartition || f.action == launcher::ProcessFault::Action::kHeal;
-  });
+  const bool partitions = std::any_of(schedule->begin(), schedule->end(), [](const launcher::ProcessFault& f) { return f.cuts_network(); });
   if ((!faults.empty() || partitions || !spec.link_netns.empty()) && transport_option->count() == 0) transport = "udp";
   for (const std::string& item : child_args) {
     const std::size_t equals = item.find('=');

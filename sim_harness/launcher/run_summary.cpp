@@ -1,5 +1,7 @@
 #include "sim_harness/launcher/run_summary.h"
 
+#include "sim_harness/launcher/fault_report.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -25,12 +27,8 @@ nlohmann::json summarize(const std::vector<config::FrameRecord>& records, const 
       if (b.topic().rfind("QueryRequest", 0) == 0 && b.outgoing()) request += bytes;
       if (b.topic().rfind("FeatureResponse", 0) == 0 && !b.outgoing()) response += bytes;
     }
-    bool all_answered = true;
-    for (const config::PartnerOutcome& p : r.partners()) {
-      ++outcomes[p.outcome()];
-      all_answered &= p.outcome() == "ok" || p.outcome() == "not_asked";
-    }
-    complete += all_answered;
+    for (const config::PartnerOutcome& p : r.partners()) ++outcomes[p.outcome()];
+    complete += frame_complete(r);
     n_ori += static_cast<double>(r.n_ori());
     n_act += static_cast<double>(r.n_act());
     latency.push_back(r.latency().total_ms());

@@ -9,14 +9,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include <nlohmann/json.hpp>
 
 #include "common/config/record_io.h"
 #include "common/process/child_process.h"
 #include "sim_harness/launcher/fault_report.h"
+#include "tests/support/slurp.h"
 
 namespace actformer {
 namespace {
@@ -29,10 +28,7 @@ struct FaultRun {
   std::vector<config::FrameRecord> records;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using testing::slurp;
 
 // One active-mode run of 3 cars; `extra` are launcher flags.
 FaultRun launch(const std::string& name, int domain, std::vector<std::string> extra) {

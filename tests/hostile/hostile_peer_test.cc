@@ -24,6 +24,7 @@
 #include "tests/hostile/hostile_messages.h"
 #include "tests/hostile/raw_writer.h"
 #include "tests/support/inbox.h"
+#include "tests/support/slurp.h"
 
 namespace actformer {
 namespace {
@@ -40,12 +41,7 @@ long rss_kib(pid_t pid) {
   return -1;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::slurp;
 
 struct LiveRun {
   std::string dir;
