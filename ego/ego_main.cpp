@@ -6,6 +6,7 @@
 //   actformer_ego --mode active --records run/records.pb --pictures run/png
 
 #include <atomic>
+#include <filesystem>
 #include <fstream>
 #include <future>
 #include <thread>
@@ -171,7 +172,15 @@ int main(int argc, char** argv) {
                           {"malformed_samples", pubsub::malformed_samples_total()},
                           {"corrupt_samples", pubsub::corrupt_samples_total()}};
   spdlog::info("ego done: {}", stats.dump());
-  if (!stats_path.empty()) std::ofstream(stats_path) << stats.dump(2) << "\n";
+  // Written whole, then renamed: a conductor on another host takes the file's
+  // existence as "the ego is done".
+  if (!stats_path.empty()) {
+    const std::string temporary = stats_path + ".tmp";
+    std::ofstream(temporary) << stats.dump(2) << "\n";
+    std::error_code error;
+    std::filesystem::rename(temporary, stats_path, error);
+    if (error) spdlog::error("ego: {}: {}", stats_path, error.message());
+  }
   if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), "ego_0", transport.traffic_json);
   return 0;
 }

@@ -43,7 +43,7 @@ actformer_test(actformer_dds_tests
 # The simulated world: scenarios, kinematics, renderer, world server.
 actformer_test(actformer_sim_tests
   SOURCES sim/scenario_config_test.cc sim/world_test.cc sim/render_test.cc sim/world_server_test.cc sim/evaluation_test.cc
-          sim/fault_schedule_test.cc
+          sim/fault_schedule_test.cc sim/run_folder_test.cc
   LIBS actformer_grading actformer_launcher
   DEFINES ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
   DEPENDS actformer_world)
@@ -64,7 +64,7 @@ actformer_test(actformer_ego_tests
 
 # End to end: the launcher over real Fast DDS, alone on the machine.
 actformer_test(actformer_e2e_tests
-  SOURCES e2e/end_to_end_test.cc
+  SOURCES e2e/end_to_end_test.cc e2e/hosts_of_their_own_test.cc
   LIBS actformer_common
   DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>"
   DEPENDS actformer_launch

@@ -12,6 +12,8 @@ foreach(proto scenario model selector record)
 endforeach()
 
 add_library(actformer_config STATIC ${PROTO_SOURCES} scenario_loader.cpp config_file.cpp record_io.cpp ../features/feature_model.cpp ../selection/active_mlp.cpp)
+# Generated protobuf sources define the same file-local names: never one unity unit.
+set_source_files_properties(${PROTO_SOURCES} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(actformer_config SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(actformer_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(actformer_config PUBLIC protobuf::libprotobuf actformer_common)

@@ -41,6 +41,9 @@ struct RunSpec {
   // Non-empty: agent K runs in network namespace <link_netns>_a<K>, the ego,
   // world and launcher in <link_netns>_ego (see scripts/v2x-links); UDP only.
   std::string link_netns;
+  // Non-empty: a watcher (participant name) the world also waits for before
+  // frame 0, as the conductor of a compose scenario (see attached_run.h).
+  std::string observer;
 };
 
 // The scenario with `cars` connected vehicles (spawns beyond that dropped).

@@ -7,6 +7,13 @@
 //   actformer_launch --modes active,all_hit --cars 3 --frames 50 --out runs/x
 //   actformer_launch --sweep-cars 1,2,3,4,5 --out runs/sweep   (CSV + Markdown tables)
 //   actformer_launch --modes active --faults drop=0.1,delay_ms=20 --fault-schedule "restart agent_2@frame=8"
+//   actformer_launch --modes active --only agent_auto   (one host of a compose scenario; see docker/)
+//   actformer_launch --modes active --attach            (that scenario's conductor)
+//   actformer_launch --report runs/x                    (the tables of the runs in a folder)
+//
+// The run's settings also come from ACTFORMER_SCENARIO, ACTFORMER_MODES,
+// ACTFORMER_CARS, ACTFORMER_FRAMES, ACTFORMER_IMAGE_SIZE, ACTFORMER_OUT and
+// ACTFORMER_FAULT_SCHEDULE, so every host of a compose scenario agrees.
 
 #include <algorithm>
 #include <atomic>
@@ -20,6 +27,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "sim_harness/launcher/attached_run.h"
 #include "sim_harness/launcher/launcher.h"
 #include "sim_harness/launcher/sweep_report.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
@@ -43,6 +51,42 @@ std::string timestamp() {
   std::strftime(buffer, sizeof buffer, "%Y%m%d-%H%M%S", std::localtime(&now));
   return buffer;
 }
+int print_report(const std::string& dir) {
+  auto runs = actformer::launcher::read_run_summaries(dir);
+  if (!runs.is_ok()) {
+    spdlog::error("--report: {}", runs.status().message());
+    return 2;
+  }
+  if (runs->empty()) {
+    spdlog::error("--report: no <cars>cars_<mode>/summary.json under {}", dir);
+    return 2;
+  }
+  actformer::launcher::write_reports(dir, *runs);
+  std::printf("%s", actformer::launcher::summary_table(*runs).c_str());
+  return 0;
+}
+
+// One process of a run whose processes are hosts of their own.
+int run_only(actformer::launcher::RunSpec spec, const std::string& name) {
+  spec.observer = actformer::launcher::kConductor;
+  const actformer::Status s = actformer::launcher::exec_child(spec, name);
+  spdlog::error("--only {}: {}", name, s.message());
+  return 2;
+}
+
+// The conductor of such a run: progress, then its summary and table.
+int conduct(const actformer::launcher::RunSpec& spec) {
+  auto summary = actformer::launcher::observe(spec, g_stop);
+  if (g_stop) return 130;
+  if (!summary.is_ok()) {
+    spdlog::error("{}: {}", spec.mode, summary.status().message());
+    return 1;
+  }
+  (*summary)["scenario"] = spec.scenario.name();
+  std::ofstream(spec.out_dir + "/summary.json") << summary->dump(2) << "\n";
+  std::printf("%s", actformer::launcher::summary_table({*summary}).c_str());
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,13 +106,18 @@ int main(int argc, char** argv) {
   // A run of its own: a domain nobody else on the host is likely to use, unless told.
   if (std::getenv("ACTFORMER_DOMAIN") == nullptr) spec.transport.domain_id = 50 + static_cast<uint32_t>(getpid() % 150);
   transport = pubsub::transport_kind_name(spec.transport.kind);
-  app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
-  app.add_option("--modes", modes, "comma-separated: single, all_hit, active, feature_map");
-  app.add_option("--cars", cars, "connected vehicles, ego included (default: the scenario's)")->check(CLI::Range(1, 64));
-  app.add_option("--frames", frames, "frames per run")->check(CLI::Range(1, 1000000));
-  app.add_option("--out", out, "run folder (default: runs/<timestamp>)");
+  app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path")->envname("ACTFORMER_SCENARIO");
+  app.add_option("--modes", modes, "comma-separated: single, all_hit, active, feature_map")->envname("ACTFORMER_MODES");
+  app.add_option("--cars", cars, "connected vehicles, ego included (default: the scenario's)")->check(CLI::Range(1, 64))->envname("ACTFORMER_CARS");
+  app.add_option("--frames", frames, "frames per run")->check(CLI::Range(1, 1000000))->envname("ACTFORMER_FRAMES");
+  app.add_option("--out", out, "run folder (default: runs/<timestamp>)")->envname("ACTFORMER_OUT");
   app.add_option("--image-size", image_width, "camera image width; height follows the 16:9 rig aspect (default: the scenario's)")
-      ->check(CLI::Range(32, 4096));
+      ->check(CLI::Range(32, 4096))->envname("ACTFORMER_IMAGE_SIZE");
+  std::string only, report;
+  bool attach = false;
+  app.add_option("--only", only, "run just this process of the run in the foreground: world, ego, agent_K or agent_auto (one host of a compose scenario)");
+  app.add_flag("--attach", attach, "start no process: watch a run whose processes are hosts of their own, then summarize it");
+  app.add_option("--report", report, "write and print the tables of the runs already in this folder, then exit");
   app.add_flag("--realtime", realtime, "real-time world at the scenario rate instead of lockstep");
   double deadline_ms = 0;
   app.add_option("--deadline-ms", deadline_ms, "the ego's pose and response deadlines (default: 2000 lockstep, 100/80 real time)")
@@ -81,7 +130,8 @@ int main(int argc, char** argv) {
   app.add_option("--child-arg", child_args, "NAME=ARG: an extra argument for one child, e.g. --child-arg agent_2=--answer-delay-frames=2");
   std::string faults, fault_schedule;
   app.add_option("--faults", faults, "transport faults for the children, e.g. drop=0.1,delay_ms=20,seed=7,peer=agent_2");
-  app.add_option("--fault-schedule", fault_schedule, "process faults, e.g. \"kill agent_2@frame=10; restart agent_2@t=8\"");
+  app.add_option("--fault-schedule", fault_schedule, "process faults, e.g. \"kill agent_2@frame=10; restart agent_2@t=8\"")
+      ->envname("ACTFORMER_FAULT_SCHEDULE");
   app.add_option("--link-netns", spec.link_netns, "run agent K in namespace PREFIX_aK, the rest in PREFIX_ego (made by scripts/v2x-links; UDP)");
   auto* transport_option = app.add_option("--transport", transport, "shm or udp (default: udp with --faults or --link-netns, else shm)")
                                ->check(CLI::IsMember({"shm", "udp"}));
@@ -90,6 +140,7 @@ int main(int argc, char** argv) {
   app.add_option("--sweep-eps", sweep_eps, "also run active mode for each of these eps (at --cars), write eps_sweep.csv");
   app.add_option("--sweep-scenario", scale_scenario, "scenario for sweep points above the main scenario's spawns (default: scale)");
   CLI11_PARSE(app, argc, argv);
+  if (!report.empty()) return print_report(report);
 
   auto scenario = sim::load_scenario(scenario_name);
   if (!scenario.is_ok()) {
@@ -140,6 +191,16 @@ int main(int argc, char** argv) {
   if (!sweep_cars.empty()) {
     car_counts.clear();
     for (const std::string& c : split(sweep_cars)) car_counts.push_back(std::stoi(c));
+  }
+  if (!only.empty() || attach) {
+    if (car_counts.size() != 1 || split(modes).size() != 1 || !sweep_eps.empty()) {
+      spdlog::error("--only and --attach take one mode and one car count, no sweeps");
+      return 2;
+    }
+    spec.mode = modes;
+    spec.scenario = launcher::with_cars(*scenario, car_counts.front());
+    spec.out_dir = out + "/" + std::to_string(car_counts.front()) + "cars_" + modes;
+    return only.empty() ? conduct(spec) : run_only(spec, only);
   }
   std::vector<nlohmann::json> summaries;
   for (int n : car_counts) {

@@ -1,5 +1,6 @@
 #include "sim_harness/launcher/sweep_report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,7 +22,31 @@ std::string human_bytes(double bytes) {
   return format("%.0f B", bytes);
 }
 
+int mode_rank(const std::string& mode) {
+  static const std::vector<std::string> order = {"single", "all_hit", "active", "feature_map"};
+  return static_cast<int>(std::find(order.begin(), order.end(), mode) - order.begin());
+}
+
 }  // namespace
+
+Result<std::vector<nlohmann::json>> read_run_summaries(const std::string& dir) {
+  std::error_code error;
+  std::vector<nlohmann::json> runs;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    const std::filesystem::path path = entry.path() / "summary.json";
+    if (!entry.is_directory() || !std::filesystem::exists(path)) continue;
+    std::ifstream in(path);
+    nlohmann::json run = nlohmann::json::parse(in, nullptr, false);
+    if (run.is_discarded() || !run.contains("mode") || !run.contains("n_cars")) return Status::io(path.string() + ": not a run summary");
+    runs.push_back(std::move(run));
+  }
+  if (error) return Status::io(dir + ": " + error.message());
+  std::sort(runs.begin(), runs.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return std::make_pair(a["n_cars"].get<int>(), mode_rank(a["mode"].get<std::string>())) <
+           std::make_pair(b["n_cars"].get<int>(), mode_rank(b["mode"].get<std::string>()));
+  });
+  return runs;
+}
 
 std::string summary_table(const std::vector<nlohmann::json>& runs) {
   std::string out;

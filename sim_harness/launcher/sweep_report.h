@@ -10,7 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/core/status.h"
+
 namespace actformer::launcher {
+
+// The summary.json of every run folder directly under `dir` (the layout
+// the launcher writes: <cars>cars_<mode>/), by car count, then mode in the
+// order single, all_hit, active, feature_map; an error names a bad file.
+Result<std::vector<nlohmann::json>> read_run_summaries(const std::string& dir);
 
 std::string summary_table(const std::vector<nlohmann::json>& runs);
 void write_reports(const std::string& out_dir, const std::vector<nlohmann::json>& runs);

@@ -1,0 +1,83 @@
+#include "sim_harness/launcher/attached_run.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+
+#include <spdlog/spdlog.h>
+
+#include "common/accounting/traffic_report.h"
+#include "sim_harness/launcher/child_commands.h"
+#include "sim_harness/launcher/progress_watch.h"
+
+namespace actformer::launcher {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string host_name() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
+}
+
+}  // namespace
+
+Status exec_child(const RunSpec& spec, const std::string& name) {
+  auto scenario_path = write_scenario(spec);
+  if (!scenario_path.is_ok()) return scenario_path.status();
+  std::string child = name;
+  if (name == kAnyAgent) {
+    auto id = claim_agent_id(spec.out_dir, spec.scenario.connected().count() - 1, host_name());
+    if (!id.is_ok()) return id.status();
+    child = "agent_" + std::to_string(*id);
+  }
+  for (const Command& command : child_commands(spec, *scenario_path)) {
+    if (command.name != child) continue;
+    spdlog::info("launcher: {} runs {}", host_name(), child);
+    std::vector<char*> argv;
+    for (const std::string& arg : command.args) argv.push_back(const_cast<char*>(arg.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    return Status::io(command.args[0] + ": " + std::strerror(errno));
+  }
+  return Status::invalid_argument("'" + name + "' is not a process of this run (world, ego, agent_1.." +
+                                  std::to_string(spec.scenario.connected().count() - 1) + " or " + kAnyAgent + ")");
+}
+
+Result<nlohmann::json> observe(const RunSpec& spec, const std::atomic<bool>& stop, double start_timeout_s, double stall_timeout_s) {
+  if (Status s = spec.transport.validate(); !s.is_ok()) return s;
+  std::error_code error;
+  fs::create_directories(spec.out_dir, error);
+  if (error) return Status::io(spec.out_dir + ": " + error.message());
+  auto watch = ProgressWatch::create(kConductor, spec, /*read_world=*/true);
+  if (!watch.is_ok()) return watch.status();
+  const std::string stats = spec.out_dir + "/ego_stats.json";
+  const auto t0 = Clock::now();
+  auto last_progress = t0;
+  uint64_t last_done = 0;
+  while (!fs::exists(stats)) {
+    if (stop) return Status::io("interrupted");
+    (*watch)->wait_for_frame(std::chrono::milliseconds(200));
+    const auto now = Clock::now();
+    (*watch)->show(std::chrono::duration<double>(now - t0).count());
+    if (const uint64_t done = (*watch)->frames_done(); done != last_done) {
+      last_done = done;
+      last_progress = now;
+    }
+    const double quiet_s = std::chrono::duration<double>(now - last_progress).count();
+    if (last_done == 0 && quiet_s > start_timeout_s) {
+      return Status::io("no frame done within " + std::to_string(start_timeout_s) + " s: are the world, the ego and the agents up?");
+    }
+    if (last_done > 0 && quiet_s > stall_timeout_s) {
+      return Status::io("no frame done for " + std::to_string(stall_timeout_s) + " s after frame " + std::to_string(last_done));
+    }
+  }
+  (*watch)->end_line();
+  (void)accounting::write_traffic_json((*watch)->bus().meter(), kConductor, spec.out_dir + "/" + kConductor + ".traffic.json");
+  return write_run_summary(spec, {{"wall_s", std::chrono::duration<double>(Clock::now() - t0).count()}, {"host", host_name()}});
+}
+
+}  // namespace actformer::launcher

@@ -1,0 +1,141 @@
+#include "sim_harness/launcher/child_commands.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <google/protobuf/text_format.h>
+
+#include "sim_harness/launcher/child_set.h"
+
+namespace actformer::launcher {
+namespace fs = std::filesystem;
+namespace {
+
+std::string find_binary(const std::string& bin_dir, const std::string& name) {
+  for (const fs::path& candidate : {fs::path(bin_dir) / name, fs::path(bin_dir) / ".." / "agent" / name,
+                                    fs::path(bin_dir) / ".." / "ego" / name, fs::path(bin_dir) / ".." / "sim_harness" / name}) {
+    if (fs::exists(candidate)) return fs::canonical(candidate).string();
+  }
+  return (fs::path(bin_dir) / name).string();
+}
+
+// The addresses scripts/v2x-links assigns: the ego's namespace (a bridge)
+// and agent K's.
+std::string ego_side_address(int) { return "10.77.0.1"; }
+std::string agent_side_address(int k) { return "10.77.0." + std::to_string(k + 1); }
+
+std::string find_ip_tool() {
+  for (const char* path : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
+    if (fs::exists(path)) return path;
+  }
+  return "ip";
+}
+
+// The transport faults of one child: the run's, where they apply to it, and
+// the partition signals when the schedule partitions it.
+pubsub::FaultSpec faults_of(const RunSpec& spec, const std::string& child) {
+  const std::string node = child == "ego" ? "ego_0" : child;
+  pubsub::FaultSpec faults = spec.transport.faults.applies_to(node) ? spec.transport.faults : pubsub::FaultSpec{};
+  faults.peers.clear();
+  for (const ProcessFault& f : spec.process_faults) {
+    if (f.target == child && f.cuts_network()) faults.signals = true;
+  }
+  return faults;
+}
+
+// Runs the child in its network namespace with its unicast peers.
+void place_in_netns(const RunSpec& spec, Command& c, int agents) {
+  const bool agent = c.name.rfind("agent_", 0) == 0;
+  const std::string k = agent ? c.name.substr(6) : "";
+  c.args.push_back("--peers");
+  if (agent) {
+    c.args.push_back(ego_side_address(std::stoi(k)));
+  } else {
+    c.args.push_back("127.0.0.1");
+    for (int j = 1; j <= agents; ++j) c.args.push_back(agent_side_address(j));
+  }
+  c.args.insert(c.args.begin(), {find_ip_tool(), "netns", "exec", spec.link_netns + (agent ? "_a" + k : "_ego")});
+}
+
+}  // namespace
+
+std::vector<Command> child_commands(const RunSpec& spec, const std::string& scenario_path) {
+  const int cars = spec.scenario.connected().count();
+  const int agents = spec.mode == "single" ? 0 : cars - 1;  // single: the partners drive but nobody asks them
+  const std::string pose_deadline = std::to_string(spec.pose_deadline_ms > 0 ? spec.pose_deadline_ms : spec.lockstep ? 2000 : 100);
+  const std::string frame_deadline = std::to_string(spec.frame_deadline_ms > 0 ? spec.frame_deadline_ms : spec.lockstep ? 2000 : 80);
+  std::vector<std::string> common = {"--scenario", scenario_path, "--domain", std::to_string(spec.transport.domain_id),
+                                     "--transport", pubsub::transport_kind_name(spec.transport.kind)};
+  std::vector<Command> commands;
+  for (int k = 1; k <= agents; ++k) {
+    std::vector<std::string> args = {find_binary(spec.bin_dir, "actformer_agent"), "--id", std::to_string(k)};
+    args.insert(args.end(), spec.agent_args.begin(), spec.agent_args.end());
+    commands.push_back({"agent_" + std::to_string(k), args});
+  }
+  std::vector<std::string> ego = {find_binary(spec.bin_dir, "actformer_ego"), "--mode", spec.mode, "--eps", std::to_string(spec.eps),
+                                  "--codec", spec.codec, "--pose-deadline-ms", pose_deadline, "--frame-deadline-ms", frame_deadline,
+                                  "--records", spec.out_dir + "/records.pb", "--pictures", spec.out_dir + "/png",
+                                  "--picture-every", std::to_string(spec.picture_every), "--stats", spec.out_dir + "/ego_stats.json",
+                                  "--idle-exit", "60"};
+  ego.insert(ego.end(), spec.ego_args.begin(), spec.ego_args.end());
+  commands.push_back({"ego", ego});
+  std::string expected = "ego_0";
+  for (int k = 1; k <= agents; ++k) expected += ",agent_" + std::to_string(k);
+  if (!spec.observer.empty()) expected += "," + spec.observer;
+  std::vector<std::string> world = {find_binary(spec.bin_dir, "actformer_world"), "--wait-for", expected, "--start-timeout", "60"};
+  if (spec.lockstep) world.insert(world.end(), {"--lockstep", "--lockstep-timeout", std::to_string(ChildSet::kLockstepTimeoutS)});
+  commands.push_back({"world", world});
+
+  for (Command& c : commands) {
+    c.args.insert(c.args.begin() + 1, common.begin(), common.end());
+    if (const pubsub::FaultSpec faults = faults_of(spec, c.name); faults.any()) c.args.insert(c.args.end(), {"--faults", faults.to_string()});
+    c.args.insert(c.args.end(), {"--traffic-json", spec.out_dir + "/" + c.name + ".traffic.json"});
+    if (auto extra = spec.child_args.find(c.name); extra != spec.child_args.end()) {
+      c.args.insert(c.args.end(), extra->second.begin(), extra->second.end());
+    }
+    if (!spec.link_netns.empty()) place_in_netns(spec, c, agents);
+  }
+  return commands;
+}
+
+Result<std::string> write_scenario(const RunSpec& spec) {
+  std::error_code error;
+  fs::create_directories(spec.out_dir, error);
+  if (error) return Status::io(spec.out_dir + ": " + error.message());
+  const std::string path = spec.out_dir + "/scenario.pbtxt";
+  const std::string temporary = path + ".tmp." + std::to_string(getpid()) + "." + std::to_string(gethostid());
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(spec.scenario, &text);
+  if (!(std::ofstream(temporary) << text)) return Status::io(temporary + ": cannot write");
+  fs::rename(temporary, path, error);
+  if (error) return Status::io(path + ": " + error.message());
+  return path;
+}
+
+Result<int> claim_agent_id(const std::string& out_dir, int agents, const std::string& owner) {
+  const fs::path dir = fs::path(out_dir) / "agent_ids";
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) return Status::io(dir.string() + ": " + error.message());
+  for (int k = 1; k <= agents; ++k) {
+    const fs::path claim = dir / ("agent_" + std::to_string(k));
+    const int fd = ::open(claim.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd < 0) {
+      if (errno == EEXIST) continue;
+      return Status::io(claim.string() + ": " + std::strerror(errno));
+    }
+    const std::string line = owner + "\n";
+    const bool written = ::write(fd, line.data(), line.size()) == static_cast<ssize_t>(line.size());
+    ::close(fd);
+    if (!written) return Status::io(claim.string() + ": cannot write");
+    return k;
+  }
+  return Status::invalid_argument("all " + std::to_string(agents) + " agent ids of " + out_dir + " are taken (more replicas than agents?)");
+}
+
+}  // namespace actformer::launcher

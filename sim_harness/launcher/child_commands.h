@@ -1,0 +1,33 @@
+#pragma once
+// The command line of each process of one run, as the launcher starts it on
+// localhost and as `actformer_launch --only NAME` execs it in a container:
+// agents (agent_1 .. agent_<cars-1>; none in single mode), then the ego,
+// then the world, which waits for the others' readers before frame 0.
+
+#include <string>
+#include <vector>
+
+#include "common/core/status.h"
+#include "sim_harness/launcher/launcher.h"
+
+namespace actformer::launcher {
+
+struct Command {
+  std::string name;               // world, ego or agent_K
+  std::vector<std::string> args;  // args[0] is the executable
+};
+
+// Every child's command; `scenario_path` is the scenario file they all read.
+std::vector<Command> child_commands(const RunSpec& spec, const std::string& scenario_path);
+
+// Writes the run's scenario to <out_dir>/scenario.pbtxt (a temporary file,
+// then a rename, so processes writing the same run concurrently never read
+// a partial file); its path, or why it could not be written.
+Result<std::string> write_scenario(const RunSpec& spec);
+
+// Claims the lowest free agent id in 1..agents for this process by creating
+// <out_dir>/agent_ids/agent_K exclusively, holding `owner` (the claimer's
+// host name). Lets replicas of one container service become agent_1..N.
+Result<int> claim_agent_id(const std::string& out_dir, int agents, const std::string& owner);
+
+}  // namespace actformer::launcher
