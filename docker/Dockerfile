@@ -15,12 +15,13 @@ FROM ${BASE} AS build
 COPY scripts/install-deps scripts/debian-packages.txt /src/scripts/
 RUN /src/scripts/install-deps build && rm -rf /var/lib/apt/lists/*
 COPY . /src
-ARG TARGETS="actformer_launch actformer_world actformer_agent actformer_ego actformer_records actformer_render_frame actformer_link_check"
+ARG TARGETS="actformer_launch actformer_world actformer_agent_bin actformer_ego_bin actformer_records actformer_render_frame actformer_link_check"
+ARG BINARIES="actformer_launch actformer_world actformer_agent actformer_ego actformer_records actformer_render_frame actformer_link_check"
 RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release -DACTFORMER_BUILD_TESTS=OFF -DACTFORMER_BUILD_BENCH=OFF \
       -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null \
  && cmake --build /build -j"$(nproc)" --target ${TARGETS} \
  && mkdir -p /opt/actformer/bin \
- && for t in ${TARGETS}; do cp "$(find /build -type f -name "$t" -perm -u+x | head -n 1)" /opt/actformer/bin/; done \
+ && for b in ${BINARIES}; do cp "$(find /build -type f -name "$b" -perm -u+x | head -n 1)" /opt/actformer/bin/; done \
  && /src/docker/runtime-packages /opt/actformer/bin/* > /opt/actformer/runtime-packages.txt
 
 FROM ${BASE} AS runtime

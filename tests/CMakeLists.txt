@@ -98,3 +98,11 @@ actformer_test(actformer_fault_tests
   DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>"
   DEPENDS actformer_launch
   TIMEOUT 300 LABEL faults SERIAL)
+
+# The compose scenarios for real (label "docker"): the image built from
+# docker/Dockerfile, intersection in containers against localhost. Skipped
+# where no Docker engine can run.
+add_test(NAME ComposeScenario.IntersectionMatchesLocalhost
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/docker/compose_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(ComposeScenario.IntersectionMatchesLocalhost PROPERTIES
+  LABELS docker TIMEOUT 2700 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)

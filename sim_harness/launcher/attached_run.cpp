@@ -5,11 +5,13 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include <spdlog/spdlog.h>
 
 #include "common/accounting/traffic_report.h"
 #include "sim_harness/launcher/child_commands.h"
+#include "sim_harness/launcher/fault_runner.h"
 #include "sim_harness/launcher/progress_watch.h"
 
 namespace actformer::launcher {
@@ -54,6 +56,13 @@ Result<nlohmann::json> observe(const RunSpec& spec, const std::atomic<bool>& sto
   if (error) return Status::io(spec.out_dir + ": " + error.message());
   auto watch = ProgressWatch::create(kConductor, spec, /*read_world=*/true);
   if (!watch.is_ok()) return watch.status();
+  FaultRunner faults(spec.process_faults, spec.out_dir);
+  std::ofstream requests;
+  if (!spec.process_faults.empty()) requests.open(spec.out_dir + "/" + kFaultRequests, std::ios::app);
+  const FaultRunner::Apply ask_host = [&](const ProcessFault& f, int*) {
+    if (!(requests << f.to_json().dump() << std::endl)) return Status::io(std::string(kFaultRequests) + ": cannot write");
+    return Status::ok();
+  };
   const std::string stats = spec.out_dir + "/ego_stats.json";
   const auto t0 = Clock::now();
   auto last_progress = t0;
@@ -62,7 +71,9 @@ Result<nlohmann::json> observe(const RunSpec& spec, const std::atomic<bool>& sto
     if (stop) return Status::io("interrupted");
     (*watch)->wait_for_frame(std::chrono::milliseconds(200));
     const auto now = Clock::now();
-    (*watch)->show(std::chrono::duration<double>(now - t0).count());
+    const double elapsed_s = std::chrono::duration<double>(now - t0).count();
+    (*watch)->show(elapsed_s);
+    if (std::string failure = faults.fire_due(ask_host, (*watch)->frames_done(), elapsed_s); !failure.empty()) return Status::io(failure);
     if (const uint64_t done = (*watch)->frames_done(); done != last_done) {
       last_done = done;
       last_progress = now;
@@ -77,7 +88,10 @@ Result<nlohmann::json> observe(const RunSpec& spec, const std::atomic<bool>& sto
   }
   (*watch)->end_line();
   (void)accounting::write_traffic_json((*watch)->bus().meter(), kConductor, spec.out_dir + "/" + kConductor + ".traffic.json");
-  return write_run_summary(spec, {{"wall_s", std::chrono::duration<double>(Clock::now() - t0).count()}, {"host", host_name()}});
+  nlohmann::json extra = {{"wall_s", std::chrono::duration<double>(Clock::now() - t0).count()}, {"host", host_name()}};
+  if (!spec.process_faults.empty()) extra["process_faults"] = faults.events();
+  if (spec.transport.faults.any()) extra["transport_faults"] = spec.transport.faults.to_string();
+  return write_run_summary(spec, extra);
 }
 
 }  // namespace actformer::launcher

@@ -48,6 +48,13 @@ pubsub::FaultSpec faults_of(const RunSpec& spec, const std::string& child) {
   return faults;
 }
 
+std::string slurp_first_line(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
 // Runs the child in its network namespace with its unicast peers.
 void place_in_netns(const RunSpec& spec, Command& c, int agents) {
   const bool agent = c.name.rfind("agent_", 0) == 0;
@@ -126,6 +133,7 @@ Result<int> claim_agent_id(const std::string& out_dir, int agents, const std::st
     const fs::path claim = dir / ("agent_" + std::to_string(k));
     const int fd = ::open(claim.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
     if (fd < 0) {
+      if (errno == EEXIST && slurp_first_line(claim) == owner) return k;  // a restarted replica keeps its id
       if (errno == EEXIST) continue;
       return Status::io(claim.string() + ": " + std::strerror(errno));
     }

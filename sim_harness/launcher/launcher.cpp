@@ -4,13 +4,13 @@
 
 #include <filesystem>
 #include <fstream>
-#include <set>
 
 #include <spdlog/spdlog.h>
 
 #include "common/accounting/traffic_report.h"
 #include "sim_harness/launcher/child_commands.h"
 #include "sim_harness/launcher/child_set.h"
+#include "sim_harness/launcher/fault_runner.h"
 #include "sim_harness/launcher/progress_watch.h"
 
 namespace actformer::launcher {
@@ -18,49 +18,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Fires the scheduled faults that are due, logging each to fault_events.jsonl.
-class FaultRunner {
- public:
-  FaultRunner(const std::vector<ProcessFault>& schedule, const std::string& out_dir)
-      : pending_(schedule), log_(out_dir + "/fault_events.jsonl") {
-    nlohmann::json planned = nlohmann::json::array();
-    for (const ProcessFault& f : schedule) planned.push_back(f.to_json());
-    if (!schedule.empty()) std::ofstream(out_dir + "/fault_schedule.json") << planned.dump(2) << "\n";
-  }
-
-  // The error of a fault that could not be applied, or "". One event per
-  // target per call: when progress jumped past two events of one target
-  // (partition, then heal), the second waits for the next call.
-  std::string fire_due(ChildSet& children, uint64_t frames_done, double elapsed_s) {
-    std::set<std::string> acted_on;
-    for (auto it = pending_.begin(); it != pending_.end();) {
-      if (!it->due(frames_done, elapsed_s) || !acted_on.insert(it->target).second) {
-        ++it;
-        continue;
-      }
-      int pid = -1;
-      if (Status s = children.apply(*it, &pid); !s.is_ok()) return s.message();
-      nlohmann::json event = it->to_json();
-      event["frames_done"] = frames_done;
-      event["elapsed_s"] = elapsed_s;
-      event["wall_time_ns"] = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                  std::chrono::system_clock::now().time_since_epoch()).count();
-      event["pid"] = pid;
-      spdlog::info("launcher: fault {} {} at {:.2f} s, frame {}", action_name(it->action), it->target, elapsed_s, frames_done);
-      log_ << event.dump() << std::endl;
-      events_.push_back(event);
-      it = pending_.erase(it);
-    }
-    return "";
-  }
-  const nlohmann::json& events() const { return events_; }
-
- private:
-  std::vector<ProcessFault> pending_;
-  std::ofstream log_;
-  nlohmann::json events_ = nlohmann::json::array();
-};
 
 }  // namespace
 
@@ -105,7 +62,7 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
     const uint64_t now_done = (*watch)->frames_done();
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     (*watch)->show(elapsed);
-    failure = faults.fire_due(children, now_done, elapsed);
+    failure = faults.fire_due([&](const ProcessFault& f, int* pid) { return children.apply(f, pid); }, now_done, elapsed);
     if (!failure.empty()) break;
     // The world first: the others may end just before it does.
     if (!world_done && children.exit_code("world") == 0) world_done = true;

@@ -1,14 +1,19 @@
 // DdsBus within one process over real Fast DDS: peer names come from
-// discovery, AgentPose is transient-local per key, types are checked.
+// discovery, AgentPose is transient-local per key, types are checked,
+// discovery through a Discovery Server works.
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <condition_variable>
+#include <csignal>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <set>
 #include <thread>
 
+#include "common/process/child_process.h"
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/messages.h"
 
@@ -99,12 +104,57 @@ TEST(DdsBus, LateReaderGetsTheLastPoseOfEveryAgent) {
   EXPECT_EQ(samples, 25u);
 }
 
+// Two clients of a Fast DDS Discovery Server (fastdds-tools) find each
+// other through it: their only discovery locator is the server's. Without
+// a server they stay apart.
+TEST(DdsBus, DiscoveryServerClientsFindEachOther) {
+  const char* server_binary = "/usr/bin/fast-discovery-server";
+  if (!std::filesystem::exists(server_binary)) GTEST_SKIP() << server_binary << " is missing (Debian package fastdds-tools)";
+  auto client_config = [](const std::string& server) {
+    TransportConfig c = config(45);
+    c.kind = TransportConfig::Kind::kUdp;
+    c.discovery_server = server;
+    return c;
+  };
+  auto deliveries = [&](const std::string& server, int wait_ms) {
+    auto ego = DdsBus::create("ego_0", client_config(server));
+    auto agent = DdsBus::create("agent_1", client_config(server));
+    if (!ego.is_ok() || !agent.is_ok()) return -1;
+    std::atomic<int> seen{0};
+    auto sub = (*ego)->subscribe(topics::kAgentPose, [&](const msg::AgentPose&, const SampleInfo&) { ++seen; });
+    auto pub = (*agent)->publisher(topics::kAgentPose);
+    if (!sub.is_ok() || !pub.is_ok()) return -1;
+    msg::AgentPose pose;
+    pose.agent_id(1);
+    (void)pub->write(pose);
+    for (int i = 0; i < wait_ms / 100 && seen == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return seen.load();
+  };
+  auto server = process::ChildProcess::spawn({server_binary, "-i", "0", "-l", "127.0.0.1", "-p", "11845"},
+                                             ::testing::TempDir() + "/discovery_server.log");
+  ASSERT_TRUE(server.is_ok());
+  EXPECT_EQ(deliveries("127.0.0.1:11845", 10000), 1);
+  server->signal(SIGINT);
+  (void)server->wait_for(std::chrono::seconds(5));
+  EXPECT_EQ(deliveries("127.0.0.1:11846", 3000), 0) << "no server there: nothing to discover through";
+}
+
 TEST(DdsBus, RejectsBadConfigAndTypeMismatch) {
   TransportConfig bad = config(500);
   EXPECT_EQ(DdsBus::create("x", bad).status().code(), ErrorCode::kInvalidArgument);
   bad = config(1);
   bad.initial_peers = {"not-an-ip"};
   EXPECT_NE(DdsBus::create("x", bad).status().message().find("IPv4"), std::string::npos);
+
+  for (const char* server : {"127.0.0.1", "127.0.0.1:0", "127.0.0.1:70000", "host:11811"}) {
+    bad = config(1);
+    bad.kind = TransportConfig::Kind::kUdp;
+    bad.discovery_server = server;
+    EXPECT_NE(DdsBus::create("x", bad).status().message().find("discovery server"), std::string::npos) << server;
+  }
+  bad = config(1);
+  bad.discovery_server = "127.0.0.1:11811";
+  EXPECT_NE(DdsBus::create("x", bad).status().message().find("needs the UDP transport"), std::string::npos);
 
   auto bus = DdsBus::create("node", config(44));
   ASSERT_TRUE(bus.is_ok());

@@ -42,6 +42,10 @@ TEST(AgentIdClaims, ConcurrentClaimersGetDistinctIdsUntilNoneIsLeft) {
   ASSERT_FALSE(extra.is_ok());
   EXPECT_NE(extra.status().message().find("all 8 agent ids"), std::string::npos) << extra.status().message();
   EXPECT_NE(testing::slurp(dir + "/agent_ids/agent_1").find("host"), std::string::npos);
+  // A restarted replica (same host name) gets its own id back.
+  auto again = claim_agent_id(dir, kAgents, "host3");
+  ASSERT_TRUE(again.is_ok()) << again.status().message();
+  EXPECT_EQ(*again, ids[3]);
 }
 
 TEST(RunScenario, WrittenWholeAndReadableAsTheSameScenario) {

@@ -4,6 +4,7 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/rtps/flowcontrol/FlowControllerDescriptor.hpp>
 #include <fastrtps/utils/IPLocator.h>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 
 #include "common/pubsub/faults/fault_transport.h"
 
@@ -80,6 +81,21 @@ std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> faulty(
   return with_faults(std::move(transport), config.faults, node_name);
 }
 
+// Discovery through the Discovery Server with id 0 at `address` (IPv4:port,
+// validated), unicast only.
+void become_discovery_client(const std::string& address, dds::DomainParticipantQos& qos) {
+  const auto [ip, port] = *split_host_port(address);
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+  rtps::RemoteServerAttributes server;
+  rtps::get_server_client_default_guidPrefix(0, server.guidPrefix);
+  rtps::Locator_t locator = udp_locator(ip);
+  locator.port = port;
+  server.metatrafficUnicastLocatorList.push_back(locator);
+  discovery.m_DiscoveryServers.push_back(server);
+  qos.wire_protocol().builtin.metatrafficMulticastLocatorList.clear();
+}
+
 }  // namespace
 
 dds::DomainParticipantQos participant_qos(const std::string& node_name, const TransportConfig& config) {
@@ -108,6 +124,10 @@ dds::DomainParticipantQos participant_qos(const std::string& node_name, const Tr
   qos.transport().user_transports.push_back(faulty(udp, node_name, config));
   qos.transport().send_socket_buffer_size = config.udp_socket_buffer_bytes;
   qos.transport().listen_socket_buffer_size = config.udp_socket_buffer_bytes;
+  if (!config.discovery_server.empty()) {
+    become_discovery_client(config.discovery_server, qos);
+    return qos;
+  }
   for (const std::string& peer : config.initial_peers) {
     qos.wire_protocol().builtin.initialPeersList.push_back(udp_locator(peer));
   }

@@ -33,6 +33,16 @@ Result<uint32_t> parse_uint(const char* name, const std::string& text) {
 
 }  // namespace
 
+Result<std::pair<std::string, uint16_t>> split_host_port(const std::string& text) {
+  const std::size_t colon = text.rfind(':');
+  if (colon == std::string::npos || !is_ipv4(text.substr(0, colon))) {
+    return Status::invalid_argument("discovery server must be IPv4:port, got '" + text + "'");
+  }
+  auto port = parse_uint("discovery server port", text.substr(colon + 1));
+  if (!port.is_ok() || *port == 0 || *port > 65535) return Status::invalid_argument("discovery server port must be in [1, 65535], got '" + text + "'");
+  return std::make_pair(text.substr(0, colon), static_cast<uint16_t>(*port));
+}
+
 const char* transport_kind_name(TransportConfig::Kind kind) {
   return kind == TransportConfig::Kind::kSharedMemory ? "shm" : "udp";
 }
@@ -52,6 +62,10 @@ Status TransportConfig::validate() const {
     // Fast DDS 2.9 does not discover over a shared-memory transport that is
     // wrapped in a ChainingTransport; faults act on UDP datagrams.
     return Status::invalid_argument("transport faults need the UDP transport (--transport udp)");
+  }
+  if (!discovery_server.empty()) {
+    if (kind != Kind::kUdp) return Status::invalid_argument("a discovery server needs the UDP transport");
+    if (auto parsed = split_host_port(discovery_server); !parsed.is_ok()) return parsed.status();
   }
   for (const auto& list : {initial_peers, interfaces}) {
     for (const std::string& address : list) {
@@ -82,6 +96,7 @@ Result<TransportConfig> TransportConfig::from_env() {
   }
   if (const char* peers = std::getenv("ACTFORMER_PEERS")) config.initial_peers = split_commas(peers);
   if (const char* interfaces = std::getenv("ACTFORMER_INTERFACES")) config.interfaces = split_commas(interfaces);
+  if (const char* server = std::getenv("ACTFORMER_DISCOVERY_SERVER")) config.discovery_server = server;
   if (const char* rate = std::getenv("ACTFORMER_RATE_LIMIT_MBPS")) {
     char* end = nullptr;
     config.rate_limit_mbps = std::strtod(rate, &end);

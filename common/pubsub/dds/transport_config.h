@@ -6,15 +6,19 @@
 //     transport whose segment holds multi-MB samples unfragmented.
 //   kUdp: separate hosts (or UDP on purpose). UDPv4 only, unicast discovery
 //     to `initial_peers` (default 127.0.0.1), optionally restricted to
-//     `interfaces`.
+//     `interfaces`. With `discovery_server` ("IPv4:port"), discovery goes
+//     through that Fast DDS Discovery Server (fast-discovery-server -i 0)
+//     as its client instead: no initial peers, no multicast.
 //
 // from_env() reads ACTFORMER_TRANSPORT (shm|udp), ACTFORMER_DOMAIN,
 // ACTFORMER_PEERS and ACTFORMER_INTERFACES (comma-separated IPv4),
+// ACTFORMER_DISCOVERY_SERVER (IPv4:port),
 // ACTFORMER_SHM_SEGMENT_MB, ACTFORMER_RATE_LIMIT_MBPS and ACTFORMER_FAULTS (a FaultSpec: injected
 // drops, delays, corruption, partitions); unset variables keep the defaults.
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/core/status.h"
@@ -32,17 +36,22 @@ struct TransportConfig {
   uint32_t udp_socket_buffer_bytes = 4u << 20;
   std::vector<std::string> initial_peers = {"127.0.0.1"};
   std::vector<std::string> interfaces;  // empty: all
+  std::string discovery_server;  // "IPv4:port" of a discovery server (id 0); empty: unicast discovery to initial_peers
   uint32_t max_participants_per_host = 64;  // unicast discovery probes this many ports per peer
   double rate_limit_mbps = 0;  // > 0: FeatureResponse writers paced to this many Mbit/s (a shaped link); 0: unpaced
   FaultSpec faults;  // injected on the datagrams of the nodes it applies to; none by default
 
   // Ok iff domain_id <= 232 (the RTPS port formula's limit), the segment
-  // holds at least one max-size message, and addresses are dotted IPv4.
+  // holds at least one max-size message, addresses are dotted IPv4, and a
+  // discovery server is IPv4:port on the UDP transport.
   Status validate() const;
   static Result<TransportConfig> from_env();
   static Result<Kind> parse_kind(const std::string& name);
 };
 
 const char* transport_kind_name(TransportConfig::Kind kind);
+
+// "10.0.0.1:11811" as address and port; an error for anything else.
+Result<std::pair<std::string, uint16_t>> split_host_port(const std::string& text);
 
 }  // namespace actformer::pubsub

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The compose scenarios for real: every scenario file is valid compose
+# (docker-compose config), then scripts/compose builds the image and runs
+# `intersection` (5 cars, active, 20 lockstep frames) with every process a
+# container of its own, and its summary must match a localhost run of the
+# same scenario and seed: every partner answers every frame, AP and bytes
+# per frame agree. Uses only the compose network it creates (10.79.0.0/24)
+# and loopback; removes its containers, network and image tag, and the
+# engine if it started one, also on failure.
+#   compose_test.sh BUILD_DIR     exit 0 pass, 1 fail, 77 skipped (no engine can run here)
+set -euo pipefail
+ACTFORMER_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="$(cd "$1" && pwd)"
+source "$ACTFORMER_ROOT/scripts/lib/docker.sh"
+work="$(mktemp -d /tmp/actformer-compose-test.XXXXXX)"
+tag="actformer-dds:ci-$$"
+frames=20
+
+cleanup() {
+  local code=$?
+  docker rmi "$tag" >/dev/null 2>&1 || true
+  docker_engine_down
+  if [[ $code -eq 0 ]]; then rm -rf "$work"; else echo "compose test: kept $work"; fi
+  exit "$code"
+}
+trap cleanup EXIT
+
+echo "== every scenario is valid compose"
+for file in "$ACTFORMER_ROOT"/docker/*.yml; do
+  [[ "$(basename "$file")" == compose.yml ]] && continue
+  ACTFORMER_RESULTS="$work" docker-compose -f "$ACTFORMER_ROOT/docker/compose.yml" -f "$file" config -q
+  echo "$(basename "$file" .yml): ok"
+done
+
+if ! docker_engine_up; then
+  echo "compose test: skipped: no Docker engine can run here"
+  exit 77
+fi
+
+echo "== intersection in containers"
+"$ACTFORMER_ROOT/scripts/compose" intersection --modes active --frames "$frames" --out "$work/compose" --image "$tag" --net 10.79.0
+echo "== intersection on localhost"
+ACTFORMER_DOMAIN=79 "$build/sim_harness/actformer_launch" --modes active --frames "$frames" --transport udp --out "$work/local" >"$work/local.log" 2>&1 ||
+  { tail -n 20 "$work/local.log"; exit 1; }
+
+echo "== compare"
+/usr/bin/python3 - "$work/compose/5cars_active/summary.json" "$work/local/5cars_active/summary.json" "$frames" <<'PY'
+import json, sys
+compose, local, frames = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), int(sys.argv[3])
+failures = []
+def check(ok, what):
+    print(("ok    " if ok else "FAIL  ") + what)
+    if not ok: failures.append(what)
+outcomes = compose["partner_outcomes"]
+check(compose["frames_complete"] == frames, f"compose: {compose['frames_complete']}/{frames} frames complete")
+check(set(outcomes) == {"ok"} and outcomes["ok"] == 4 * frames, f"compose: every partner answered every frame: {outcomes}")
+for key in ("ap50", "ap70", "n_act_per_frame"):
+    check(abs(compose[key] - local[key]) <= 0.01 * max(1.0, abs(local[key])), f"{key}: compose {compose[key]:.4f}, localhost {local[key]:.4f}")
+for key in ("request", "response", "total"):
+    c, l = compose["bytes_per_frame"][key], local["bytes_per_frame"][key]
+    check(abs(c - l) <= 0.01 * l, f"bytes/frame {key}: compose {c:.0f}, localhost {l:.0f}")
+sys.exit(1 if failures else 0)
+PY
