@@ -1,6 +1,7 @@
 #include "sim_harness/launcher/child_commands.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -48,11 +49,17 @@ pubsub::FaultSpec faults_of(const RunSpec& spec, const std::string& child) {
   return faults;
 }
 
-std::string slurp_first_line(const fs::path& path) {
+// True when the claim at `path` ("host pid") is this host's and its
+// process is gone or is this very process: a restarted container (same
+// host name, a fresh process table) gets its id back; another live process
+// on the same host (several agents on localhost) keeps its own.
+bool reclaimable(const fs::path& path, const std::string& host) {
   std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  return line;
+  std::string claimed_host;
+  long pid = 0;
+  if (!(in >> claimed_host >> pid) || claimed_host != host) return false;
+  if (pid == static_cast<long>(getpid())) return true;
+  return pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH);
 }
 
 // Runs the child in its network namespace with its unicast peers.
@@ -124,7 +131,7 @@ Result<std::string> write_scenario(const RunSpec& spec) {
   return path;
 }
 
-Result<int> claim_agent_id(const std::string& out_dir, int agents, const std::string& owner) {
+Result<int> claim_agent_id(const std::string& out_dir, int agents, const std::string& host) {
   const fs::path dir = fs::path(out_dir) / "agent_ids";
   std::error_code error;
   fs::create_directories(dir, error);
@@ -133,11 +140,11 @@ Result<int> claim_agent_id(const std::string& out_dir, int agents, const std::st
     const fs::path claim = dir / ("agent_" + std::to_string(k));
     const int fd = ::open(claim.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
     if (fd < 0) {
-      if (errno == EEXIST && slurp_first_line(claim) == owner) return k;  // a restarted replica keeps its id
+      if (errno == EEXIST && reclaimable(claim, host)) return k;
       if (errno == EEXIST) continue;
       return Status::io(claim.string() + ": " + std::strerror(errno));
     }
-    const std::string line = owner + "\n";
+    const std::string line = host + " " + std::to_string(getpid()) + "\n";
     const bool written = ::write(fd, line.data(), line.size()) == static_cast<ssize_t>(line.size());
     ::close(fd);
     if (!written) return Status::io(claim.string() + ": cannot write");

@@ -26,9 +26,9 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
 Result<std::string> write_scenario(const RunSpec& spec);
 
 // Claims the lowest free agent id in 1..agents for this process by creating
-// <out_dir>/agent_ids/agent_K exclusively, holding `owner` (the claimer's
-// host name). Lets replicas of one container service become agent_1..N;
-// a claimer that already holds an id (a restarted container) gets it back.
-Result<int> claim_agent_id(const std::string& out_dir, int agents, const std::string& owner);
+// <out_dir>/agent_ids/agent_K exclusively, holding "<host> <pid>". Lets
+// replicas of one container service become agent_1..N. A claim of the same
+// host whose process is gone (a restarted container) is taken back.
+Result<int> claim_agent_id(const std::string& out_dir, int agents, const std::string& host);
 
 }  // namespace actformer::launcher

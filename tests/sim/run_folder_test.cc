@@ -42,10 +42,25 @@ TEST(AgentIdClaims, ConcurrentClaimersGetDistinctIdsUntilNoneIsLeft) {
   ASSERT_FALSE(extra.is_ok());
   EXPECT_NE(extra.status().message().find("all 8 agent ids"), std::string::npos) << extra.status().message();
   EXPECT_NE(testing::slurp(dir + "/agent_ids/agent_1").find("host"), std::string::npos);
-  // A restarted replica (same host name) gets its own id back.
-  auto again = claim_agent_id(dir, kAgents, "host3");
-  ASSERT_TRUE(again.is_ok()) << again.status().message();
-  EXPECT_EQ(*again, ids[3]);
+}
+
+// A claim of this host whose process is gone, or is this process, comes
+// back (a restarted container); one whose process lives is another agent's.
+TEST(AgentIdClaims, OnlyAClaimWhoseProcessIsGoneIsTakenBack) {
+  const std::string dir = fresh_dir("reclaims");
+  std::filesystem::create_directories(dir + "/agent_ids");
+  std::ofstream(dir + "/agent_ids/agent_1") << "vehicle-a 1\n";        // pid 1 lives: another process's
+  std::ofstream(dir + "/agent_ids/agent_2") << "vehicle-b 999999999\n";  // another host's
+  std::ofstream(dir + "/agent_ids/agent_3") << "vehicle-a 999999999\n";  // this host's, gone
+  auto id = claim_agent_id(dir, 4, "vehicle-a");
+  ASSERT_TRUE(id.is_ok()) << id.status().message();
+  EXPECT_EQ(*id, 3);
+  auto again = claim_agent_id(dir, 4, "vehicle-a");  // now it holds this process's pid
+  ASSERT_TRUE(again.is_ok());
+  EXPECT_EQ(*again, 3);
+  auto other = claim_agent_id(dir, 4, "vehicle-c");
+  ASSERT_TRUE(other.is_ok());
+  EXPECT_EQ(*other, 4);
 }
 
 TEST(RunScenario, WrittenWholeAndReadableAsTheSameScenario) {
