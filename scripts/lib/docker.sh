@@ -2,7 +2,7 @@
 # base image and the project image. Root or a docker group member.
 #
 #   docker_engine_up       use the engine `docker info` reaches, or start
-#                          dockerd (--iptables=false) with its data root in
+#                          dockerd (--iptables=false, no docker0) with its data root in
 #                          $ACTFORMER_CACHE/engine (kept: build cache and base
 #                          image make the next run warm); docker_engine_down
 #                          stops it again, only if this shell started it
@@ -39,7 +39,9 @@ docker_engine_up() {
   fi
   mkdir -p "$dir"
   rm -f "$dir/docker.sock" "$dir/dockerd.pid"
-  dockerd --iptables=false --ip-masq=false --data-root "$dir/data" --exec-root "$dir/exec" \
+  # --bridge=none: no default docker0 bridge (and its address) on the host;
+  # the scenarios bring their own compose network, builds use the host network.
+  dockerd --iptables=false --ip-masq=false --bridge=none --data-root "$dir/data" --exec-root "$dir/exec" \
     --host "$DOCKER_HOST" --pidfile "$dir/dockerd.pid" >"$dir/dockerd.log" 2>&1 &
   _started_engine=$!
   for _ in $(seq 1 60); do
