@@ -88,7 +88,8 @@ Result<nlohmann::json> observe(const RunSpec& spec, const std::atomic<bool>& sto
   }
   (*watch)->end_line();
   (void)accounting::write_traffic_json((*watch)->bus().meter(), kConductor, spec.out_dir + "/" + kConductor + ".traffic.json");
-  nlohmann::json extra = {{"wall_s", std::chrono::duration<double>(Clock::now() - t0).count()}, {"host", host_name()}};
+  nlohmann::json extra = {{"wall_s", std::chrono::duration<double>(Clock::now() - t0).count()}, {"host", host_name()},
+                          {"scenario", spec.scenario.name()}};
   if (!spec.process_faults.empty()) extra["process_faults"] = faults.events();
   if (spec.transport.faults.any()) extra["transport_faults"] = spec.transport.faults.to_string();
   return write_run_summary(spec, extra);

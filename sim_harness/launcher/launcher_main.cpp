@@ -51,6 +51,7 @@ std::string timestamp() {
   std::strftime(buffer, sizeof buffer, "%Y%m%d-%H%M%S", std::localtime(&now));
   return buffer;
 }
+
 int print_report(const std::string& dir) {
   auto runs = actformer::launcher::read_run_summaries(dir);
   if (!runs.is_ok()) {
@@ -82,8 +83,6 @@ int conduct(const actformer::launcher::RunSpec& spec) {
     spdlog::error("{}: {}", spec.mode, summary.status().message());
     return 1;
   }
-  (*summary)["scenario"] = spec.scenario.name();
-  std::ofstream(spec.out_dir + "/summary.json") << summary->dump(2) << "\n";
   std::printf("%s", actformer::launcher::summary_table({*summary}).c_str());
   return 0;
 }
@@ -183,6 +182,10 @@ int main(int argc, char** argv) {
   spec.lockstep = !realtime;
   spec.pose_deadline_ms = spec.frame_deadline_ms = deadline_ms;
   spec.bin_dir = launcher::default_bin_dir();
+  if (out.empty() && (!only.empty() || attach)) {
+    spdlog::error("--only and --attach need --out (or ACTFORMER_OUT): the run folder every host of the run shares");
+    return 2;
+  }
   if (out.empty()) out = "runs/" + timestamp();
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

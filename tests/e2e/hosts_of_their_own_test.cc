@@ -84,5 +84,15 @@ TEST(HostsOfTheirOwn, UnknownProcessIsRefused) {
   EXPECT_NE(testing::slurp(log).find("'agent_7' is not a process of this run"), std::string::npos) << testing::slurp(log);
 }
 
+// Every host of a run must write into the one folder they share: without
+// --out (or ACTFORMER_OUT) each would make its own.
+TEST(HostsOfTheirOwn, NeedASharedRunFolder) {
+  const std::string log = ::testing::TempDir() + "/hosts_no_out.log";
+  auto host = process::ChildProcess::spawn({"/usr/bin/env", "-u", "ACTFORMER_OUT", ACTFORMER_LAUNCH, "--only", "world"}, log);
+  ASSERT_TRUE(host.is_ok());
+  EXPECT_EQ(host->wait_for(std::chrono::seconds(30)), 2);
+  EXPECT_NE(testing::slurp(log).find("need --out (or ACTFORMER_OUT)"), std::string::npos) << testing::slurp(log);
+}
+
 }  // namespace
 }  // namespace actformer
