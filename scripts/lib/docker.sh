@@ -11,6 +11,8 @@
 #                          imported from a debootstrap'd Debian 12 (minbase)
 #                          cached as $ACTFORMER_CACHE/debian-bookworm-minbase.tar
 #   docker_build_image TAG builds docker/Dockerfile, showing its steps
+#   docker_can_run_containers  true when the engine runs a container (a
+#                          throwaway image of this host's /usr/bin/true)
 
 ACTFORMER_CACHE="${ACTFORMER_CACHE:-/var/cache/actformer-dds}"
 _started_engine=""
@@ -120,4 +122,19 @@ docker_build_image() {
     return 1
   fi
   rm -f "$log"
+}
+
+docker_can_run_containers() {
+  local root libs
+  root="$(mktemp -d /tmp/actformer-probe.XXXXXX)"
+  libs="$(ldd /usr/bin/true | awk '$2 == "=>" { print $3 } $1 ~ /^\// { print $1 }')"
+  tar -cf "$root/probe.tar" -h /usr/bin/true $libs 2>/dev/null
+  local ok=1
+  if docker import "$root/probe.tar" actformer-probe:latest >/dev/null 2>&1 &&
+      docker run --rm --network none actformer-probe:latest /usr/bin/true >/dev/null 2>&1; then
+    ok=0
+  fi
+  docker rmi actformer-probe:latest >/dev/null 2>&1 || true
+  rm -rf "$root"
+  return "$ok"
 }

@@ -36,6 +36,10 @@ if ! docker_engine_up; then
   echo "compose test: skipped: no Docker engine can run here"
   exit 77
 fi
+if ! docker_can_run_containers; then
+  echo "compose test: skipped: the engine is up but cannot run a container here (see its log)"
+  exit 77
+fi
 
 echo "== intersection in containers"
 "$ACTFORMER_ROOT/scripts/compose" intersection --modes active --frames "$frames" --out "$work/compose" --image "$tag" --net 10.79.0
