@@ -20,7 +20,7 @@ cleanup() {
   local code=$?
   docker rmi "$tag" >/dev/null 2>&1 || true
   docker_engine_down
-  if [[ $code -eq 0 ]]; then rm -rf "$work"; else echo "compose test: kept $work"; fi
+  if [[ $code -eq 0 || $code -eq 77 ]]; then rm -rf "$work"; else echo "compose test: kept $work"; fi
   exit "$code"
 }
 trap cleanup EXIT
