@@ -35,7 +35,7 @@ actformer_test(actformer_unit_tests
 
 # Integration tests over real Fast DDS (several processes where it matters).
 actformer_test(actformer_dds_tests
-  SOURCES integration/dds_exchange_test.cc integration/dds_bus_test.cc
+  SOURCES integration/dds_exchange_test.cc integration/dds_bus_test.cc integration/dds_security_test.cc
   LIBS actformer_link_check_lib
   DEFINES ACTFORMER_LINK_CHECK="$<TARGET_FILE:actformer_link_check>"
   DEPENDS actformer_link_check)

@@ -186,6 +186,9 @@ class DdsReader final : public RawReader, public dds::DataReaderListener {
 
 Result<std::unique_ptr<DdsBus>> DdsBus::create(const std::string& node_name, const TransportConfig& config) {
   if (Status s = config.validate(); !s.is_ok()) return s;
+  if (!config.security_dir.empty()) {
+    if (auto files = security_files(config.security_dir, node_name); !files.is_ok()) return files.status();
+  }
   auto participant = std::make_shared<DdsParticipant>();
   if (Status s = participant->open(node_name, config); !s.is_ok()) return s;
   return std::unique_ptr<DdsBus>(new DdsBus(node_name, config, std::move(participant)));

@@ -96,11 +96,29 @@ void become_discovery_client(const std::string& address, dds::DomainParticipantQ
   qos.wire_protocol().builtin.metatrafficMulticastLocatorList.clear();
 }
 
+// DDS-Security's builtin plugins with the node's files (checked by the caller).
+void secure(const SecurityFiles& files, dds::DomainParticipantQos& qos) {
+  auto& properties = qos.properties().properties();
+  auto set = [&](const char* name, const std::string& value) { properties.emplace_back(name, value); };
+  set("dds.sec.auth.plugin", "builtin.PKI-DH");
+  set("dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + files.ca);
+  set("dds.sec.auth.builtin.PKI-DH.identity_certificate", "file://" + files.certificate);
+  set("dds.sec.auth.builtin.PKI-DH.private_key", "file://" + files.private_key);
+  set("dds.sec.access.plugin", "builtin.Access-Permissions");
+  set("dds.sec.access.builtin.Access-Permissions.permissions_ca", "file://" + files.ca);
+  set("dds.sec.access.builtin.Access-Permissions.governance", "file://" + files.governance);
+  set("dds.sec.access.builtin.Access-Permissions.permissions", "file://" + files.permissions);
+  set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 }  // namespace
 
 dds::DomainParticipantQos participant_qos(const std::string& node_name, const TransportConfig& config) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(node_name);
+  if (!config.security_dir.empty()) {
+    if (auto files = security_files(config.security_dir, node_name); files.is_ok()) secure(*files, qos);
+  }
   if (config.rate_limit_mbps > 0) {
     auto pacer = std::make_shared<eprosima::fastdds::rtps::FlowControllerDescriptor>();
     pacer->name = kLinkPacer;

@@ -1,8 +1,10 @@
 #include "common/pubsub/dds/transport_config.h"
 
 #include <arpa/inet.h>
+#include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 namespace actformer::pubsub {
@@ -41,6 +43,19 @@ Result<std::pair<std::string, uint16_t>> split_host_port(const std::string& text
   auto port = parse_uint("discovery server port", text.substr(colon + 1));
   if (!port.is_ok() || *port == 0 || *port > 65535) return Status::invalid_argument("discovery server port must be in [1, 65535], got '" + text + "'");
   return std::make_pair(text.substr(0, colon), static_cast<uint16_t>(*port));
+}
+
+Result<SecurityFiles> security_files(const std::string& relative_dir, const std::string& node) {
+  const std::string dir = std::filesystem::absolute(relative_dir).lexically_normal().string();
+  SecurityFiles files{dir + "/ca.pem", dir + "/governance.p7s", dir + "/" + node + ".pem", dir + "/" + node + ".key",
+                      dir + "/" + node + ".permissions.p7s"};
+  for (const std::string* path : {&files.ca, &files.governance, &files.certificate, &files.private_key, &files.permissions}) {
+    if (::access(path->c_str(), R_OK) != 0) {
+      return Status::invalid_argument("DDS-Security: no readable " + *path + " for participant '" + node +
+                                      "' (scripts/make-certs writes one per participant)");
+    }
+  }
+  return files;
 }
 
 const char* transport_kind_name(TransportConfig::Kind kind) {
@@ -97,6 +112,7 @@ Result<TransportConfig> TransportConfig::from_env() {
   if (const char* peers = std::getenv("ACTFORMER_PEERS")) config.initial_peers = split_commas(peers);
   if (const char* interfaces = std::getenv("ACTFORMER_INTERFACES")) config.interfaces = split_commas(interfaces);
   if (const char* server = std::getenv("ACTFORMER_DISCOVERY_SERVER")) config.discovery_server = server;
+  if (const char* security = std::getenv("ACTFORMER_SECURITY")) config.security_dir = security;
   if (const char* rate = std::getenv("ACTFORMER_RATE_LIMIT_MBPS")) {
     char* end = nullptr;
     config.rate_limit_mbps = std::strtod(rate, &end);

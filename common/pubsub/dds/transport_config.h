@@ -12,7 +12,8 @@
 //
 // from_env() reads ACTFORMER_TRANSPORT (shm|udp), ACTFORMER_DOMAIN,
 // ACTFORMER_PEERS and ACTFORMER_INTERFACES (comma-separated IPv4),
-// ACTFORMER_DISCOVERY_SERVER (IPv4:port),
+// ACTFORMER_DISCOVERY_SERVER (IPv4:port), ACTFORMER_SECURITY (a folder from
+// scripts/make-certs: DDS-Security on, see security_files()),
 // ACTFORMER_SHM_SEGMENT_MB, ACTFORMER_RATE_LIMIT_MBPS and ACTFORMER_FAULTS (a FaultSpec: injected
 // drops, delays, corruption, partitions); unset variables keep the defaults.
 
@@ -40,6 +41,9 @@ struct TransportConfig {
   uint32_t max_participants_per_host = 64;  // unicast discovery probes this many ports per peer
   double rate_limit_mbps = 0;  // > 0: FeatureResponse writers paced to this many Mbit/s (a shaped link); 0: unpaced
   FaultSpec faults;  // injected on the datagrams of the nodes it applies to; none by default
+  // Non-empty: DDS-Security (PKI-DH authentication, signed governance and
+  // permissions, AES-GCM-GMAC) with the files of this folder.
+  std::string security_dir;
 
   // Ok iff domain_id <= 232 (the RTPS port formula's limit), the segment
   // holds at least one max-size message, addresses are dotted IPv4, and a
@@ -50,6 +54,15 @@ struct TransportConfig {
 };
 
 const char* transport_kind_name(TransportConfig::Kind kind);
+
+// The DDS-Security files of participant `node` in `dir` (scripts/make-certs
+// writes them): the CA both identities and permissions chain to, the
+// signed governance, and the node's certificate, key and signed
+// permissions. An error names the first file missing.
+struct SecurityFiles {
+  std::string ca, governance, certificate, private_key, permissions;
+};
+Result<SecurityFiles> security_files(const std::string& dir, const std::string& node);
 
 // "10.0.0.1:11811" as address and port; an error for anything else.
 Result<std::pair<std::string, uint16_t>> split_host_port(const std::string& text);
