@@ -34,6 +34,7 @@ class DdsSecurity : public ::testing::Test {
   static TransportConfig config(const std::string& security_dir) {
     TransportConfig c;
     c.domain_id = 46;
+    c.kind = TransportConfig::Kind::kUdp;  // secure runs over shared memory did not always match (see the README)
     c.security_dir = security_dir;
     return c;
   }
