@@ -1,6 +1,7 @@
 # Geometry, sampling, accounting and the pub/sub layer shared by all processes.
 add_library(actformer_common STATIC
   core/status.cpp
+  core/whole_file.cpp
   geometry/rigid_transform.cpp
   geometry/pinhole_camera.cpp
   geometry/bev_grid.cpp

@@ -6,7 +6,6 @@
 //   actformer_ego --mode active --records run/records.pb --pictures run/png
 
 #include <atomic>
-#include <filesystem>
 #include <fstream>
 #include <future>
 #include <thread>
@@ -15,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/core/whole_file.h"
 #include "common/accounting/traffic_report.h"
 #include "common/core/worker.h"
 #include "common/pubsub/dds/dds_bus.h"
@@ -172,14 +172,10 @@ int main(int argc, char** argv) {
                           {"malformed_samples", pubsub::malformed_samples_total()},
                           {"corrupt_samples", pubsub::corrupt_samples_total()}};
   spdlog::info("ego done: {}", stats.dump());
-  // Written whole, then renamed: a conductor on another host takes the file's
-  // existence as "the ego is done".
+  // Written whole: a conductor on another host takes the file's existence
+  // as "the ego is done".
   if (!stats_path.empty()) {
-    const std::string temporary = stats_path + ".tmp";
-    std::ofstream(temporary) << stats.dump(2) << "\n";
-    std::error_code error;
-    std::filesystem::rename(temporary, stats_path, error);
-    if (error) spdlog::error("ego: {}: {}", stats_path, error.message());
+    if (Status s = write_whole_file(stats_path, stats.dump(2) + "\n"); !s.is_ok()) spdlog::error("ego: {}", s.message());
   }
   if (!transport.traffic_json.empty()) (void)accounting::write_traffic_json((*bus)->meter(), "ego_0", transport.traffic_json);
   return 0;

@@ -11,6 +11,7 @@
 
 #include <google/protobuf/text_format.h>
 
+#include "common/core/whole_file.h"
 #include "sim_harness/launcher/child_set.h"
 
 namespace actformer::launcher {
@@ -122,12 +123,9 @@ Result<std::string> write_scenario(const RunSpec& spec) {
   fs::create_directories(spec.out_dir, error);
   if (error) return Status::io(spec.out_dir + ": " + error.message());
   const std::string path = spec.out_dir + "/scenario.pbtxt";
-  const std::string temporary = path + ".tmp." + std::to_string(getpid()) + "." + std::to_string(gethostid());
   std::string text;
   google::protobuf::TextFormat::PrintToString(spec.scenario, &text);
-  if (!(std::ofstream(temporary) << text)) return Status::io(temporary + ": cannot write");
-  fs::rename(temporary, path, error);
-  if (error) return Status::io(path + ": " + error.message());
+  if (Status s = write_whole_file(path, text); !s.is_ok()) return s;
   return path;
 }
 

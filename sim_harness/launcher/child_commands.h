@@ -20,9 +20,9 @@ struct Command {
 // Every child's command; `scenario_path` is the scenario file they all read.
 std::vector<Command> child_commands(const RunSpec& spec, const std::string& scenario_path);
 
-// Writes the run's scenario to <out_dir>/scenario.pbtxt (a temporary file,
-// then a rename, so processes writing the same run concurrently never read
-// a partial file); its path, or why it could not be written.
+// Writes the run's scenario to <out_dir>/scenario.pbtxt, whole (processes
+// of one run write it concurrently and read it at once); its path, or why
+// it could not be written.
 Result<std::string> write_scenario(const RunSpec& spec);
 
 // Claims the lowest free agent id in 1..agents for this process by creating
