@@ -13,6 +13,7 @@
 #include "agent/agent_node.h"
 #include "common/accounting/traffic_report.h"
 #include "common/pubsub/dds/dds_bus.h"
+#include "common/pubsub/messages.h"
 #include "common/pubsub/dds/transport_cli.h"
 #include "common/pubsub/link_stats_publisher.h"
 #include "common/vehicle/backbone_sensor_source.h"
@@ -97,7 +98,7 @@ int main(int argc, char** argv) {
     spdlog::error("{}", transport_config.status().message());
     return 2;
   }
-  const std::string name = "agent_" + std::to_string(options.agent_id);
+  const std::string name = pubsub::agent_node_name(options.agent_id);
   auto bus = pubsub::DdsBus::create(name, *transport_config);
   if (!bus.is_ok()) {
     spdlog::error("{}", bus.status().to_string());

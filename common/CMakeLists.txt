@@ -22,6 +22,7 @@ add_library(actformer_common STATIC
   pubsub/dds/transport_config.cpp
   pubsub/dds/dds_profiles.cpp
   pubsub/dds/dds_bus.cpp
+  pubsub/dds/peer_identity.cpp
   pubsub/dds/transport_cli.cpp
   pubsub/faults/fault_spec.cpp
   pubsub/faults/fault_injector.cpp
@@ -32,7 +33,7 @@ target_include_directories(actformer_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(actformer_common PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_common
   PUBLIC actformer_msgs Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog CLI11::CLI11 Threads::Threads
-  PRIVATE fastrtps ZLIB::ZLIB)
+  PRIVATE fastrtps OpenSSL::Crypto ZLIB::ZLIB)
 add_subdirectory(config)
 
 # The vehicle seam both nodes use: feature frames, the frame ring, sensor

@@ -20,6 +20,7 @@
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/dds/transport_cli.h"
 #include "common/pubsub/link_stats_publisher.h"
+#include "common/pubsub/messages.h"
 #include "common/config/config_file.h"
 #include "common/config/scenario_loader.h"
 #include "ego/ego_node.h"
@@ -95,7 +96,7 @@ int main(int argc, char** argv) {
     spdlog::error("{}", transport_config.status().message());
     return 2;
   }
-  auto bus = pubsub::DdsBus::create("ego_" + std::to_string(options.ego_id), *transport_config);
+  auto bus = pubsub::DdsBus::create(pubsub::ego_node_name(options.ego_id), *transport_config);
   if (!bus.is_ok()) {
     spdlog::error("{}", bus.status().to_string());
     return 2;
@@ -165,6 +166,7 @@ int main(int argc, char** argv) {
                           {"gt_vehicles_visible", eval.ground_truth_count(grading::Category::kVehicle, true)},
                           {"partner_outcomes", ego->counters().partner_outcomes},
                           {"stray_responses", ego->counters().stray_responses},
+                          {"forged_samples", ego->counters().forged_samples.load()},
                           {"bad_world_states", (*feed)->rejected()},
                           {"handler_exceptions", ego->counters().handler_exceptions.load()},
                           {"ungraded_frames", grader->ungraded_frames()},

@@ -76,18 +76,27 @@ Status EgoNode::open() {
     if (request_writer(agent) == nullptr) return Status::transport("cannot open the request topic of agent " + std::to_string(agent));
   }
   auto dispatch = options_.dispatch;
-  auto poses = bus_.subscribe(pubsub::topics::kAgentPose, [this, dispatch](const msg::AgentPose& p, const pubsub::SampleInfo&) {
-    dispatch([this, p] { on_pose(p); });
+  auto poses = bus_.subscribe(pubsub::topics::kAgentPose, [this, dispatch](const msg::AgentPose& p, const pubsub::SampleInfo& info) {
+    if (written_by(p.agent_id(), info, "pose")) dispatch([this, p] { on_pose(p); });
   });
   auto responses = bus_.subscribe(pubsub::topics::feature_response_for(options_.ego_id),
-                                  [this, dispatch](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
-                                    dispatch([this, r] { on_response(r); });
+                                  [this, dispatch](const msg::FeatureResponse& r, const pubsub::SampleInfo& info) {
+                                    if (written_by(r.agent_id(), info, "response")) dispatch([this, r] { on_response(r); });
                                   });
   for (auto* sub : {&poses, &responses}) {
     if (!sub->is_ok()) return sub->status();
     subscriptions_.push_back(std::move(*sub).value());
   }
   return Status::ok();
+}
+
+bool EgoNode::written_by(uint32_t agent, const pubsub::SampleInfo& info, const char* what) {
+  if (info.source == pubsub::agent_node_name(agent)) return true;
+  const uint64_t forged = ++counters_.forged_samples;
+  if (forged <= 10 || forged % 1000 == 0) {
+    spdlog::warn("ego: a {} naming agent {} was written by '{}'; dropped ({} so far)", what, agent, info.source, forged);
+  }
+  return false;
 }
 
 void EgoNode::guard(const char* what, const std::function<void()>& handler) {

@@ -81,6 +81,9 @@ struct EgoCounters {
   uint64_t world_restarts = 0;
   std::map<std::string, uint64_t> partner_outcomes;  // "ok", "timeout", "no_pose", "rejected:...", "error:..."
   uint64_t stray_responses = 0;  // unknown request id or late
+  // Poses and responses whose writer is not the agent they name (the bus's
+  // source; authenticated under DDS-Security), dropped unread.
+  std::atomic<uint64_t> forged_samples{0};
   std::atomic<uint64_t> handler_exceptions{0};
 };
 
@@ -115,6 +118,8 @@ class EgoNode {
   void accept_response(const msg::FeatureResponse& response);
   void finish();
   void guard(const char* what, const std::function<void()>& handler);
+  // True iff the sample naming `agent` came from that agent's node; counts and logs a forgery.
+  bool written_by(uint32_t agent, const pubsub::SampleInfo& info, const char* what);
   pubsub::Publisher<msg::QueryRequest>* request_writer(uint32_t agent);
 
   pubsub::Bus& bus_;

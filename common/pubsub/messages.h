@@ -2,6 +2,8 @@
 // The DDS topic types (generated from idl/) and the topics of docs/WIRE.md,
 // each bound to its message type and QoS profile.
 
+#include <string>
+
 #include "actformer/msg/agent_pose.h"
 #include "actformer/msg/detections.h"
 #include "actformer/msg/link_stats.h"
@@ -29,6 +31,11 @@ inline Topic<msg::FeatureResponse> feature_response_for(uint32_t ego_id) {
   return {"FeatureResponse_ego_" + std::to_string(ego_id), TopicQos::kFeatureResponse};
 }
 }  // namespace topics
+
+// The participant names of the nodes; DDS-Security identities carry them as
+// their CN, so a secure peer cannot write under another node's name.
+inline std::string agent_node_name(uint32_t agent_id) { return "agent_" + std::to_string(agent_id); }
+inline std::string ego_node_name(uint32_t ego_id) { return "ego_" + std::to_string(ego_id); }
 
 // Samples of every topic type dropped as malformed in this process.
 uint64_t malformed_samples_total();

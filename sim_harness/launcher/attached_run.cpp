@@ -51,6 +51,7 @@ Status exec_child(const RunSpec& spec, const std::string& name) {
 
 Result<nlohmann::json> observe(const RunSpec& spec, const std::atomic<bool>& stop, double start_timeout_s, double stall_timeout_s) {
   if (Status s = spec.transport.validate(); !s.is_ok()) return s;
+  if (Status s = check_identities(spec, kConductor); !s.is_ok()) return s;
   std::error_code error;
   fs::create_directories(spec.out_dir, error);
   if (error) return Status::io(spec.out_dir + ": " + error.message());

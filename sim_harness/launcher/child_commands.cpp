@@ -77,15 +77,29 @@ void place_in_netns(const RunSpec& spec, Command& c, int agents) {
   c.args.insert(c.args.begin(), {find_ip_tool(), "netns", "exec", spec.link_netns + (agent ? "_a" + k : "_ego")});
 }
 
+int agent_count(const RunSpec& spec) {
+  return spec.mode == "single" ? 0 : spec.scenario.connected().count() - 1;  // single: the partners drive but nobody asks them
+}
+
 }  // namespace
 
+Status check_identities(const RunSpec& spec, const std::string& watcher) {
+  if (spec.transport.security_dir.empty()) return Status::ok();
+  std::vector<std::string> nodes = {"world", "ego_0", watcher};
+  for (int k = 1; k <= agent_count(spec); ++k) nodes.push_back("agent_" + std::to_string(k));
+  for (const std::string& node : nodes) {
+    if (auto files = pubsub::security_files(spec.transport.security_dir, node); !files.is_ok()) return files.status();
+  }
+  return Status::ok();
+}
+
 std::vector<Command> child_commands(const RunSpec& spec, const std::string& scenario_path) {
-  const int cars = spec.scenario.connected().count();
-  const int agents = spec.mode == "single" ? 0 : cars - 1;  // single: the partners drive but nobody asks them
+  const int agents = agent_count(spec);
   const std::string pose_deadline = std::to_string(spec.pose_deadline_ms > 0 ? spec.pose_deadline_ms : spec.lockstep ? 2000 : 100);
   const std::string frame_deadline = std::to_string(spec.frame_deadline_ms > 0 ? spec.frame_deadline_ms : spec.lockstep ? 2000 : 80);
   std::vector<std::string> common = {"--scenario", scenario_path, "--domain", std::to_string(spec.transport.domain_id),
                                      "--transport", pubsub::transport_kind_name(spec.transport.kind)};
+  if (!spec.transport.security_dir.empty()) common.insert(common.end(), {"--security", spec.transport.security_dir});
   std::vector<Command> commands;
   for (int k = 1; k <= agents; ++k) {
     std::vector<std::string> args = {find_binary(spec.bin_dir, "actformer_agent"), "--id", std::to_string(k)};

@@ -20,6 +20,11 @@ struct Command {
 // Every child's command; `scenario_path` is the scenario file they all read.
 std::vector<Command> child_commands(const RunSpec& spec, const std::string& scenario_path);
 
+// With DDS-Security on: ok iff the security folder holds the files of every
+// participant of the run (world, ego_0, its agents, and `watcher`, the
+// launcher or conductor); else the error names the first file missing.
+Status check_identities(const RunSpec& spec, const std::string& watcher);
+
 // Writes the run's scenario to <out_dir>/scenario.pbtxt, whole (processes
 // of one run write it concurrently and read it at once); its path, or why
 // it could not be written.

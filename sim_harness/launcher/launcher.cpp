@@ -38,6 +38,7 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
   if (!spec.link_netns.empty() && spec.transport.kind != pubsub::TransportConfig::Kind::kUdp) {
     return Status::invalid_argument("network-namespace links need the UDP transport");
   }
+  if (Status s = check_identities(spec, "launcher"); !s.is_ok()) return s;
   auto scenario_path = write_scenario(spec);
   if (!scenario_path.is_ok()) return scenario_path.status();
   const auto frames = static_cast<uint64_t>(spec.scenario.frames());

@@ -135,6 +135,8 @@ int main(int argc, char** argv) {
   auto* transport_option = app.add_option("--transport", transport, "shm or udp (default: udp with --faults or --link-netns, else shm)")
                                ->check(CLI::IsMember({"shm", "udp"}));
   app.add_option("--domain", spec.transport.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--security", spec.transport.security_dir,
+                 "DDS-Security for every process with this folder of scripts/make-certs (default: $ACTFORMER_SECURITY; implies udp)");
   app.add_option("--sweep-cars", sweep_cars, "run every mode for each of these car counts, write sweep.csv and tables.md");
   app.add_option("--sweep-eps", sweep_eps, "also run active mode for each of these eps (at --cars), write eps_sweep.csv");
   app.add_option("--sweep-scenario", scale_scenario, "scenario for sweep points above the main scenario's spawns (default: scale)");
@@ -161,7 +163,10 @@ int main(int argc, char** argv) {
   }
   spec.process_faults = *schedule;
   const bool partitions = std::any_of(schedule->begin(), schedule->end(), [](const launcher::ProcessFault& f) { return f.cuts_network(); });
-  if ((!faults.empty() || partitions || !spec.link_netns.empty()) && transport_option->count() == 0) transport = "udp";
+  // Secure runs over shared memory did not always match every participant here (README, DDS-Security).
+  const bool secure = !spec.transport.security_dir.empty();
+  if ((!faults.empty() || partitions || !spec.link_netns.empty() || secure) && transport_option->count() == 0) transport = "udp";
+  if (secure) spec.transport.security_dir = std::filesystem::absolute(spec.transport.security_dir).lexically_normal().string();
   for (const std::string& item : child_args) {
     const std::size_t equals = item.find('=');
     if (equals == std::string::npos || equals == 0) {

@@ -299,7 +299,7 @@ TEST_F(EgoProtocol, ForgedFarFuturePosesDoNotSilenceAPartner) {
   // Once: eight well-formed poses of agent 1 with frame ids near 2^62 filled
   // its 8-entry history (largest ids kept) and agent 1 was "no_pose" for
   // the rest of the run.
-  pubsub::InProcessBus agent2_bus{"agent_2", hub_}, forger{"forger", hub_};
+  pubsub::InProcessBus agent2_bus{"agent_2", hub_}, forger{"agent_1", hub_};  // under its own name: forged ids are dropped
   auto a1 = make_agent(agent1_bus_, 1);
   auto a2 = make_agent(agent2_bus, 2);
   run_frame();
@@ -321,6 +321,34 @@ TEST_F(EgoProtocol, ForgedFarFuturePosesDoNotSilenceAPartner) {
     EXPECT_EQ(outcome_of(1), "ok") << "frame " << f << " after the forgery";
     EXPECT_EQ(outcome_of(2), "ok");
   }
+}
+
+TEST_F(EgoProtocol, PosesAndResponsesWrittenUnderAnotherAgentsIdAreDropped) {
+  // agent_1's node writes as agent 2: a pose that would be rejected as bad
+  // if read, and an error response that would be taken if read, written
+  // before agent 2 answers (its subscription comes first).
+  pubsub::InProcessBus mallory{"agent_1", hub_}, agent2_bus{"agent_2", hub_};
+  auto forged_responses = *mallory.publisher(pubsub::topics::feature_response_for(0));
+  auto forged_poses = *mallory.publisher(pubsub::topics::kAgentPose);
+  auto eavesdrop = *mallory.subscribe(pubsub::topics::query_request_for(2), [&](const msg::QueryRequest& q, const pubsub::SampleInfo&) {
+    msg::FeatureResponse r;
+    r.agent_id(2);
+    r.request_id(q.request_id());
+    r.frame_id(q.frame_id());
+    r.status(msg::RESPONSE_FRAME_EVICTED);
+    (void)forged_responses.write(r);
+  });
+  auto a1 = make_agent(agent1_bus_, 1);
+  auto a2 = make_agent(agent2_bus, 2);
+  msg::AgentPose bad;
+  bad.agent_id(2);
+  bad.frame_id(frame_);
+  ASSERT_TRUE(forged_poses.write(bad).is_ok());
+  run_frame();
+  EXPECT_EQ(outcome_of(2), "ok") << "a response written by agent_1 was taken for agent 2's";
+  EXPECT_EQ(outcome_of(1), "ok");
+  EXPECT_EQ(ego_->counters().partner_outcomes.count("bad_pose"), 0u) << "a pose written by agent_1 was read as agent 2's";
+  EXPECT_EQ(ego_->counters().forged_samples, 2u);
 }
 
 TEST_F(EgoProtocol, PartnersContributeAgainRightAfterAWorldRestart) {

@@ -29,6 +29,7 @@ struct FaultRun {
 };
 
 using testing::slurp;
+using testing::tail;
 
 // One active-mode run of 3 cars; `extra` are launcher flags.
 FaultRun launch(const std::string& name, int domain, std::vector<std::string> extra) {
@@ -43,7 +44,12 @@ FaultRun launch(const std::string& name, int domain, std::vector<std::string> ex
   EXPECT_TRUE(launcher.is_ok());
   if (!launcher.is_ok()) return run;
   const auto code = launcher->wait_for(std::chrono::seconds(240));
-  EXPECT_EQ(code, 0) << "see " << out << ".log";
+  if (code != 0) {
+    // CI keeps nothing but this message: the launcher's end, and each process's.
+    std::string logs = tail(out + ".log", 15);
+    for (const char* child : {"world", "ego", "agent_1", "agent_2"}) logs += tail(out + "/3cars_active/" + child + ".log", 8);
+    ADD_FAILURE() << "the launcher exited with " << (code ? std::to_string(*code) : "nothing") << "\n" << logs;
+  }
   run.dir = out + "/3cars_active";
   run.summary = nlohmann::json::parse(slurp(run.dir + "/summary.json"), nullptr, false);
   run.ego_stats = nlohmann::json::parse(slurp(run.dir + "/ego_stats.json"), nullptr, false);

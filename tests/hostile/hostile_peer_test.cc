@@ -4,7 +4,10 @@
 // and the live ego: typed samples with hostile contents and raw bytes the
 // deserializers must refuse. Both stay up, answer or record the specific
 // reason, stay within an RSS bound, and the honest frames around the
-// attack all complete with both partners. A second test restarts the world
+// attack all complete with both partners. The attacker is an insider: its
+// participant is named agent_1, so the ego reads what it writes in agent
+// 1's name (and must validate it) and drops what it writes in others'
+// names as forged. A second test restarts the world
 // in the middle of a real-time run and counts the frames until the
 // partners contribute again.
 
@@ -84,7 +87,7 @@ TEST(HostilePeer, AgentAndEgoSurviveEveryMalformedKindAndHonestFramesComplete) {
 
   pubsub::TransportConfig transport;
   transport.domain_id = run.domain;
-  auto bus = pubsub::DdsBus::create("hostile", transport);
+  auto bus = pubsub::DdsBus::create("agent_1", transport);  // a compromised agent 1 (plain DDS: any name can be claimed)
   ASSERT_TRUE(bus.is_ok());
   testing::Inbox<msg::AgentPose> poses;
   testing::Inbox<msg::WorldState> states;
@@ -149,7 +152,8 @@ TEST(HostilePeer, AgentAndEgoSurviveEveryMalformedKindAndHonestFramesComplete) {
   EXPECT_GE(stats["partner_outcomes"].value("pose_out_of_window", 0), 3) << stats.dump();
   EXPECT_GE(stats["partner_outcomes"].value("bad_pose", 0), 3) << stats.dump();
   EXPECT_GE(stats["bad_world_states"].get<int>(), 3) << stats.dump();
-  EXPECT_GE(stats["stray_responses"].get<int>(), 1);
+  EXPECT_GE(stats["stray_responses"].get<int>() + stats["forged_samples"].get<int>(), 1);
+  EXPECT_GE(stats["forged_samples"].get<int>(), 3) << "poses of agents other than 1 were not dropped as forged";
   // The agent answered every hostile request with its specific reason.
   const std::string agent_log = slurp(run.dir + "/agent_1.log");
   for (const char* reason : {"(over_limit)", "(bad_mask)", "(bad_request)", "(non_finite_pose)", "(wrong_target)", "(unknown_camera)",

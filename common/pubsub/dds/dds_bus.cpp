@@ -2,6 +2,7 @@
 
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -18,13 +19,18 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "common/pubsub/dds/dds_profiles.h"
+#include "common/pubsub/dds/peer_identity.h"
+
+#include <spdlog/spdlog.h>
 
 namespace actformer::pubsub {
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 // A participant with one publisher, one subscriber, its registered types and
-// topics, and the names of the participants it discovered.
+// topics, and the names of the participants it discovered. In a secure
+// domain a peer keeps its declared name only if its authenticated identity
+// vouches for it (PeerIdentity); otherwise it is "unverified(NAME)".
 class DdsParticipant : public dds::DomainParticipantListener {
  public:
   ~DdsParticipant() override {
@@ -35,6 +41,13 @@ class DdsParticipant : public dds::DomainParticipantListener {
   }
 
   Status open(const std::string& node_name, const TransportConfig& config) {
+    if (!config.security_dir.empty()) {
+      auto files = security_files(config.security_dir, node_name);
+      if (!files.is_ok()) return files.status();
+      auto identity = PeerIdentity::from_certificate(files->certificate);
+      if (!identity.is_ok()) return identity.status();
+      identity_.emplace(std::move(identity).value());
+    }
     participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
         config.domain_id, dds_profiles::participant_qos(node_name, config), this, dds::StatusMask::none());
     if (participant_ == nullptr) return Status::transport("Fast DDS refused the participant for '" + node_name + "'");
@@ -75,8 +88,18 @@ class DdsParticipant : public dds::DomainParticipantListener {
   }
 
   void on_participant_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    const auto& prefix = info.info.m_guid.guidPrefix;
+    std::string name = info.info.m_participantName.to_string();
+    GuidPrefixBytes bytes;
+    std::copy(std::begin(prefix.value), std::end(prefix.value), bytes.begin());
+    if (identity_ && !identity_->vouches(name, bytes)) {
+      std::ostringstream guid;
+      guid << prefix;
+      spdlog::warn("DDS-Security: a peer calls itself '{}' but its GUID {} comes from another identity's certificate", name, guid.str());
+      name = "unverified(" + name + ")";
+    }
     std::lock_guard lock(mutex_);
-    peer_names_[info.info.m_guid.guidPrefix] = info.info.m_participantName.to_string();
+    peer_names_[prefix] = std::move(name);
   }
 
   dds::DomainParticipant* participant() { return participant_; }
@@ -90,6 +113,7 @@ class DdsParticipant : public dds::DomainParticipantListener {
   std::mutex mutex_;
   std::map<std::string, dds::Topic*> topics_;
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> peer_names_;
+  std::optional<PeerIdentity> identity_;  // secure domains only
 };
 
 namespace {
@@ -186,11 +210,9 @@ class DdsReader final : public RawReader, public dds::DataReaderListener {
 
 Result<std::unique_ptr<DdsBus>> DdsBus::create(const std::string& node_name, const TransportConfig& config) {
   if (Status s = config.validate(); !s.is_ok()) return s;
-  if (!config.security_dir.empty()) {
-    if (auto files = security_files(config.security_dir, node_name); !files.is_ok()) return files.status();
-  }
   auto participant = std::make_shared<DdsParticipant>();
   if (Status s = participant->open(node_name, config); !s.is_ok()) return s;
+  if (!config.security_dir.empty()) spdlog::info("{}: DDS-Security on, identity and permissions from {}", node_name, config.security_dir);
   return std::unique_ptr<DdsBus>(new DdsBus(node_name, config, std::move(participant)));
 }
 

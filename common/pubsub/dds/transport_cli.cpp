@@ -15,6 +15,7 @@ void TransportOptions::add_to(CLI::App& app) {
   app.add_option("--domain", domain_, "DDS domain id (default: $ACTFORMER_DOMAIN or 0)")->check(CLI::Range(0, 232));
   app.add_option("--peers", peers_, "UDP unicast discovery peers, IPv4 (default: $ACTFORMER_PEERS or 127.0.0.1)");
   app.add_option("--faults", faults_, "inject transport faults, e.g. drop=0.1,delay_ms=20,seed=7 (default: $ACTFORMER_FAULTS)");
+  app.add_option("--security", security_, "DDS-Security with this folder of scripts/make-certs (default: $ACTFORMER_SECURITY)");
   app.add_option("--traffic-json", traffic_json, "write this process's traffic totals here at exit");
 }
 
@@ -33,6 +34,7 @@ Result<TransportConfig> TransportOptions::resolve() const {
     if (!parsed.is_ok()) return Status::invalid_argument("--faults: " + parsed.status().message());
     config->faults = *parsed;
   }
+  if (security_) config->security_dir = *security_;
   if (Status s = config->validate(); !s.is_ok()) return s;
   return config;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The command-line options every process shares: --transport, --domain,
-// --peers, --faults, --traffic-json, on top of the environment (TransportConfig::
+// --peers, --faults, --security, --traffic-json, on top of the environment (TransportConfig::
 // from_env); flags win. And SIGINT/SIGTERM as a stop request.
 
 #include <optional>
@@ -26,6 +26,7 @@ struct TransportOptions {
   std::optional<uint32_t> domain_;
   std::vector<std::string> peers_;
   std::optional<std::string> faults_;
+  std::optional<std::string> security_;
 };
 
 // Installs SIGINT and SIGTERM handlers that set the flag stop_requested() reads.
