@@ -26,6 +26,7 @@ add_library(actformer_common STATIC
   pubsub/dds/transport_cli.cpp
   pubsub/faults/fault_spec.cpp
   pubsub/faults/fault_injector.cpp
+  pubsub/faults/rtps_payload.cpp
   pubsub/faults/fault_transport.cpp
   process/child_process.cpp
 )

@@ -36,6 +36,16 @@ std::vector<uint8_t> ego_sees_well(const geometry::BevGridSpec& grid, const vehi
   return seen;
 }
 
+double prior_interest(double distance_m, double max_range_m) {
+  // Linear down to kTail, then kTail * knee / d: continuous, strictly
+  // decreasing, positive. (A floor at kTail once made every eps below it
+  // keep the same pairs.)
+  constexpr double kTail = 0.05;
+  const double knee = (1.0 - kTail) * max_range_m;
+  if (distance_m <= 0) return 1.0;
+  return distance_m <= knee ? 1.0 - distance_m / max_range_m : kTail * knee / distance_m;
+}
+
 void GeometricPrior::score(const geometry::CameraProjector& projector, CameraSelection& sel) const {
   const Eigen::Vector3d camera_in_ego = -projector.camera_T_ego().topLeftCorner<3, 3>().transpose() *
                                         projector.camera_T_ego().topRightCorner<3, 1>();
@@ -48,7 +58,7 @@ void GeometricPrior::score(const geometry::CameraProjector& projector, CameraSel
     }
     const Eigen::Vector2d xy(grid_.cell_center_x(cell % grid_.cols), grid_.cell_center_y(cell / grid_.cols));
     const double distance = (xy - camera_in_ego.head<2>()).norm();
-    sel.scores[i] = static_cast<float>(std::clamp(1.0 - distance / max_range_m_, 0.05, 1.0));
+    sel.scores[i] = static_cast<float>(prior_interest(distance, max_range_m_));
   }
 }
 

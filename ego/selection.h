@@ -6,7 +6,8 @@
 //     is asked about a cell only where the ego does not see the cell well
 //     (outside its cameras, beyond reliable_range_m, or behind an occluder
 //     according to its own depth features) and the partner camera sees it;
-//     I falls off linearly with the partner camera's distance to the cell.
+//     I falls off with the partner camera's distance to the cell
+//     (prior_interest), over all of (0, 1], so every eps means something.
 //   MlpSelector: ActFormer's head (ActiveMlp) on the ego's query features and
 //     the pose embedding of each camera's ego-to-image matrix.
 
@@ -47,6 +48,12 @@ class Selector {
 // What the ego's own cameras tell about each cell: seen well or not.
 std::vector<uint8_t> ego_sees_well(const geometry::BevGridSpec& grid, const vehicle::FrameFeatures& own,
                                    double reliable_range_m, double occlusion_margin_m);
+
+// The prior's interest at a distance: 1 - d / max_range down to 0.05 (at
+// 0.95 max_range), then 0.05 * 0.95 max_range / d. Strictly decreasing in
+// d, in (0, 1]; at the default eps 0.01 it keeps every pair within 4.75
+// max_range, as the earlier floor of 0.05 did.
+double prior_interest(double distance_m, double max_range_m);
 
 class GeometricPrior final : public Selector {
  public:

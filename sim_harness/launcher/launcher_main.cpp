@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Run ActFormer-DDS end to end on localhost and compare the modes"};
   std::string scenario_name = sim::kDefaultScenario, modes = "single,all_hit,active,feature_map", out, transport = "shm";
   std::string sweep_cars, sweep_eps, scale_scenario = "scale";
-  int cars = 0, frames = 25, image_width = 0;
+  int cars = 0, frames = 20, image_width = 0;
   bool realtime = false;
   launcher::RunSpec spec;
   auto env = pubsub::TransportConfig::from_env();

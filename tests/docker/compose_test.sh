@@ -4,7 +4,9 @@
 # `intersection` (5 cars, active, 20 lockstep frames) with every process a
 # container of its own, and its summary must match a localhost run of the
 # same scenario and seed: every partner answers every frame, AP and bytes
-# per frame agree. Uses only the compose network it creates (10.79.0.0/24)
+# per frame agree. Then `secure` (the same under DDS-Security, certificates
+# made for the run) on the same image must agree as well, every container
+# authenticated. Uses only the compose network it creates (10.79.0.0/24)
 # and loopback; removes its containers, network and image tag, and the
 # engine if it started one, also on failure.
 #   compose_test.sh BUILD_DIR     exit 0 pass, 1 fail, 77 skipped (no engine can run here)
@@ -43,6 +45,11 @@ fi
 
 echo "== intersection in containers"
 "$ACTFORMER_ROOT/scripts/compose" intersection --modes active --frames "$frames" --out "$work/compose" --image "$tag" --net 10.79.0
+echo "== secure in containers"
+"$ACTFORMER_ROOT/scripts/compose" secure --modes active --frames "$frames" --out "$work/secure" --image "$tag" --no-build --net 10.79.0
+for log in "$work"/secure/5cars_active/{world,ego,conductor,agent_1,agent_2,agent_3,agent_4}.log; do
+  grep -q "DDS-Security on" "$log" || { echo "compose test: $log: not secure"; exit 1; }
+done
 echo "== intersection on localhost"
 ACTFORMER_DOMAIN=79 "$build/sim_harness/actformer_launch" --modes active --frames "$frames" --transport udp --out "$work/local" >"$work/local.log" 2>&1 ||
   { tail -n 20 "$work/local.log"; exit 1; }
@@ -64,4 +71,14 @@ for key in ("request", "response", "total"):
     c, l = compose["bytes_per_frame"][key], local["bytes_per_frame"][key]
     check(abs(c - l) <= 0.01 * l, f"bytes/frame {key}: compose {c:.0f}, localhost {l:.0f}")
 sys.exit(1 if failures else 0)
+PY
+/usr/bin/python3 - "$work/secure/5cars_active/summary.json" "$work/local/5cars_active/summary.json" "$frames" <<'PY'
+import json, sys
+secure, local, frames = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), int(sys.argv[3])
+checks = [(secure["frames_complete"] == frames, f"secure: {secure['frames_complete']}/{frames} frames complete"),
+          (secure["partner_outcomes"] == {"ok": 4 * frames}, f"secure: every partner answered every frame: {secure['partner_outcomes']}")]
+checks += [(abs(secure[k] - local[k]) <= 0.01 * max(1.0, abs(local[k])), f"{k}: secure {secure[k]:.4f}, localhost {local[k]:.4f}")
+           for k in ("ap50", "ap70", "n_act_per_frame")]
+for ok, what in checks: print(("ok    " if ok else "FAIL  ") + what)
+sys.exit(0 if all(ok for ok, _ in checks) else 1)
 PY

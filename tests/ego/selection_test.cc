@@ -89,6 +89,43 @@ TEST(Selection, CountsEqualBruteForce) {
   EXPECT_LT(n_act, n_ori);
 }
 
+TEST(Selection, PriorInterestFallsStrictlyOverAllOfItsRange) {
+  double previous = 2;
+  for (double d = 0.5; d < 2000; d *= 1.1) {
+    const double interest = prior_interest(d, 80);
+    ASSERT_LT(interest, previous) << d;
+    ASSERT_GT(interest, 0) << d;
+    previous = interest;
+  }
+  EXPECT_NEAR(prior_interest(76 - 1e-9, 80), prior_interest(76 + 1e-9, 80), 1e-9) << "continuous at the knee";
+}
+
+TEST(Selection, NActFallsStrictlyOverAnEpsSweepOfThePrior) {
+  // One fixed frame: a partner camera 60 m ahead of the ego looking back
+  // over a 100 x 100 m grid, nothing seen well by the ego; max range 40 m
+  // puts cells on both sides of the prior's knee.
+  geometry::BevGridSpec grid;
+  grid.rows = grid.cols = 100;
+  const GeometricPrior prior(grid, std::vector<uint8_t>(grid.num_cells(), 0), 40.0);
+  geometry::PinholeCamera cam;
+  cam.width = 800;
+  cam.height = 450;
+  cam.fx = cam.fy = 300;
+  cam.cx = 400;
+  cam.cy = 225;
+  cam.vehicle_T_camera = geometry::camera_mount({0, 0, 1.6}, 3.14159265358979);
+  const PartnerCamera camera{1, 1, 0, cam, geometry::make_transform({60, 0, 0}, 0.0)};
+  CameraSelection sel = score_camera(grid, camera, geometry::Mat4::Identity(), &prior);
+  ASSERT_GT(sel.hits.cells.size(), 2000u);
+  std::size_t previous = sel.hits.cells.size() + 1;
+  for (double eps : {0.001, 0.02, 0.03, 0.04, 0.045, 0.1, 0.3, 0.5, 0.7}) {
+    apply_threshold(sel, eps);
+    EXPECT_LT(sel.kept_cells.size(), previous) << "eps " << eps << " keeps as many pairs as the eps before it";
+    EXPECT_GT(sel.kept_cells.size(), 0u) << eps;
+    previous = sel.kept_cells.size();
+  }
+}
+
 TEST(Selection, KeepBestPerCellLimitsCameras) {
   std::vector<CameraSelection> sels(3);
   for (int s = 0; s < 3; ++s) {

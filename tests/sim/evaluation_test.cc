@@ -39,6 +39,24 @@ TEST(ApEvaluator, ShiftedBoxHasKnownIou) {
   EXPECT_NEAR(bev_iou(car(0, 0), car(0, 0, 1, 1.5707963f)), 1.0 / 3.0, 1e-5);
 }
 
+BevBox sized(float x, float length, float width) {
+  BevBox b = car(x, 0);
+  b.size = {length, width, 1.6f};
+  return b;
+}
+
+TEST(ApEvaluator, AnIouExactlyAtTheThresholdMatches) {
+  // Shifted by d along a length L: IoU = (L - d) / (L + d), exact in binary
+  // for these integers: 2 / 4 = 0.5 and 14 / 20 = 0.7 (the double nearest
+  // 0.7, as the threshold is).
+  ASSERT_EQ(bev_iou(sized(0, 3, 2), sized(1, 3, 2)), 0.5);
+  ASSERT_EQ(bev_iou(sized(0, 17, 1), sized(3, 17, 1)), 0.7);
+  EXPECT_DOUBLE_EQ(ap({sized(1, 3, 2)}, {sized(0, 3, 2)}, 0), 1.0);  // TP at exactly 0.5
+  EXPECT_DOUBLE_EQ(ap({sized(3, 17, 1)}, {sized(0, 17, 1)}, 1), 1.0);  // TP at exactly 0.7
+  // Just below: a false positive.
+  EXPECT_DOUBLE_EQ(ap({sized(1.01f, 3, 2)}, {sized(0, 3, 2)}, 0), 0.0);
+}
+
 TEST(ApEvaluator, DuplicatesAreFalsePositives) {
   // One ground truth, two detections on it: precision 1 at recall 1 first,
   // the duplicate adds a false positive after full recall: AP stays 1.

@@ -1,19 +1,21 @@
 // The fault injector's parts, without any transport: the spec text, the
 // verdicts' rates and bounds from a seeded stream, the partition window,
-// and the payload checksum every topic type carries.
+// where a datagram's user payload is (against datagrams built by hand), and
+// the payload checksum every topic type carries.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "common/pubsub/faults/fault_injector.h"
+#include "common/pubsub/faults/rtps_payload.h"
 #include "common/pubsub/messages.h"
 
 namespace actformer::pubsub {
 namespace {
 
 TEST(FaultSpec, ParsesEveryKeyAndRoundTrips) {
-  auto spec = FaultSpec::parse("drop=0.1, delay_ms=20,jitter_ms=10,dup=0.01,corrupt=0.001,seed=7,peer=agent_2,peer=ego_0,"
+  auto spec = FaultSpec::parse("drop=0.1, delay_ms=20,jitter_ms=10,dup=0.01,corrupt=0.001,corrupt_any=0.0005,seed=7,peer=agent_2,peer=ego_0,"
                                "partition_at_s=3,partition_s=5");
   ASSERT_TRUE(spec.is_ok()) << spec.status().message();
   EXPECT_DOUBLE_EQ(spec->drop, 0.1);
@@ -21,6 +23,7 @@ TEST(FaultSpec, ParsesEveryKeyAndRoundTrips) {
   EXPECT_DOUBLE_EQ(spec->jitter_ms, 10);
   EXPECT_DOUBLE_EQ(spec->dup, 0.01);
   EXPECT_DOUBLE_EQ(spec->corrupt, 0.001);
+  EXPECT_DOUBLE_EQ(spec->corrupt_any, 0.0005);
   EXPECT_DOUBLE_EQ(spec->partition_at_s, 3);
   EXPECT_DOUBLE_EQ(spec->partition_s, 5);
   EXPECT_EQ(spec->seed, 7u);
@@ -59,12 +62,13 @@ void expect_rate(uint64_t count, int n, double p, const char* what) {
 }
 
 TEST(FaultInjector, DrawsEachFaultAtItsRateAndWithinItsBounds) {
-  FaultSpec spec = *FaultSpec::parse("drop=0.1,dup=0.05,corrupt=0.02,delay_ms=20,jitter_ms=10,seed=3");
+  FaultSpec spec = *FaultSpec::parse("drop=0.1,dup=0.05,corrupt_any=0.02,delay_ms=20,jitter_ms=10,seed=3");
   FaultInjector injector(spec, "agent_1");
   const int n = 100000;
   const std::size_t size = 1400;
+  const std::vector<uint8_t> datagram(size, 0);
   for (int i = 0; i < n; ++i) {
-    const FaultInjector::Verdict v = injector.on_receive(size);
+    const FaultInjector::Verdict v = injector.on_receive(datagram.data(), size);
     if (v.drop) {
       EXPECT_EQ(v.corrupt_at, SIZE_MAX);
       continue;
@@ -91,9 +95,10 @@ TEST(FaultInjector, SameSeedAndNodeGiveTheSameStreamOtherNodesAnother) {
   FaultInjector a(spec, "agent_1"), b(spec, "agent_1"), other(spec, "agent_2");
   int same = 0, differs = 0;
   for (int i = 0; i < 1000; ++i) {
-    const bool da = a.on_receive(100).drop;
-    same += da == b.on_receive(100).drop;
-    differs += da != other.on_receive(100).drop;
+    const uint8_t datagram[100] = {};
+    const bool da = a.on_receive(datagram, 100).drop;
+    same += da == b.on_receive(datagram, 100).drop;
+    differs += da != other.on_receive(datagram, 100).drop;
   }
   EXPECT_EQ(same, 1000);
   EXPECT_GT(differs, 300);
@@ -104,16 +109,95 @@ TEST(FaultInjector, PartitionSwallowsBothDirectionsOnlyInsideItsWindow) {
   const Clock::time_point t0 = Clock::now();
   FaultInjector injector(*FaultSpec::parse("partition_at_s=2,partition_s=3"), "agent_2", t0);
   auto at = [&](double s) { return t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); };
+  const uint8_t datagram[10] = {};
   for (double s : {0.0, 1.99, 5.01, 9.0}) {
-    EXPECT_FALSE(injector.on_receive(10, at(s)).drop) << s;
+    EXPECT_FALSE(injector.on_receive(datagram, 10, at(s)).drop) << s;
     EXPECT_FALSE(injector.blocks_send(at(s))) << s;
   }
   for (double s : {2.0, 3.5, 4.99}) {
-    EXPECT_TRUE(injector.on_receive(10, at(s)).drop) << s;
+    EXPECT_TRUE(injector.on_receive(datagram, 10, at(s)).drop) << s;
     EXPECT_TRUE(injector.blocks_send(at(s))) << s;
   }
   EXPECT_EQ(injector.counts().partitioned_in, 3u);
   EXPECT_EQ(injector.counts().partitioned_out, 3u);
+}
+
+// An RTPS datagram built by hand, with the offsets of its parts known:
+// little-endian submessages, as Fast DDS writes them.
+struct Datagram {
+  std::vector<uint8_t> bytes;
+  std::vector<ByteRange> payloads;  // where the user payloads were put
+
+  Datagram() {
+    const char header[20] = {'R', 'T', 'P', 'S', 2, 3, 1, 15};
+    bytes.assign(header, header + 20);
+  }
+  void u16(uint16_t v) { bytes.insert(bytes.end(), {static_cast<uint8_t>(v), static_cast<uint8_t>(v >> 8)}); }
+  void zeros(std::size_t n) { bytes.insert(bytes.end(), n, 0); }
+  // DATA (0x15) or DATA_FRAG (0x16) of a writer of entity kind `kind`,
+  // with `qos_bytes` of inline QoS (one parameter, then the sentinel).
+  void data(uint8_t id, uint8_t kind, std::size_t payload, std::size_t qos_bytes = 0) {
+    const uint16_t to_qos = id == 0x15 ? 16 : 28;
+    const std::size_t qos = qos_bytes ? 4 + qos_bytes + 4 : 0;
+    bytes.insert(bytes.end(), {id, static_cast<uint8_t>(0x01 | 0x04 | (qos ? 0x02 : 0))});
+    u16(static_cast<uint16_t>(4 + to_qos + qos + payload));
+    u16(0);  // extraFlags
+    u16(to_qos);
+    zeros(4);  // readerId
+    bytes.insert(bytes.end(), {0, 0, 1, kind});
+    zeros(to_qos - 8);  // sequence number (and the fragment fields)
+    if (qos) {
+      u16(0x0070);
+      u16(static_cast<uint16_t>(qos_bytes));
+      zeros(qos_bytes);
+      u16(0x0001);
+      u16(0);
+    }
+    if (kind == 0x02 || kind == 0x03) payloads.push_back({bytes.size(), bytes.size() + payload});
+    bytes.insert(bytes.end(), payload, 0xab);
+  }
+  void heartbeat() {
+    bytes.insert(bytes.end(), {0x07, 0x01});
+    u16(28);
+    zeros(28);
+  }
+};
+
+TEST(RtpsPayload, FindsTheUserPayloadsAndNothingElse) {
+  Datagram d;
+  d.heartbeat();
+  d.data(0x15, 0x02, 100);          // a user sample
+  d.data(0x15, 0xc2, 60);           // discovery (builtin writer): not user data
+  d.data(0x16, 0x03, 300, 8);       // a user fragment with inline QoS
+  d.heartbeat();
+  const std::vector<ByteRange> found = user_payload_ranges(d.bytes.data(), d.bytes.size());
+  ASSERT_EQ(found.size(), d.payloads.size());
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    EXPECT_EQ(found[i].begin, d.payloads[i].begin) << i;
+    EXPECT_EQ(found[i].end, d.payloads[i].end) << i;
+  }
+  // Every truncation: no read past the end (ASan), only ranges inside.
+  for (std::size_t n = 0; n < d.bytes.size(); ++n) {
+    const std::vector<uint8_t> cut(d.bytes.begin(), d.bytes.begin() + static_cast<long>(n));
+    for (const ByteRange& r : user_payload_ranges(cut.data(), cut.size())) EXPECT_LE(r.end, n);
+  }
+  const uint8_t not_rtps[24] = {'R', 'T', 'P', 'X'};
+  EXPECT_TRUE(user_payload_ranges(not_rtps, sizeof not_rtps).empty());
+}
+
+TEST(FaultInjector, CorruptFlipsOnlyUserPayloadBytes) {
+  Datagram user, discovery;
+  user.data(0x15, 0x02, 200);
+  user.heartbeat();
+  discovery.data(0x15, 0xc2, 200);
+  FaultInjector injector(*FaultSpec::parse("corrupt=1,seed=4"), "ego_0");
+  for (int i = 0; i < 2000; ++i) {
+    const FaultInjector::Verdict v = injector.on_receive(user.bytes.data(), user.bytes.size());
+    ASSERT_GE(v.corrupt_at, user.payloads[0].begin);
+    ASSERT_LT(v.corrupt_at, user.payloads[0].end);
+    EXPECT_EQ(injector.on_receive(discovery.bytes.data(), discovery.bytes.size()).corrupt_at, SIZE_MAX);
+  }
+  EXPECT_EQ(injector.counts().corrupted, 2000u) << "a datagram left intact was counted";
 }
 
 msg::AgentPose some_pose() {

@@ -1,9 +1,11 @@
 // Frustum-rasterized R_hit equals brute force on 1,000 random rigs (random
-// poses, FOVs 30-120 degrees, BEV sizes 50x50 to 200x200), and both agree
+// poses, FOVs 30-120 degrees, BEV sizes 50x50 to 200x200) and tests no cell
+// farther than two cells from where the exact frustum reaches; both agree
 // with hand-computed cases.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "common/geometry/hit_set.h"
@@ -11,6 +13,37 @@
 
 namespace actformer::geometry {
 namespace {
+
+// The cells the exact frustum reaches: any of a 3 x 3 lattice over the
+// cell, at any pillar height, projects validly.
+std::vector<uint8_t> cells_the_frustum_reaches(const BevGridSpec& grid, const CameraProjector& projector) {
+  std::vector<uint8_t> reached(static_cast<std::size_t>(grid.num_cells()), 0);
+  for (int cell = 0; cell < grid.num_cells(); ++cell) {
+    const int row = cell / grid.cols, col = cell % grid.cols;
+    for (int ref = 0; ref < grid.n_ref && !reached[cell]; ++ref) {
+      for (int k = 0; k < 9 && !reached[cell]; ++k) {
+        const double x = grid.x_min + (col + (k % 3) / 2.0) * grid.dx(), y = grid.y_min + (row + (k / 3) / 2.0) * grid.dy();
+        reached[cell] = projector.project({x, y, grid.pillar_height(ref)}).valid;
+      }
+    }
+  }
+  return reached;
+}
+
+// The cells within Chebyshev distance `margin` of a marked one: a tight
+// bound on what the raster may test (the raster's one-cell margin, plus one
+// for a footprint sliver between lattice points).
+std::size_t cells_near(const BevGridSpec& grid, const std::vector<uint8_t>& marked, int margin) {
+  std::vector<uint8_t> near(marked.size(), 0);
+  for (int cell = 0; cell < grid.num_cells(); ++cell) {
+    if (!marked[cell]) continue;
+    const int row = cell / grid.cols, col = cell % grid.cols;
+    for (int r = std::max(0, row - margin); r <= std::min(grid.rows - 1, row + margin); ++r) {
+      for (int c = std::max(0, col - margin); c <= std::min(grid.cols - 1, col + margin); ++c) near[r * grid.cols + c] = 1;
+    }
+  }
+  return static_cast<std::size_t>(std::count(near.begin(), near.end(), 1));
+}
 
 TEST(HitSet, FrustumRasterEqualsBruteForceOnRandomRigs) {
   std::mt19937_64 rng(7);
@@ -30,6 +63,8 @@ TEST(HitSet, FrustumRasterEqualsBruteForceOnRandomRigs) {
     ASSERT_TRUE(fast.is_ok() && brute.is_ok());
     ASSERT_EQ(fast->cells, brute->cells) << "rig " << i;
     ASSERT_EQ(fast->ref_valid, brute->ref_valid) << "rig " << i;
+    ASSERT_LE(fast->cells_tested, cells_near(grid, cells_the_frustum_reaches(grid, *projector), 2))
+        << "rig " << i << ": the raster tests cells far beyond the frustum";
     nonempty += !brute->cells.empty();
     tested += fast->cells_tested;
     total += brute->cells_tested;

@@ -1,5 +1,8 @@
 // CameraProjector against OpenCV's cv::projectPoints as the oracle, on random
 // rigs and points, including points behind the camera and on image borders.
+// The oracle builds its own pose chain from the raw poses (OpenCV matrix
+// arithmetic, OpenCV's inverse): camera_T_ego = (world_T_vehicle *
+// vehicle_T_camera)^-1 * world_T_ego. It never asks the code under test.
 
 #include <gtest/gtest.h>
 
@@ -22,12 +25,25 @@ struct OracleProjection {
   double depth;
 };
 
+cv::Matx44d to_cv(const Mat4& m) {
+  cv::Matx44d out;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) out(r, c) = m(r, c);
+  }
+  return out;
+}
+
+// The ego-to-camera transform from the raw poses, in OpenCV.
+cv::Matx44d oracle_camera_T_ego(const testing::RandomRig& rig) {
+  const cv::Matx44d world_T_camera = to_cv(rig.world_T_vehicle) * to_cv(rig.camera.vehicle_T_camera);
+  return world_T_camera.inv(cv::DECOMP_LU) * to_cv(rig.world_T_ego);
+}
+
 // Depth from the rigid transform in OpenCV, pixels from cv::projectPoints.
-std::vector<OracleProjection> oracle(const Mat4& camera_T_ego, const PinholeCamera& cam,
+std::vector<OracleProjection> oracle(const cv::Matx44d& camera_T_ego, const PinholeCamera& cam,
                                      const std::vector<cv::Point3d>& points) {
-  cv::Matx33d rotation;
-  cv::eigen2cv(Eigen::Matrix3d(camera_T_ego.topLeftCorner<3, 3>()), rotation);
-  cv::Vec3d translation(camera_T_ego(0, 3), camera_T_ego(1, 3), camera_T_ego(2, 3));
+  const cv::Matx33d rotation = camera_T_ego.get_minor<3, 3>(0, 0);
+  const cv::Vec3d translation(camera_T_ego(0, 3), camera_T_ego(1, 3), camera_T_ego(2, 3));
   cv::Vec3d rvec;
   cv::Rodrigues(rotation, rvec);
   const cv::Matx33d k(cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1);
@@ -51,7 +67,7 @@ TEST(Projection, MatchesOpenCvProjectPointsOnRandomRigs) {
     ASSERT_TRUE(projector.is_ok()) << projector.status().to_string();
     std::vector<cv::Point3d> points;
     for (int i = 0; i < 200; ++i) points.emplace_back(coord(rng), coord(rng), height(rng));
-    const auto expected = oracle(projector->camera_T_ego(), rig.camera, points);
+    const auto expected = oracle(oracle_camera_T_ego(rig), rig.camera, points);
     for (size_t i = 0; i < points.size(); ++i) {
       const ProjectedPoint got = projector->project({points[i].x, points[i].y, points[i].z});
       const OracleProjection& want = expected[i];

@@ -1,5 +1,7 @@
 #include "common/pubsub/faults/fault_injector.h"
 
+#include "common/pubsub/faults/rtps_payload.h"
+
 #include <csignal>
 
 #include <spdlog/spdlog.h>
@@ -43,7 +45,7 @@ bool FaultInjector::partitioned(Clock::time_point now) {
   return phase == 1;
 }
 
-FaultInjector::Verdict FaultInjector::on_receive(std::size_t size, Clock::time_point now) {
+FaultInjector::Verdict FaultInjector::on_receive(const uint8_t* datagram, std::size_t size, Clock::time_point now) {
   std::lock_guard lock(mutex_);
   ++counts_.received;
   Verdict verdict;
@@ -58,9 +60,13 @@ FaultInjector::Verdict FaultInjector::on_receive(std::size_t size, Clock::time_p
     verdict.drop = true;
     return verdict;
   }
-  if (spec_.corrupt > 0 && size > 0 && unit(random_) < spec_.corrupt) {
-    ++counts_.corrupted;
+  if (spec_.corrupt_any > 0 && size > 0 && unit(random_) < spec_.corrupt_any) {
     verdict.corrupt_at = std::uniform_int_distribution<std::size_t>(0, size - 1)(random_);
+  } else if (spec_.corrupt > 0 && unit(random_) < spec_.corrupt) {
+    verdict.corrupt_at = pick_payload_byte(user_payload_ranges(datagram, size));
+  }
+  if (verdict.corrupt_at != SIZE_MAX) {
+    ++counts_.corrupted;
     verdict.corrupt_xor = static_cast<uint8_t>(std::uniform_int_distribution<int>(1, 255)(random_));
   }
   if (spec_.dup > 0 && unit(random_) < spec_.dup) {
@@ -73,6 +79,18 @@ FaultInjector::Verdict FaultInjector::on_receive(std::size_t size, Clock::time_p
     verdict.delay = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(delay_ms));
   }
   return verdict;
+}
+
+std::size_t FaultInjector::pick_payload_byte(const std::vector<ByteRange>& ranges) {
+  std::size_t total = 0;
+  for (const ByteRange& r : ranges) total += r.end - r.begin;
+  if (total == 0) return SIZE_MAX;
+  std::size_t k = std::uniform_int_distribution<std::size_t>(0, total - 1)(random_);
+  for (const ByteRange& r : ranges) {
+    if (k < r.end - r.begin) return r.begin + k;
+    k -= r.end - r.begin;
+  }
+  return SIZE_MAX;
 }
 
 bool FaultInjector::blocks_send(Clock::time_point now) {

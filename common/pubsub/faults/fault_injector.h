@@ -1,6 +1,7 @@
 #pragma once
 // The decisions of the transport fault injector, apart from any transport:
-// for each datagram, drop it, corrupt one byte, duplicate it, or hold it
+// for each datagram, drop it, corrupt one byte (of a user sample's payload
+// for `corrupt`, anywhere for `corrupt_any`), duplicate it, or hold it
 // back, drawn from one random stream seeded by the spec's seed and the node
 // name, plus the partition window.
 // Counts what it did. Thread-safe: transports receive on several threads.
@@ -12,8 +13,10 @@
 #include <mutex>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "common/pubsub/faults/fault_spec.h"
+#include "common/pubsub/faults/rtps_payload.h"
 
 namespace actformer::pubsub {
 
@@ -42,8 +45,9 @@ class FaultInjector {
   // heals it (handlers installed by the first such injector).
   static void partition_by_signal(bool partitioned);
 
-  // What to do with one received datagram of `size` bytes.
-  Verdict on_receive(std::size_t size, Clock::time_point now = Clock::now());
+  // What to do with one received datagram. A `corrupt` draw on a datagram
+  // without user payload (rtps_payload.h) leaves it intact and uncounted.
+  Verdict on_receive(const uint8_t* datagram, std::size_t size, Clock::time_point now = Clock::now());
   // True when a datagram sent now must be swallowed (partition).
   bool blocks_send(Clock::time_point now = Clock::now());
   void count_delay_overflow();
@@ -55,6 +59,8 @@ class FaultInjector {
 
  private:
   bool partitioned(Clock::time_point now);
+  // A uniform byte of the ranges; SIZE_MAX when they are empty.
+  std::size_t pick_payload_byte(const std::vector<ByteRange>& ranges);
 
   const FaultSpec spec_;
   const std::string node_name_;

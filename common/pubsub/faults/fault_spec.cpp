@@ -44,7 +44,8 @@ Status set(FaultSpec& spec, const std::string& key, const std::string& value) {
     double high;
   };
   static constexpr Field kFields[] = {{"drop", &FaultSpec::drop, 1},           {"dup", &FaultSpec::dup, 1},
-                                      {"corrupt", &FaultSpec::corrupt, 1},     {"delay_ms", &FaultSpec::delay_ms, 10000},
+                                      {"corrupt", &FaultSpec::corrupt, 1},     {"corrupt_any", &FaultSpec::corrupt_any, 1},
+                                      {"delay_ms", &FaultSpec::delay_ms, 10000},
                                       {"jitter_ms", &FaultSpec::jitter_ms, 10000}, {"partition_at_s", &FaultSpec::partition_at_s, 86400},
                                       {"partition_s", &FaultSpec::partition_s, 86400}};
   for (const Field& field : kFields) {
@@ -55,7 +56,7 @@ Status set(FaultSpec& spec, const std::string& key, const std::string& value) {
     return Status::ok();
   }
   return Status::invalid_argument("unknown fault '" + key +
-                                  "' (known: drop, dup, corrupt, delay_ms, jitter_ms, partition_at_s, partition_s, signals, seed, peer)");
+                                  "' (known: drop, dup, corrupt, corrupt_any, delay_ms, jitter_ms, partition_at_s, partition_s, signals, seed, peer)");
 }
 
 }  // namespace
@@ -74,7 +75,7 @@ Result<FaultSpec> FaultSpec::parse(const std::string& text) {
 }
 
 bool FaultSpec::any() const {
-  return drop > 0 || dup > 0 || corrupt > 0 || delay_ms > 0 || jitter_ms > 0 || partition_s > 0 || signals;
+  return drop > 0 || dup > 0 || corrupt > 0 || corrupt_any > 0 || delay_ms > 0 || jitter_ms > 0 || partition_s > 0 || signals;
 }
 
 bool FaultSpec::applies_to(const std::string& node_name) const {
@@ -83,7 +84,7 @@ bool FaultSpec::applies_to(const std::string& node_name) const {
 
 std::string FaultSpec::to_string() const {
   std::ostringstream text;
-  text << std::setprecision(12) << "drop=" << drop << ",dup=" << dup << ",corrupt=" << corrupt << ",delay_ms=" << delay_ms << ",jitter_ms=" << jitter_ms
+  text << std::setprecision(12) << "drop=" << drop << ",dup=" << dup << ",corrupt=" << corrupt << ",corrupt_any=" << corrupt_any << ",delay_ms=" << delay_ms << ",jitter_ms=" << jitter_ms
        << ",partition_at_s=" << partition_at_s << ",partition_s=" << partition_s << ",signals=" << signals << ",seed=" << seed;
   for (const std::string& peer : peers) text << ",peer=" << peer;
   return text.str();

@@ -3,7 +3,12 @@
 // from text such as
 //   "drop=0.1,delay_ms=20,jitter_ms=10,dup=0.01,corrupt=0.001,seed=7,peer=agent_2"
 // (ACTFORMER_FAULTS or --faults). Keys:
-//   drop, dup, corrupt    probability per received datagram, in [0, 1]
+//   drop, dup, corrupt    probability per received datagram, in [0, 1];
+//                         corrupt flips one byte of a user sample's payload
+//                         (datagrams without one pass intact)
+//   corrupt_any           probability per datagram of one flipped byte
+//                         anywhere, RTPS headers and discovery included
+//                         (can wedge a reliable stream: see rtps_payload.h)
 //   delay_ms, jitter_ms   every received datagram is held delay_ms plus a
 //                         uniform [0, jitter_ms) before delivery (so jitter
 //                         reorders), both in [0, 10000]
@@ -25,7 +30,7 @@
 namespace actformer::pubsub {
 
 struct FaultSpec {
-  double drop = 0, dup = 0, corrupt = 0;
+  double drop = 0, dup = 0, corrupt = 0, corrupt_any = 0;
   double delay_ms = 0, jitter_ms = 0;
   double partition_at_s = 0, partition_s = 0;
   uint64_t seed = 1;

@@ -129,7 +129,7 @@ class FaultTransport final : public rtps::ChainingTransport {
 
   void receive(rtps::TransportReceiverInterface* next, const octet* buffer, uint32_t size, const Locator_t& local,
                const Locator_t& remote) override {
-    const FaultInjector::Verdict verdict = injector_.on_receive(size);
+    const FaultInjector::Verdict verdict = injector_.on_receive(buffer, size);
     if (verdict.drop) return;
     const bool copy = verdict.corrupt_at < size || verdict.delay.count() > 0;
     std::vector<octet> bytes;
