@@ -16,11 +16,9 @@
 #include "common/pubsub/messages.h"
 #include "common/pubsub/dds/transport_cli.h"
 #include "common/pubsub/link_stats_publisher.h"
-#include "common/vehicle/backbone_sensor_source.h"
 #include "common/vehicle/faulty_sensor_source.h"
-#include "common/vehicle/onnx_backbone.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
-#include "sim_harness/sensors/simulated_sensors.h"
+#include "sim_harness/sensors/vehicle_sensors.h"
 #include "sim_harness/sensors/world_feed.h"
 
 int main(int argc, char** argv) {
@@ -69,19 +67,15 @@ int main(int argc, char** argv) {
     spdlog::error("{}", model.status().message());
     return 2;
   }
+  options.feature_model = model->name();
+  options.feature_model_digest = model->digest;
   auto history = std::make_shared<sim::WorldHistory>();
-  std::shared_ptr<vehicle::SensorSource> sensors;
-  if (backbone_kind == "onnx") {
-    auto onnx = vehicle::OnnxBackbone::load(onnx_path, model->stride());
-    if (!onnx.is_ok()) {
-      spdlog::error("{}", onnx.status().message());
-      return 2;
-    }
-    sensors = std::make_shared<vehicle::BackboneSensorSource>(
-        std::make_unique<sim::SimulatedCameras>(*scenario, options.agent_id, history), std::move(onnx).value());
-  } else {
-    sensors = std::make_shared<sim::SimulatedSensors>(*scenario, options.agent_id, history, *model);
+  auto chosen = sim::make_vehicle_sensors(backbone_kind, onnx_path, *scenario, options.agent_id, history, *model);
+  if (!chosen.is_ok()) {
+    spdlog::error("{}", chosen.status().message());
+    return 2;
   }
+  std::shared_ptr<vehicle::SensorSource> sensors = *chosen;
   faults.noise = noise_kind == "laplace" ? vehicle::ApplicationFaults::Noise::kLaplace : vehicle::ApplicationFaults::Noise::kGaussian;
   faults.seed = faults.seed * 1000003 + options.agent_id;
   if (Status s = faults.validate(); !s.is_ok()) {

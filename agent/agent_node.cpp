@@ -105,6 +105,8 @@ msg::AgentPose AgentNode::pose_message(const vehicle::FrameFeatures& frame) cons
     cameras.push_back(protocol::camera_info(cam.camera_id, cam.name, cam.camera, cam.stride, cam.served_channels(), msg::CODEC_FP16));
   }
   pose.cameras(std::move(cameras));
+  pose.feature_model(options_.feature_model);
+  pose.feature_model_digest(options_.feature_model_digest);
   return pose;
 }
 

@@ -38,6 +38,9 @@ struct AgentOptions {
   std::vector<uint32_t> egos = {0};  // response writers made up front (others on first request)
   std::size_t max_egos = 64;         // response writers at most: requests from further egos are dropped, counted
   bool threaded = false;
+  // The feature model this agent's features follow, advertised in AgentPose.
+  std::string feature_model = "simulated";
+  uint64_t feature_model_digest = 0;
 };
 
 struct AgentCounters {

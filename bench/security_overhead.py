@@ -20,25 +20,13 @@ Prints the table (markdown) and writes it with the raw runs to OUT.
 import argparse
 import json
 import os
-import resource
-import signal
 import statistics
 import subprocess
 import sys
-import time
+
+import dds_capture
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def start_capture(pcap, domain):
-    first = 7400 + 250 * domain
-    capture = subprocess.Popen(["tshark", "-q", "-B", "512", "-i", "lo", "-f", "udp portrange %d-%d" % (first, first + 249),
-                                "-w", pcap], stderr=subprocess.PIPE, text=True)
-    for line in capture.stderr:
-        if "Capturing on" in line:
-            break
-    time.sleep(1)
-    return capture
 
 
 def wire_bytes(pcap):
@@ -55,15 +43,13 @@ def one_run(a, arm, index, certs):
                "--cars", str(a.cars), "--frames", str(a.frames), "--modes", "active", "--out", out]
     if arm == "secure":
         command += ["--security", certs]
-    capture = start_capture(pcap, domain)
+    capture = dds_capture.start(pcap, domain)
     try:
         with open(out + ".log", "w") as log:
             child = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT)
             _, status, usage = os.wait4(child.pid, 0)
     finally:
-        time.sleep(2)
-        capture.send_signal(signal.SIGINT)
-        capture.communicate()
+        dds_capture.stop(capture)
     if os.waitstatus_to_exitcode(status) != 0:
         sys.exit("%s run %d failed; see %s.log" % (arm, index, out))
     with open(os.path.join(out, "%dcars_active" % a.cars, "summary.json")) as f:

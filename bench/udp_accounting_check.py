@@ -19,10 +19,10 @@ import argparse
 import glob
 import json
 import os
-import signal
 import subprocess
 import sys
-import time
+
+import dds_capture
 
 
 def accounted_bytes(folder):
@@ -72,21 +72,12 @@ def main():
     a = parser.parse_args()
     os.makedirs(a.out, exist_ok=True)
     pcap = os.path.join(a.out, "capture.pcapng")
-    first = 7400 + 250 * a.domain
-    capture = subprocess.Popen(["tshark", "-q", "-B", "512", "-i", "lo", "-f", "udp portrange %d-%d" % (first, first + 249),
-                                "-w", pcap], stderr=subprocess.PIPE, text=True)
-    # Wait until tshark says it is capturing.
-    for line in capture.stderr:
-        if "Capturing on" in line:
-            break
-    time.sleep(1)
+    capture = dds_capture.start(pcap, a.domain)
     try:
         subprocess.run([os.path.join(a.build, "sim_harness", "actformer_launch"), "--transport", "udp", "--domain", str(a.domain),
                         "--cars", a.cars, "--frames", a.frames, "--modes", a.modes, "--out", a.out], check=True)
     finally:
-        time.sleep(2)
-        capture.send_signal(signal.SIGINT)
-        capture.communicate()
+        dds_capture.stop(capture)
     accounted, per_topic = accounted_bytes(a.out)
     captured, packets = captured_bytes(pcap)
     ratio = accounted / captured if captured else float("nan")

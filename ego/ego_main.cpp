@@ -27,7 +27,7 @@
 #include "ego/frame_recorder.h"
 #include "sim_harness/grading/grader.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
-#include "sim_harness/sensors/simulated_sensors.h"
+#include "sim_harness/sensors/vehicle_sensors.h"
 #include "sim_harness/sensors/world_feed.h"
 
 int main(int argc, char** argv) {
@@ -39,7 +39,12 @@ int main(int argc, char** argv) {
   std::string stats_path;
   double idle_exit_s = 0;
   app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
-  app.add_option("--model", model_path, "feature model file (default: built-in model)");
+  app.add_option("--model", model_path, "feature model of the ego's own features (default: built-in model)");
+  std::vector<std::string> partner_model_paths;
+  std::string backbone_kind = "sim", onnx_path;
+  app.add_option("--partner-model", partner_model_paths, "a further feature model partners may advertise (repeatable)");
+  app.add_option("--backbone", backbone_kind, "the ego's own backbone: sim or onnx")->check(CLI::IsMember({"sim", "onnx"}));
+  app.add_option("--onnx", onnx_path, "ONNX network for --backbone onnx (its features follow --model)");
   app.add_option("--mode", mode, "single, all_hit, active or feature_map");
   app.add_option("--eps", options.eps, "selection threshold on I")->check(CLI::Range(1e-6, 0.999999));
   app.add_option("--codec", codec, "fp32, fp16 or int8")->check(CLI::IsMember({"fp32", "fp16", "int8"}));
@@ -76,6 +81,14 @@ int main(int argc, char** argv) {
     if (static_cast<uint32_t>(k) != options.ego_id) options.partners.push_back(static_cast<uint32_t>(k));
   }
   options.model = *model;
+  for (const std::string& path : partner_model_paths) {
+    auto partner = features::load_feature_model(path);
+    if (!partner.is_ok()) {
+      spdlog::error("--partner-model: {}", partner.status().message());
+      return 2;
+    }
+    options.partner_models.push_back(std::move(partner).value());
+  }
   options.codec = codec == "fp32" ? msg::CODEC_FP32 : codec == "int8" ? msg::CODEC_INT8 : msg::CODEC_FP16;
   if (!weights_path.empty()) {
     config::SelectorWeights weights;
@@ -114,7 +127,12 @@ int main(int argc, char** argv) {
   // Every event and tick runs on one worker thread: the node is single-threaded.
   auto worker = std::make_shared<Worker>();
   options.dispatch = [worker](std::function<void()> f) { worker->post(std::move(f)); };
-  auto node = ego::EgoNode::create(**bus, options, std::make_shared<sim::SimulatedSensors>(*scenario, options.ego_id, history, *model));
+  auto sensors = sim::make_vehicle_sensors(backbone_kind, onnx_path, *scenario, options.ego_id, history, *model);
+  if (!sensors.is_ok()) {
+    spdlog::error("{}", sensors.status().message());
+    return 2;
+  }
+  auto node = ego::EgoNode::create(**bus, options, *sensors);
   if (!node.is_ok()) {
     spdlog::error("{}", node.status().message());
     return 2;

@@ -90,6 +90,17 @@ Status EgoNode::open() {
   return Status::ok();
 }
 
+const features::FeatureModel* EgoNode::model_of(const msg::AgentPose& pose) const {
+  const auto matches = [&pose](const features::FeatureModel& m) {
+    return m.digest == pose.feature_model_digest() && m.name() == pose.feature_model();
+  };
+  if (matches(options_.model)) return &options_.model;
+  for (const features::FeatureModel& m : options_.partner_models) {
+    if (matches(m)) return &m;
+  }
+  return nullptr;
+}
+
 bool EgoNode::written_by(uint32_t agent, const pubsub::SampleInfo& info, const char* what) {
   if (info.source == pubsub::agent_node_name(agent)) return true;
   const uint64_t forged = ++counters_.forged_samples;
@@ -148,7 +159,16 @@ void EgoNode::start_frame(const vehicle::FrameTick& tick) {
 void EgoNode::on_pose(const msg::AgentPose& pose) {
   guard("pose", [&] {
     if (pose.agent_id() == options_.ego_id) return;
-    Status s = validate_pose(pose, options_.model);
+    const features::FeatureModel* model = model_of(pose);
+    if (model == nullptr) {
+      ++counters_.partner_outcomes["feature_model_mismatch"];
+      if (warned_models_.size() < 256 && warned_models_.insert({pose.agent_id(), pose.feature_model_digest()}).second) {
+        spdlog::warn("ego: poses of agent {} refused: they advertise feature model '{}' ({:016x}), which this ego cannot decode",
+                     pose.agent_id(), pose.feature_model().substr(0, features::kMaxModelName), pose.feature_model_digest());
+      }
+      return;
+    }
+    Status s = validate_pose(pose, *model);
     auto added = s.is_ok() ? poses_.add(pose) : Result<PoseTable::Added>(s);
     if (!added.is_ok()) {
       ++counters_.partner_outcomes["bad_pose"];
@@ -215,7 +235,7 @@ void EgoNode::select_and_request() {
     apply_threshold(sel, 0);
     f.own_selections.push_back(std::move(sel));
   }
-  f.own_samples = own_samples(grid, f);
+  f.own_samples = own_samples(grid, f, options_.model);
   const std::unique_ptr<Selector> selector = make_selector(f);
   // Score every camera of every partner that sent its pose.
   int car = 1;
@@ -296,7 +316,7 @@ void EgoNode::accept_response(const msg::FeatureResponse& response) {
   f.latency_ms[agent] = ms_between(pending->second.sent_ns, now());
   if (response.status() != msg::RESPONSE_OK) {
     f.outcome[agent] = std::string("error:") + protocol::response_status_name(response.status());
-  } else if (auto samples = decode_response(response, f, pending->second, f.poses.at(agent), options_.grid, options_.model,
+  } else if (auto samples = decode_response(response, f, pending->second, f.poses.at(agent), options_.grid, *model_of(f.poses.at(agent)),
                                             options_.ego_id);
              !samples.is_ok()) {
     const std::string& why = samples.status().message();  // "reason" or "reason: detail"

@@ -33,6 +33,7 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <set>
 #include <memory>
 #include <optional>
 
@@ -55,7 +56,10 @@ struct EgoOptions {
   uint32_t ego_id = 0;
   std::vector<uint32_t> partners;  // the agent ids to pair with
   geometry::BevGridSpec grid;
-  features::FeatureModel model;    // decodes the partners' features
+  features::FeatureModel model;    // the ego's own features' model; decodes partners that advertise it
+  // Further models partners may advertise (AgentPose feature_model_digest);
+  // a partner advertising none of these is refused ("feature_model_mismatch").
+  std::vector<features::FeatureModel> partner_models;
   Mode mode = Mode::kActive;
   double eps = 0.01;
   msg::FeatureCodec codec = msg::CODEC_FP16;
@@ -120,6 +124,8 @@ class EgoNode {
   void guard(const char* what, const std::function<void()>& handler);
   // True iff the sample naming `agent` came from that agent's node; counts and logs a forgery.
   bool written_by(uint32_t agent, const pubsub::SampleInfo& info, const char* what);
+  // The model a pose advertises, if the ego knows it.
+  const features::FeatureModel* model_of(const msg::AgentPose& pose) const;
   pubsub::Publisher<msg::QueryRequest>* request_writer(uint32_t agent);
 
   pubsub::Bus& bus_;
@@ -129,6 +135,7 @@ class EgoNode {
   std::unique_ptr<FrameState> frame_;
   uint64_t next_request_id_ = 1;
   std::map<uint32_t, int> frames_without_pose_;  // per partner, consecutive
+  std::set<std::pair<uint32_t, uint64_t>> warned_models_;  // (agent, digest) refusals logged once, at most 256
   EgoCounters counters_;
   config::FrameRecord last_record_;
   bool saw_last_frame_ = false;

@@ -1,14 +1,32 @@
 #include "ego/frame_outputs.h"
 
+#include <algorithm>
 #include <chrono>
 
+#include <Eigen/Core>
+
+#include "common/features/feature_model.h"
 #include "common/features/semantic_layout.h"
 #include "common/sampling/bilinear_sampler.h"
 #include "common/sampling/pillar_samples.h"
 
 namespace actformer::ego {
 
-std::vector<CameraSamples> own_samples(const geometry::BevGridSpec& grid, const FrameState& f) {
+namespace {
+
+// Semantic channels of one sampled point of `cam`'s map (map.channels values at `point`).
+void to_semantic(const vehicle::CameraFeatures& cam, const features::FeatureModel& own_model, const float* point, float* semantic) {
+  if (cam.map.channels == features::kSemanticChannels) {
+    std::copy(point, point + features::kSemanticChannels, semantic);
+    return;
+  }
+  Eigen::Map<Eigen::VectorXf>(semantic, features::kSemanticChannels) =
+      own_model.embedding->transpose() * Eigen::Map<const Eigen::VectorXf>(point, cam.map.channels);
+}
+
+}  // namespace
+
+std::vector<CameraSamples> own_samples(const geometry::BevGridSpec& grid, const FrameState& f, const features::FeatureModel& own_model) {
   std::vector<CameraSamples> out;
   for (std::size_t i = 0; i < f.own_selections.size() && i < f.own.cameras.size(); ++i) {
     const CameraSelection& sel = f.own_selections[i];
@@ -16,13 +34,16 @@ std::vector<CameraSamples> own_samples(const geometry::BevGridSpec& grid, const 
     auto projector = geometry::CameraProjector::create(cam.camera, f.world_T_ego, f.world_T_ego);
     auto sampler = sampling::BilinearSampler::create(cam.map.view(), cam.stride);
     if (!projector.is_ok() || !sampler.is_ok() || sel.hits.cells.empty()) continue;
-    if (cam.map.channels != features::kSemanticChannels) continue;  // own features must be semantic to fuse
+    const bool semantic = cam.map.channels == features::kSemanticChannels;
+    if (!semantic && (cam.embedding || cam.map.channels != own_model.channels())) continue;  // neither semantic nor the own model's
     const sampling::PillarSamples points = sampling::project_pillars(grid, *projector, sel.hits.cells);
     CameraSamples samples{0, geometry::inverse_rigid(projector->camera_T_ego()), sel.hits.cells,
                           std::vector<float>(sel.hits.cells.size(), 1.f), sel.hits.ref_valid, {}};
     samples.semantic.resize(points.points.size() * features::kSemanticChannels);
+    std::vector<float> point(static_cast<std::size_t>(cam.map.channels));
     for (std::size_t p = 0; p < points.points.size(); ++p) {
-      sampler->sample(points.points[p].x(), points.points[p].y(), &samples.semantic[p * features::kSemanticChannels]);
+      sampler->sample(points.points[p].x(), points.points[p].y(), point.data());
+      to_semantic(cam, own_model, point.data(), &samples.semantic[p * features::kSemanticChannels]);
     }
     out.push_back(std::move(samples));
   }

@@ -1,6 +1,8 @@
 #pragma once
 // The ego's per-frame outputs, built from the finished FrameState:
-//   own_samples: the ego's own cameras sampled at every cell they hit;
+//   own_samples: the ego's own cameras sampled at every cell they hit, as
+//     semantic channels: semantic maps (the simulated backbone) directly,
+//     maps of the own model's C channels (a network) through its decoder;
 //   detections_message: the boxes as the Detections topic carries them;
 //   build_record: the FrameRecord without ground truth (partners and their
 //     outcomes, N_ori / N_act, bytes of the frame by topic and peer,
@@ -12,13 +14,15 @@
 
 #include "actformer/config/record.pb.h"
 #include "common/accounting/bandwidth_meter.h"
+#include "common/features/feature_model.h"
 #include "common/pubsub/messages.h"
 #include "ego/bev_box.h"
 #include "ego/frame_state.h"
 
 namespace actformer::ego {
 
-std::vector<CameraSamples> own_samples(const geometry::BevGridSpec& grid, const FrameState& frame);
+std::vector<CameraSamples> own_samples(const geometry::BevGridSpec& grid, const FrameState& frame,
+                                       const features::FeatureModel& own_model);
 
 msg::Detections detections_message(uint32_t ego_id, uint64_t frame_id, const std::vector<BevBox>& boxes);
 // The boxes of a Detections message (what a grader reads).

@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
   auto requests = *ego_bus.publisher(pubsub::topics::query_request_for(1));
   agent::AgentOptions options;
   options.agent_id = 1;
+  options.feature_model = context.model.name();
+  options.feature_model_digest = context.model.digest;  // the fuzzed ego decodes with this model
   auto agent = agent::AgentNode::create(agent_bus, options, std::make_shared<testing::FakeSensors>(1, fuzz::agent_pose(), context.model));
   if (!agent.is_ok()) return 1;
   (*agent)->on_frame({fuzz::kFrame, 0, false});

@@ -33,7 +33,8 @@ add_library(actformer_sim STATIC
   sensors/world_history.cpp
   sensors/world_feed.cpp
   sensors/simulated_backbone.cpp
-  sensors/simulated_sensors.cpp)
+  sensors/simulated_sensors.cpp
+  sensors/vehicle_sensors.cpp)
 target_compile_options(actformer_sim PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_sim PUBLIC actformer_config actformer_vehicle actformer_common ${OpenCV_LIBS})
 

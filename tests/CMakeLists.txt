@@ -64,7 +64,7 @@ actformer_test(actformer_ego_tests
 
 # End to end: the launcher over real Fast DDS, alone on the machine.
 actformer_test(actformer_e2e_tests
-  SOURCES e2e/end_to_end_test.cc e2e/hosts_of_their_own_test.cc e2e/secure_run_test.cc
+  SOURCES e2e/end_to_end_test.cc e2e/hosts_of_their_own_test.cc e2e/secure_run_test.cc e2e/onnx_run_test.cc
   LIBS actformer_launcher
   DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>"
   DEPENDS actformer_launch

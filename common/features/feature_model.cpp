@@ -31,6 +31,18 @@ Eigen::MatrixXf generated_embedding(int channels, uint64_t seed) {
   return (qr.householderQ() * Eigen::MatrixXd::Identity(channels, kSemanticChannels)).cast<float>();
 }
 
+uint64_t digest_of(const config::FeatureModel& config, const Eigen::MatrixXf& embedding) {
+  uint64_t hash = 0xcbf29ce484222325ull;
+  auto mix = [&hash](const void* data, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) hash = (hash ^ static_cast<const uint8_t*>(data)[i]) * 0x100000001b3ull;
+  };
+  mix(config.name().data(), config.name().size());
+  const int32_t layout[2] = {config.channels(), config.stride()};
+  mix(layout, sizeof layout);
+  mix(embedding.data(), sizeof(float) * static_cast<std::size_t>(embedding.size()));
+  return hash;
+}
+
 }  // namespace
 
 Result<FeatureModel> make_feature_model(config::FeatureModel config, const std::string& source) {
@@ -64,8 +76,12 @@ Result<FeatureModel> make_feature_model(config::FeatureModel config, const std::
         n.feature_sigma() >= 0)) {
     return Status::invalid_argument(source + ": noise: sigmas and rates must be non-negative");
   }
+  if (config.name().empty() || config.name().size() > kMaxModelName) {
+    return Status::invalid_argument(source + ": name: 1 to " + std::to_string(kMaxModelName) + " characters");
+  }
   FeatureModel model;
   model.config = std::move(config);
+  model.digest = digest_of(model.config, embedding);
   model.embedding = std::make_shared<const Eigen::MatrixXf>(std::move(embedding));
   return model;
 }

@@ -1,7 +1,9 @@
 #pragma once
 // The loaded feature model: channel count, stride, the C x 16 embedding
-// with orthonormal columns (so the ego decodes with its transpose), noise.
+// with orthonormal columns (so the ego decodes with its transpose), noise,
+// and its name and digest, which agents advertise and the ego matches.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -12,10 +14,18 @@
 
 namespace actformer::features {
 
+// The longest model name accepted (it travels in every AgentPose).
+inline constexpr std::size_t kMaxModelName = 64;
+
 struct FeatureModel {
   config::FeatureModel config;
   // C x kSemanticChannels; shared so feature maps can reference it cheaply.
   std::shared_ptr<const Eigen::MatrixXf> embedding;
+  // FNV-1a 64 over the name, channels, stride and embedding values: two
+  // models with the same digest decode features the same way.
+  uint64_t digest = 0;
+
+  const std::string& name() const { return config.name(); }
 
   int channels() const { return config.channels(); }
   int stride() const { return config.stride(); }

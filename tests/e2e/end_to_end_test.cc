@@ -51,7 +51,7 @@ TEST(EndToEnd, ThreeCarsAllModesOverDds) {
   auto bytes = [&](const char* mode) { return by_mode[mode]["bytes_per_frame"]["total"].get<double>(); };
   EXPECT_LT(bytes("active"), bytes("all_hit"));
   EXPECT_LT(bytes("all_hit"), bytes("feature_map"));
-  EXPECT_EQ(bytes("single"), 0.0);
+  EXPECT_EQ(bytes("single"), 0.0);  // no agents run in single mode: see EgoProtocol.SingleModeAsksNobody... for the real check
   EXPECT_LT(by_mode["active"]["n_act_per_frame"].get<double>(), by_mode["active"]["n_ori_per_frame"].get<double>());
   const double single = by_mode["single"]["ap50"];
   EXPECT_GT(by_mode["active"]["ap50"].get<double>(), single);

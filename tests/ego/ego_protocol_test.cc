@@ -49,10 +49,14 @@ class EgoProtocol : public ::testing::Test {
   }
 
  public:
-  std::unique_ptr<agent::AgentNode> make_agent(pubsub::Bus& bus, uint32_t id) {
+  std::unique_ptr<agent::AgentNode> make_agent(pubsub::Bus& bus, uint32_t id) { return make_agent(bus, id, model_); }
+  // An agent whose features follow `model`, which it advertises.
+  std::unique_ptr<agent::AgentNode> make_agent(pubsub::Bus& bus, uint32_t id, const features::FeatureModel& model) {
     agent::AgentOptions options;
     options.agent_id = id;
-    auto node = agent::AgentNode::create(bus, options, std::make_shared<FakeSensors>(id, vehicle_pose(id), model_));
+    options.feature_model = model.name();
+    options.feature_model_digest = model.digest;
+    auto node = agent::AgentNode::create(bus, options, std::make_shared<FakeSensors>(id, vehicle_pose(id), model));
     EXPECT_TRUE(node.is_ok());
     agents_.push_back(node->get());
     return std::move(node).value();
@@ -119,6 +123,67 @@ TEST_F(EgoProtocol, MlpSelectorDrivesActiveRequests) {
   options.mlp = selection::ActiveMlp::random(100, 64, 32, true, 21);  // query_dim must equal the model's channels
   EXPECT_FALSE(EgoNode::create(mlp_ego_bus, options, ego_sensors_).is_ok());
   ego_.reset();  // before mlp_ego_bus goes
+}
+
+features::FeatureModel other_model() {
+  config::FeatureModel config;
+  config.set_name("other");
+  config.set_channels(32);
+  config.set_embedding_seed(11);
+  return *features::make_feature_model(config, "test");
+}
+
+TEST_F(EgoProtocol, APartnerIsDecodedWithTheModelItAdvertises) {
+  const features::FeatureModel other = other_model();
+  ASSERT_NE(other.digest, model_.digest);
+  EgoOptions options = base_options();
+  options.partner_models = {other};
+  pubsub::InProcessBus ego_bus{"ego_0", hub_}, agent2_bus{"agent_2", hub_};
+  ego_.reset();  // one ego on the hub
+  ego_ = make_ego(ego_bus, options);
+  auto a1 = make_agent(agent1_bus_, 1);
+  auto a2 = make_agent(agent2_bus, 2, other);  // 32 channels, another embedding
+  run_frame();
+  EXPECT_EQ(outcome_of(1), "ok");
+  EXPECT_EQ(outcome_of(2), "ok") << "agent 2's 32-channel features were not decoded with its model";
+  EXPECT_EQ(ego_->counters().partner_outcomes.count("feature_model_mismatch"), 0u);
+  ego_.reset();  // before ego_bus goes
+}
+
+TEST_F(EgoProtocol, APartnerWhoseModelTheEgoLacksIsRefusedByReason) {
+  // The ego's own model's name, another embedding: the digest tells them apart.
+  config::FeatureModel config;
+  config.set_embedding_seed(8);
+  const features::FeatureModel impostor = *features::make_feature_model(config, "test");
+  ASSERT_EQ(impostor.name(), model_.name());
+  ASSERT_NE(impostor.digest, model_.digest);
+  pubsub::InProcessBus agent2_bus{"agent_2", hub_};
+  auto a1 = make_agent(agent1_bus_, 1);
+  auto a2 = make_agent(agent2_bus, 2, impostor);
+  run_frame();
+  EXPECT_EQ(outcome_of(1), "ok");
+  EXPECT_EQ(outcome_of(2), "no_pose") << "features of another embedding were decoded with the ego's";
+  EXPECT_GE(ego_->counters().partner_outcomes.at("feature_model_mismatch"), 1u);
+}
+
+TEST_F(EgoProtocol, SingleModeAsksNobodyWhilePartnersArePresent) {
+  // The end-to-end run starts no agents in single mode, so its zero bytes
+  // prove nothing; here the partners are up and announcing.
+  pubsub::InProcessBus agent2_bus{"agent_2", hub_};
+  auto a1 = make_agent(agent1_bus_, 1);
+  auto a2 = make_agent(agent2_bus, 2);
+  run_frame();  // the all_hit ego of the fixture: the control
+  const uint64_t asked = a1->counters().requests + a2->counters().requests;
+  ASSERT_GT(asked, 0u);
+  EgoOptions options = base_options();
+  options.mode = Mode::kSingle;
+  pubsub::InProcessBus single_bus{"ego_0", hub_};
+  ego_.reset();
+  ego_ = make_ego(single_bus, options);
+  for (int f = 0; f < 3; ++f) run_frame();
+  EXPECT_EQ(a1->counters().requests + a2->counters().requests, asked) << "single mode sent requests";
+  EXPECT_EQ(ego_->last_record().n_act_partners(), 0u);
+  ego_.reset();  // before single_bus goes
 }
 
 TEST_F(EgoProtocol, BothPartnersAnswerWithoutWaitingForDeadlines) {

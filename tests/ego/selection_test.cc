@@ -126,6 +126,16 @@ TEST(Selection, NActFallsStrictlyOverAnEpsSweepOfThePrior) {
   }
 }
 
+TEST(Selection, APairScoringExactlyEpsIsNotKept) {
+  // The paper keeps I > eps, not I >= eps.
+  CameraSelection sel;
+  sel.hits.cells = {3, 5, 8};
+  sel.hits.ref_valid = {1, 1, 1};
+  sel.scores = {0.5f, 0.25f, 0.75f};
+  apply_threshold(sel, 0.25);
+  EXPECT_EQ(sel.kept_cells, (std::vector<uint32_t>{3, 8}));
+}
+
 TEST(Selection, KeepBestPerCellLimitsCameras) {
   std::vector<CameraSelection> sels(3);
   for (int s = 0; s < 3; ++s) {

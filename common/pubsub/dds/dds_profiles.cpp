@@ -64,6 +64,13 @@ void apply(const Profile& p, EntityQos& qos) {
   qos.resource_limits().max_samples = kMaxInstances * p.depth;
   // Samples are unbounded sequences: size payloads per sample.
   qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  // No data sharing, which Fast DDS turns on by itself for plain types
+  // (FrameDone) between processes of one host. Its segments hold
+  // interprocess mutexes: a peer killed while holding one made a reader
+  // throw from a Fast DDS thread and abort the ego (restart world in the
+  // fault suite). It would also bypass the transport, so faults and the
+  // byte accounting would not see those samples.
+  qos.data_sharing().off();
 }
 
 rtps::Locator_t udp_locator(const std::string& address) {
