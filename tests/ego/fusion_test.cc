@@ -2,8 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+
 #include "common/geometry/pinhole_camera.h"
 #include "ego/psa_fusion.h"
+#include "common/features/feature_model.h"
+#include "common/features/semantic_layout.h"
+#include "ego/frame_outputs.h"
+#include "ego/selection.h"
+#include "tests/support/fake_vehicle.h"
+#include "tests/support/wire_helpers.h"
 
 namespace actformer::ego {
 namespace {
@@ -95,6 +103,43 @@ TEST(PsaFusion, EvidenceFarFromTheCellIsGatedOut) {
   const Eigen::Vector3f far(float(grid.cell_center_x(1)) + 20, float(grid.cell_center_y(1)), 0.8f);
   fusion.add({1, geometry::Mat4::Identity(), {5}, {1.f}, {1}, car_sample(1.f, far)});
   EXPECT_LT(fusion.fuse()[5].objectness[0], 1e-6);
+}
+
+// The ego's own cameras through a network: maps of the own model's C
+// channels (no embedding) must give the same semantic samples as the
+// semantic maps they were served from.
+TEST(OwnSamples, NetworkFeaturesAreDecodedWithTheOwnModel) {
+  const features::FeatureModel model = *features::load_feature_model();
+  const geometry::BevGridSpec grid = testing::grid_50();
+  const geometry::Mat4 world_T_ego = geometry::Mat4::Identity();
+  testing::FakeSensors sensors(0, world_T_ego, model);
+  FrameState semantic;
+  semantic.own = *sensors.capture({0, 0, false});
+  for (const vehicle::CameraFeatures& cam : semantic.own.cameras) {
+    semantic.own_selections.push_back(score_camera(grid, PartnerCamera{0, 0, cam.camera_id, cam.camera, world_T_ego}, world_T_ego, nullptr));
+  }
+  FrameState network = semantic;
+  for (vehicle::CameraFeatures& cam : network.own.cameras) {
+    sampling::FeatureMap served(model.channels(), cam.map.height, cam.map.width);
+    for (int y = 0; y < cam.map.height; ++y) {
+      for (int x = 0; x < cam.map.width; ++x) {
+        Eigen::Map<Eigen::VectorXf>(served.pixel(x, y), model.channels()) =
+            *model.embedding * Eigen::Map<const Eigen::VectorXf>(cam.map.pixel(x, y), features::kSemanticChannels);
+      }
+    }
+    cam.map = std::move(served);
+    cam.embedding = nullptr;
+  }
+  const std::vector<CameraSamples> want = own_samples(grid, semantic, model), got = own_samples(grid, network, model);
+  ASSERT_FALSE(want.empty());
+  ASSERT_EQ(got.size(), want.size()) << "network maps were skipped";
+  for (std::size_t c = 0; c < want.size(); ++c) {
+    ASSERT_EQ(got[c].semantic.size(), want[c].semantic.size());
+    for (std::size_t i = 0; i < want[c].semantic.size(); ++i) ASSERT_NEAR(got[c].semantic[i], want[c].semantic[i], 1e-4) << c << " " << i;
+  }
+  // Maps of another channel count are not the own model's: skipped.
+  for (vehicle::CameraFeatures& cam : network.own.cameras) cam.map = sampling::FeatureMap(32, cam.map.height, cam.map.width);
+  EXPECT_TRUE(own_samples(grid, network, model).empty());
 }
 
 }  // namespace

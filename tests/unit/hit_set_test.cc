@@ -1,11 +1,13 @@
 // Frustum-rasterized R_hit equals brute force on 1,000 random rigs (random
-// poses, FOVs 30-120 degrees, BEV sizes 50x50 to 200x200) and tests no cell
-// farther than two cells from where the exact frustum reaches; both agree
-// with hand-computed cases.
+// poses, FOVs 30-120 degrees, BEV sizes 50x50 to 200x200) and tests no more
+// cells than the exact frustum implies (plus its margin); both agree with
+// hand-computed cases.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <random>
 
 #include "common/geometry/hit_set.h"
@@ -14,35 +16,43 @@
 namespace actformer::geometry {
 namespace {
 
-// The cells the exact frustum reaches: any of a 3 x 3 lattice over the
-// cell, at any pillar height, projects validly.
-std::vector<uint8_t> cells_the_frustum_reaches(const BevGridSpec& grid, const CameraProjector& projector) {
-  std::vector<uint8_t> reached(static_cast<std::size_t>(grid.num_cells()), 0);
-  for (int cell = 0; cell < grid.num_cells(); ++cell) {
-    const int row = cell / grid.cols, col = cell % grid.cols;
-    for (int ref = 0; ref < grid.n_ref && !reached[cell]; ++ref) {
-      for (int k = 0; k < 9 && !reached[cell]; ++k) {
-        const double x = grid.x_min + (col + (k % 3) / 2.0) * grid.dx(), y = grid.y_min + (row + (k / 3) / 2.0) * grid.dy();
-        reached[cell] = projector.project({x, y, grid.pillar_height(ref)}).valid;
+// The cells the raster may test, from the exact frustum: per grid row, on
+// the line through its cell centres at each pillar height, the interval of
+// x where a point projects validly (depth > kMinDepth, 0 < u < width,
+// 0 < v < height; each linear in x once multiplied by the depth), as cells,
+// widened by the raster's one-cell margin and one more for its slack.
+std::size_t cells_the_frustum_implies(const BevGridSpec& grid, const CameraProjector& projector) {
+  const Mat4& m = projector.camera_T_ego();
+  const PinholeCamera& cam = projector.camera();
+  std::size_t total = 0;
+  for (int row = 0; row < grid.rows; ++row) {
+    const double y = grid.cell_center_y(row);
+    int first = grid.cols, last = -1;
+    for (int ref = 0; ref < grid.n_ref; ++ref) {
+      const double z = grid.pillar_height(ref);
+      // Camera coordinates along the line: c(x) = slope * x + offset.
+      const Eigen::Vector3d slope = m.block<3, 1>(0, 0), offset = m.block<3, 1>(0, 1) * y + m.block<3, 1>(0, 2) * z + m.block<3, 1>(0, 3);
+      // Each condition as  k * x + c > 0.
+      const std::array<std::pair<double, double>, 5> conditions = {{
+          {slope.z(), offset.z() - kMinDepth},
+          {cam.fx * slope.x() + cam.cx * slope.z(), cam.fx * offset.x() + cam.cx * offset.z()},
+          {(cam.width - cam.cx) * slope.z() - cam.fx * slope.x(), (cam.width - cam.cx) * offset.z() - cam.fx * offset.x()},
+          {cam.fy * slope.y() + cam.cy * slope.z(), cam.fy * offset.y() + cam.cy * offset.z()},
+          {(cam.height - cam.cy) * slope.z() - cam.fy * slope.y(), (cam.height - cam.cy) * offset.z() - cam.fy * offset.y()},
+      }};
+      double lo = grid.cell_center_x(0), hi = grid.cell_center_x(grid.cols - 1);
+      for (const auto& [k, c] : conditions) {
+        if (k > 0) lo = std::max(lo, -c / k);
+        else if (k < 0) hi = std::min(hi, -c / k);
+        else if (c <= 0) hi = lo - 1;
       }
+      if (!(lo <= hi)) continue;
+      first = std::min(first, std::max(0, static_cast<int>(std::floor((lo - grid.x_min) / grid.dx() - 0.5)) - 2));
+      last = std::max(last, std::min(grid.cols - 1, static_cast<int>(std::ceil((hi - grid.x_min) / grid.dx() - 0.5)) + 2));
     }
+    if (last >= first) total += static_cast<std::size_t>(last - first + 1);
   }
-  return reached;
-}
-
-// The cells within Chebyshev distance `margin` of a marked one: a tight
-// bound on what the raster may test (the raster's one-cell margin, plus one
-// for a footprint sliver between lattice points).
-std::size_t cells_near(const BevGridSpec& grid, const std::vector<uint8_t>& marked, int margin) {
-  std::vector<uint8_t> near(marked.size(), 0);
-  for (int cell = 0; cell < grid.num_cells(); ++cell) {
-    if (!marked[cell]) continue;
-    const int row = cell / grid.cols, col = cell % grid.cols;
-    for (int r = std::max(0, row - margin); r <= std::min(grid.rows - 1, row + margin); ++r) {
-      for (int c = std::max(0, col - margin); c <= std::min(grid.cols - 1, col + margin); ++c) near[r * grid.cols + c] = 1;
-    }
-  }
-  return static_cast<std::size_t>(std::count(near.begin(), near.end(), 1));
+  return total;
 }
 
 TEST(HitSet, FrustumRasterEqualsBruteForceOnRandomRigs) {
@@ -63,8 +73,8 @@ TEST(HitSet, FrustumRasterEqualsBruteForceOnRandomRigs) {
     ASSERT_TRUE(fast.is_ok() && brute.is_ok());
     ASSERT_EQ(fast->cells, brute->cells) << "rig " << i;
     ASSERT_EQ(fast->ref_valid, brute->ref_valid) << "rig " << i;
-    ASSERT_LE(fast->cells_tested, cells_near(grid, cells_the_frustum_reaches(grid, *projector), 2))
-        << "rig " << i << ": the raster tests cells far beyond the frustum";
+    ASSERT_LE(fast->cells_tested, cells_the_frustum_implies(grid, *projector))
+        << "rig " << i << ": the raster tests cells beyond the frustum";
     nonempty += !brute->cells.empty();
     tested += fast->cells_tested;
     total += brute->cells_tested;
