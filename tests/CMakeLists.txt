@@ -59,7 +59,7 @@ actformer_test(actformer_agent_tests
 # The ego: selection, fusion, and the protocol over the in-process bus with
 # fake sensors (no simulator linked).
 actformer_test(actformer_ego_tests
-  SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc
+  SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc
   LIBS actformer_ego actformer_agent)
 
 # End to end: the launcher over real Fast DDS, alone on the machine.

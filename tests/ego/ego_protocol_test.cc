@@ -4,102 +4,10 @@
 // most the pose deadline plus that; garbage is rejected by reason and the
 // frame still completes.
 
-#include <gtest/gtest.h>
-
-#include "agent/agent_node.h"
-#include "common/pubsub/inproc/inproc_bus.h"
-#include "ego/ego_node.h"
-#include "tests/support/fake_vehicle.h"
-#include "tests/support/wire_helpers.h"
+#include "tests/ego/ego_protocol_fixture.h"
 
 namespace actformer::ego {
 namespace {
-
-using testing::FakeSensors;
-using testing::pose_at;
-
-// The partners stand 12 m ahead and 12 m to the left of the ego.
-geometry::Mat4 vehicle_pose(uint32_t id) { return id == 0 ? pose_at(3, 4, 0.2) : id == 1 ? pose_at(15, 4, 1.0) : pose_at(3, 16, -2.0); }
-
-class EgoProtocol : public ::testing::Test {
- protected:
-  void SetUp() override {
-    model_ = *features::load_feature_model();
-    ego_sensors_ = std::make_shared<FakeSensors>(0, vehicle_pose(0), model_);
-    ego_ = make_ego(ego_bus_, base_options());
-    ASSERT_TRUE(ego_);
-  }
-
-  EgoOptions base_options() {
-    EgoOptions options;
-    options.partners = {1, 2};
-    options.grid = testing::grid_50();
-    options.model = model_;
-    options.mode = Mode::kAllHit;
-    options.pose_deadline_ms = 100;
-    options.frame_deadline_ms = 80;
-    options.now_ns = [this] { return now_ns_; };
-    return options;
-  }
-
-  std::unique_ptr<EgoNode> make_ego(pubsub::Bus& bus, EgoOptions options) {
-    auto ego = EgoNode::create(bus, std::move(options), ego_sensors_);
-    EXPECT_TRUE(ego.is_ok()) << ego.status().message();
-    return ego.is_ok() ? std::move(ego).value() : nullptr;
-  }
-
- public:
-  std::unique_ptr<agent::AgentNode> make_agent(pubsub::Bus& bus, uint32_t id) { return make_agent(bus, id, model_); }
-  // An agent whose features follow `model`, which it advertises.
-  std::unique_ptr<agent::AgentNode> make_agent(pubsub::Bus& bus, uint32_t id, const features::FeatureModel& model) {
-    agent::AgentOptions options;
-    options.agent_id = id;
-    options.feature_model = model.name();
-    options.feature_model_digest = model.digest;
-    auto node = agent::AgentNode::create(bus, options, std::make_shared<FakeSensors>(id, vehicle_pose(id), model));
-    EXPECT_TRUE(node.is_ok());
-    agents_.push_back(node->get());
-    return std::move(node).value();
-  }
-
- protected:
-  // Ticks every agent, then the ego, with one frame; lets time pass in 1 ms
-  // steps until the ego is done; returns the simulated milliseconds that took.
-  double run_frame() {
-    const int64_t start = now_ns_;
-    const vehicle::FrameTick tick{frame_, static_cast<uint64_t>(frame_) * 200'000'000ull, false};
-    for (agent::AgentNode* a : agents_) a->on_frame(tick);
-    for (auto& hub : private_hubs_) hub->drain();
-    hub_->drain();
-    ego_->on_frame(tick);
-    hub_->drain();
-    for (int step = 0; step < 1000 && !ego_->idle(); ++step) {
-      now_ns_ += 1'000'000;
-      ego_->tick();
-      hub_->drain();
-    }
-    EXPECT_TRUE(ego_->idle()) << "the frame never completed";
-    ++frame_;
-    return (now_ns_ - start) / 1e6;
-  }
-
-  std::string outcome_of(uint32_t agent) const {
-    for (const auto& p : ego_->last_record().partners()) {
-      if (p.agent_id() == agent) return p.outcome();
-    }
-    return "missing";
-  }
-
-  features::FeatureModel model_;
-  std::shared_ptr<FakeSensors> ego_sensors_;
-  int64_t now_ns_ = 1'000'000'000;
-  uint64_t frame_ = 0;
-  std::shared_ptr<pubsub::InProcessHub> hub_ = std::make_shared<pubsub::InProcessHub>();
-  pubsub::InProcessBus ego_bus_{"ego_0", hub_}, agent1_bus_{"agent_1", hub_};
-  std::vector<agent::AgentNode*> agents_;  // ticked by run_frame
-  std::vector<std::shared_ptr<pubsub::InProcessHub>> private_hubs_;  // drained after the agents' ticks
-  std::unique_ptr<EgoNode> ego_;
-};
 
 TEST_F(EgoProtocol, MlpSelectorDrivesActiveRequests) {
   EgoOptions options = base_options();
@@ -123,67 +31,6 @@ TEST_F(EgoProtocol, MlpSelectorDrivesActiveRequests) {
   options.mlp = selection::ActiveMlp::random(100, 64, 32, true, 21);  // query_dim must equal the model's channels
   EXPECT_FALSE(EgoNode::create(mlp_ego_bus, options, ego_sensors_).is_ok());
   ego_.reset();  // before mlp_ego_bus goes
-}
-
-features::FeatureModel other_model() {
-  config::FeatureModel config;
-  config.set_name("other");
-  config.set_channels(32);
-  config.set_embedding_seed(11);
-  return *features::make_feature_model(config, "test");
-}
-
-TEST_F(EgoProtocol, APartnerIsDecodedWithTheModelItAdvertises) {
-  const features::FeatureModel other = other_model();
-  ASSERT_NE(other.digest, model_.digest);
-  EgoOptions options = base_options();
-  options.partner_models = {other};
-  pubsub::InProcessBus ego_bus{"ego_0", hub_}, agent2_bus{"agent_2", hub_};
-  ego_.reset();  // one ego on the hub
-  ego_ = make_ego(ego_bus, options);
-  auto a1 = make_agent(agent1_bus_, 1);
-  auto a2 = make_agent(agent2_bus, 2, other);  // 32 channels, another embedding
-  run_frame();
-  EXPECT_EQ(outcome_of(1), "ok");
-  EXPECT_EQ(outcome_of(2), "ok") << "agent 2's 32-channel features were not decoded with its model";
-  EXPECT_EQ(ego_->counters().partner_outcomes.count("feature_model_mismatch"), 0u);
-  ego_.reset();  // before ego_bus goes
-}
-
-TEST_F(EgoProtocol, APartnerWhoseModelTheEgoLacksIsRefusedByReason) {
-  // The ego's own model's name, another embedding: the digest tells them apart.
-  config::FeatureModel config;
-  config.set_embedding_seed(8);
-  const features::FeatureModel impostor = *features::make_feature_model(config, "test");
-  ASSERT_EQ(impostor.name(), model_.name());
-  ASSERT_NE(impostor.digest, model_.digest);
-  pubsub::InProcessBus agent2_bus{"agent_2", hub_};
-  auto a1 = make_agent(agent1_bus_, 1);
-  auto a2 = make_agent(agent2_bus, 2, impostor);
-  run_frame();
-  EXPECT_EQ(outcome_of(1), "ok");
-  EXPECT_EQ(outcome_of(2), "no_pose") << "features of another embedding were decoded with the ego's";
-  EXPECT_GE(ego_->counters().partner_outcomes.at("feature_model_mismatch"), 1u);
-}
-
-TEST_F(EgoProtocol, SingleModeAsksNobodyWhilePartnersArePresent) {
-  // The end-to-end run starts no agents in single mode, so its zero bytes
-  // prove nothing; here the partners are up and announcing.
-  pubsub::InProcessBus agent2_bus{"agent_2", hub_};
-  auto a1 = make_agent(agent1_bus_, 1);
-  auto a2 = make_agent(agent2_bus, 2);
-  run_frame();  // the all_hit ego of the fixture: the control
-  const uint64_t asked = a1->counters().requests + a2->counters().requests;
-  ASSERT_GT(asked, 0u);
-  EgoOptions options = base_options();
-  options.mode = Mode::kSingle;
-  pubsub::InProcessBus single_bus{"ego_0", hub_};
-  ego_.reset();
-  ego_ = make_ego(single_bus, options);
-  for (int f = 0; f < 3; ++f) run_frame();
-  EXPECT_EQ(a1->counters().requests + a2->counters().requests, asked) << "single mode sent requests";
-  EXPECT_EQ(ego_->last_record().n_act_partners(), 0u);
-  ego_.reset();  // before single_bus goes
 }
 
 TEST_F(EgoProtocol, BothPartnersAnswerWithoutWaitingForDeadlines) {
@@ -386,34 +233,6 @@ TEST_F(EgoProtocol, ForgedFarFuturePosesDoNotSilenceAPartner) {
     EXPECT_EQ(outcome_of(1), "ok") << "frame " << f << " after the forgery";
     EXPECT_EQ(outcome_of(2), "ok");
   }
-}
-
-TEST_F(EgoProtocol, PosesAndResponsesWrittenUnderAnotherAgentsIdAreDropped) {
-  // agent_1's node writes as agent 2: a pose that would be rejected as bad
-  // if read, and an error response that would be taken if read, written
-  // before agent 2 answers (its subscription comes first).
-  pubsub::InProcessBus mallory{"agent_1", hub_}, agent2_bus{"agent_2", hub_};
-  auto forged_responses = *mallory.publisher(pubsub::topics::feature_response_for(0));
-  auto forged_poses = *mallory.publisher(pubsub::topics::kAgentPose);
-  auto eavesdrop = *mallory.subscribe(pubsub::topics::query_request_for(2), [&](const msg::QueryRequest& q, const pubsub::SampleInfo&) {
-    msg::FeatureResponse r;
-    r.agent_id(2);
-    r.request_id(q.request_id());
-    r.frame_id(q.frame_id());
-    r.status(msg::RESPONSE_FRAME_EVICTED);
-    (void)forged_responses.write(r);
-  });
-  auto a1 = make_agent(agent1_bus_, 1);
-  auto a2 = make_agent(agent2_bus, 2);
-  msg::AgentPose bad;
-  bad.agent_id(2);
-  bad.frame_id(frame_);
-  ASSERT_TRUE(forged_poses.write(bad).is_ok());
-  run_frame();
-  EXPECT_EQ(outcome_of(2), "ok") << "a response written by agent_1 was taken for agent 2's";
-  EXPECT_EQ(outcome_of(1), "ok");
-  EXPECT_EQ(ego_->counters().partner_outcomes.count("bad_pose"), 0u) << "a pose written by agent_1 was read as agent 2's";
-  EXPECT_EQ(ego_->counters().forged_samples, 2u);
 }
 
 TEST_F(EgoProtocol, PartnersContributeAgainRightAfterAWorldRestart) {
