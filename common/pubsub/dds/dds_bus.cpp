@@ -17,11 +17,10 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <spdlog/spdlog.h>
 
 #include "common/pubsub/dds/dds_profiles.h"
 #include "common/pubsub/dds/peer_identity.h"
-
-#include <spdlog/spdlog.h>
 
 namespace actformer::pubsub {
 namespace dds = eprosima::fastdds::dds;
