@@ -1,5 +1,7 @@
 // Projection + R_hit for 5 cars x 6 cameras x 4 pillar points, at BEV 50x50
-// and 200x200: frustum-rasterized against brute force, in the same run.
+// and 200x200: the frustum raster deciding interior points by interval,
+// the same raster projecting every footprint point (the earlier method),
+// and brute force, in the same run.
 //
 //   build/bench/bench_hit_set --benchmark_counters_tabular=true
 
@@ -70,9 +72,11 @@ void run(benchmark::State& state, HitFunction hits_of) {
 }
 
 void BM_HitSetFrustum(benchmark::State& state) { run(state, compute_camera_hits); }
+void BM_HitSetFrustumProjectingFootprint(benchmark::State& state) { run(state, compute_camera_hits_projecting_footprint); }
 void BM_HitSetBruteForce(benchmark::State& state) { run(state, compute_camera_hits_brute_force); }
 
 BENCHMARK(BM_HitSetFrustum)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HitSetFrustumProjectingFootprint)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_HitSetBruteForce)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

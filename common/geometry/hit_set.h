@@ -4,9 +4,11 @@
 //
 // compute_camera_hits rasterizes the camera's footprint (its open frustum
 // cut by each pillar-height plane, a convex region, row by row over the
-// grid) and runs the exact projection test only on cells inside it (plus a
-// one-cell margin). The result is identical to compute_camera_hits_brute_force,
-// which tests every cell.
+// grid). On each row's centre line and pillar height the frustum is an
+// interval of x: a pillar point well inside it is valid and one outside it
+// is not, without projecting; only points within a rounding slack of an
+// edge get the exact projection test. The result is identical to
+// compute_camera_hits_brute_force, which projects every point.
 
 #include <cstdint>
 #include <vector>
@@ -19,7 +21,8 @@ namespace actformer::geometry {
 struct CameraHits {
   std::vector<uint32_t> cells;     // query indices in R_hit, ascending
   std::vector<uint8_t> ref_valid;  // per entry of `cells`: bit j set iff ref point j is valid
-  // Cells whose projection was evaluated (the footprint; all cells for brute force).
+  // Cells with at least one pillar point projected exactly (those near a
+  // frustum edge; every cell for brute force).
   std::size_t cells_tested = 0;
 
   std::size_t num_valid_points() const;
@@ -29,5 +32,8 @@ struct CameraHits {
 // The grid must be valid (BevGridSpec::validate); checked, error otherwise.
 Result<CameraHits> compute_camera_hits(const BevGridSpec& grid, const CameraProjector& projector);
 Result<CameraHits> compute_camera_hits_brute_force(const BevGridSpec& grid, const CameraProjector& projector);
+// The same raster projecting every point of every footprint cell (the
+// earlier method; bench_hit_set compares the three).
+Result<CameraHits> compute_camera_hits_projecting_footprint(const BevGridSpec& grid, const CameraProjector& projector);
 
 }  // namespace actformer::geometry

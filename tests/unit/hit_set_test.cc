@@ -73,6 +73,9 @@ TEST(HitSet, FrustumRasterEqualsBruteForceOnRandomRigs) {
     ASSERT_TRUE(fast.is_ok() && brute.is_ok());
     ASSERT_EQ(fast->cells, brute->cells) << "rig " << i;
     ASSERT_EQ(fast->ref_valid, brute->ref_valid) << "rig " << i;
+    auto footprint = compute_camera_hits_projecting_footprint(grid, *projector);
+    ASSERT_TRUE(footprint.is_ok() && *footprint == *brute) << "rig " << i;
+    ASSERT_LE(fast->cells_tested, footprint->cells_tested) << "rig " << i;
     ASSERT_LE(fast->cells_tested, cells_the_frustum_implies(grid, *projector))
         << "rig " << i << ": the raster tests cells beyond the frustum";
     nonempty += !brute->cells.empty();
