@@ -1,6 +1,5 @@
 #include "ego/frame_outputs.h"
 
-#include <algorithm>
 #include <chrono>
 
 #include <Eigen/Core>
@@ -11,20 +10,6 @@
 #include "common/sampling/pillar_samples.h"
 
 namespace actformer::ego {
-
-namespace {
-
-// Semantic channels of one sampled point of `cam`'s map (map.channels values at `point`).
-void to_semantic(const vehicle::CameraFeatures& cam, const features::FeatureModel& own_model, const float* point, float* semantic) {
-  if (cam.map.channels == features::kSemanticChannels) {
-    std::copy(point, point + features::kSemanticChannels, semantic);
-    return;
-  }
-  Eigen::Map<Eigen::VectorXf>(semantic, features::kSemanticChannels) =
-      own_model.embedding->transpose() * Eigen::Map<const Eigen::VectorXf>(point, cam.map.channels);
-}
-
-}  // namespace
 
 std::vector<CameraSamples> own_samples(const geometry::BevGridSpec& grid, const FrameState& f, const features::FeatureModel& own_model) {
   std::vector<CameraSamples> out;
@@ -40,10 +25,16 @@ std::vector<CameraSamples> own_samples(const geometry::BevGridSpec& grid, const 
     CameraSamples samples{0, geometry::inverse_rigid(projector->camera_T_ego()), sel.hits.cells,
                           std::vector<float>(sel.hits.cells.size(), 1.f), sel.hits.ref_valid, {}};
     samples.semantic.resize(points.points.size() * features::kSemanticChannels);
-    std::vector<float> point(static_cast<std::size_t>(cam.map.channels));
+    // Semantic maps are sampled in place; a network's maps into a scratch
+    // point that the own model's decoder turns into semantic channels.
+    std::vector<float> point(semantic ? 0 : static_cast<std::size_t>(cam.map.channels));
     for (std::size_t p = 0; p < points.points.size(); ++p) {
-      sampler->sample(points.points[p].x(), points.points[p].y(), point.data());
-      to_semantic(cam, own_model, point.data(), &samples.semantic[p * features::kSemanticChannels]);
+      float* out_point = &samples.semantic[p * features::kSemanticChannels];
+      sampler->sample(points.points[p].x(), points.points[p].y(), semantic ? out_point : point.data());
+      if (!semantic) {
+        Eigen::Map<Eigen::VectorXf>(out_point, features::kSemanticChannels) =
+            own_model.embedding->transpose() * Eigen::Map<const Eigen::VectorXf>(point.data(), cam.map.channels);
+      }
     }
     out.push_back(std::move(samples));
   }

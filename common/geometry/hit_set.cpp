@@ -144,7 +144,7 @@ Result<CameraHits> raster(const BevGridSpec& grid, const CameraProjector& projec
   std::array<RowSpan, kMaxRefPoints> spans;
   for (int h = 0; h < grid.rows; ++h) {
     const double y = grid.cell_center_y(h);
-    int w_begin = grid.cols, w_end = -1;  // hull over the pillar heights, inclusive
+    int w_begin = grid.cols, w_end = -1;  // hull of the maybe ranges over the pillar heights, inclusive
     for (int ref = 0; ref < grid.n_ref; ++ref) {
       RowSpan& span = spans[ref];
       span = RowSpan{};
@@ -155,14 +155,16 @@ Result<CameraHits> raster(const BevGridSpec& grid, const CameraProjector& projec
       if (row_interval(planes, y, grid.pillar_height(ref), -1.0, inner_lo, inner_hi)) {
         columns_within(grid, inner_lo, inner_hi, true, span.sure_first, span.sure_last);
       }
-      const double w_lo = (lo - grid.x_min) / grid.dx() - 0.5, w_hi = (hi - grid.x_min) / grid.dx() - 0.5;
-      w_begin = std::min(w_begin, std::max(0, static_cast<int>(std::floor(w_lo)) - 1));
-      w_end = std::max(w_end, std::min(grid.cols - 1, static_cast<int>(std::ceil(w_hi)) + 1));
+      if (span.maybe_first > span.maybe_last) continue;
+      w_begin = std::min(w_begin, span.maybe_first);
+      w_end = std::max(w_end, span.maybe_last);
     }
-    for (int w = w_begin; w <= w_end; ++w) {
-      if (decide_interior) decide_cell(grid, projector, spans, h, w, hits);
-      else test_cell(grid, projector, h * grid.cols + w, hits);
+    if (w_begin > w_end) continue;
+    if (!decide_interior) {  // the earlier raster's one-cell margin
+      for (int w = std::max(0, w_begin - 1); w <= std::min(grid.cols - 1, w_end + 1); ++w) test_cell(grid, projector, h * grid.cols + w, hits);
+      continue;
     }
+    for (int w = w_begin; w <= w_end; ++w) decide_cell(grid, projector, spans, h, w, hits);
   }
   return hits;
 }

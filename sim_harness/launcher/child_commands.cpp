@@ -12,6 +12,7 @@
 #include <google/protobuf/text_format.h>
 
 #include "common/core/whole_file.h"
+#include "common/pubsub/messages.h"
 #include "sim_harness/launcher/child_set.h"
 
 namespace actformer::launcher {
@@ -85,8 +86,8 @@ int agent_count(const RunSpec& spec) {
 
 Status check_identities(const RunSpec& spec, const std::string& watcher) {
   if (spec.transport.security_dir.empty()) return Status::ok();
-  std::vector<std::string> nodes = {"world", "ego_0", watcher};
-  for (int k = 1; k <= agent_count(spec); ++k) nodes.push_back("agent_" + std::to_string(k));
+  std::vector<std::string> nodes = {"world", pubsub::ego_node_name(0), watcher};
+  for (int k = 1; k <= agent_count(spec); ++k) nodes.push_back(pubsub::agent_node_name(static_cast<uint32_t>(k)));
   for (const std::string& node : nodes) {
     if (auto files = pubsub::security_files(spec.transport.security_dir, node); !files.is_ok()) return files.status();
   }

@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 
@@ -15,6 +14,7 @@
 #include "common/config/record_io.h"
 #include "common/process/child_process.h"
 #include "sim_harness/launcher/fault_report.h"
+#include "tests/support/make_certs.h"
 #include "tests/support/slurp.h"
 
 namespace actformer {
@@ -47,10 +47,7 @@ SecureLaunch launch(const std::string& name, const std::string& domain, const st
 
 std::string make_certs(const std::string& name, int agents) {
   const std::string dir = ::testing::TempDir() + "/secure_certs_" + name;
-  std::filesystem::remove_all(dir);
-  const std::string command = std::string(ACTFORMER_SOURCE_DIR) + "/scripts/make-certs " + dir + " --agents " +
-                              std::to_string(agents) + " > " + dir + ".log 2>&1";
-  return std::system(command.c_str()) == 0 ? dir : "";
+  return testing::make_certs(dir, "--agents " + std::to_string(agents)) ? dir : "";
 }
 
 TEST(SecureRun, FusesExactlyWhatThePlainRunFuses) {

@@ -10,7 +10,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -18,6 +17,7 @@
 
 #include "common/pubsub/dds/dds_bus.h"
 #include "common/pubsub/messages.h"
+#include "tests/support/make_certs.h"
 
 namespace actformer::pubsub {
 namespace {
@@ -40,12 +40,7 @@ class DdsSecurity : public ::testing::Test {
   static std::string folder(const std::string& name) {
     return ::testing::TempDir() + "/security_" + std::to_string(::getpid()) + "_" + name;
   }
-  static bool make(const std::string& name, const std::string& options) {
-    const std::string dir = folder(name);
-    std::filesystem::remove_all(dir);
-    const std::string command = std::string(ACTFORMER_SOURCE_DIR) + "/scripts/make-certs " + dir + " " + options + " > " + dir + ".log 2>&1";
-    return std::system(command.c_str()) == 0;
-  }
+  static bool make(const std::string& name, const std::string& options) { return testing::make_certs(folder(name), options); }
   static std::string certs() { return folder("certs"); }
 
   static TransportConfig config(const std::string& security_dir) {

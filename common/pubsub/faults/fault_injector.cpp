@@ -1,7 +1,5 @@
 #include "common/pubsub/faults/fault_injector.h"
 
-#include "common/pubsub/faults/rtps_payload.h"
-
 #include <csignal>
 
 #include <spdlog/spdlog.h>
