@@ -7,6 +7,7 @@ add_library(actformer_common STATIC
   geometry/bev_grid.cpp
   geometry/projection.cpp
   geometry/hit_set.cpp
+  geometry/frustum_rows.cpp
   sampling/bilinear_sampler.cpp
   sampling/pillar_samples.cpp
   codec/mask_codec.cpp

@@ -2,12 +2,12 @@
 // R_hit per camera (docs/CONVENTIONS.md): the BEV queries with at least one
 // valid pillar point in a camera, and which of their points are valid.
 //
-// compute_camera_hits rasterizes the camera's footprint (its open frustum
-// cut by each pillar-height plane, a convex region, row by row over the
-// grid). On each row's centre line and pillar height the frustum is an
-// interval of x: a pillar point well inside it is valid and one outside it
-// is not, without projecting; only points within a rounding slack of an
-// edge get the exact projection test. The result is identical to
+// compute_camera_hits rasterizes the camera's footprint row by row
+// (FrustumRows: on each row's centre line and pillar height the frustum is
+// an interval of x). A pillar point well inside it is valid and one outside
+// it is not, without projecting; runs of columns decided alike are appended
+// whole, and only points within a rounding slack of an edge get the exact
+// projection test. The result is identical to
 // compute_camera_hits_brute_force, which projects every point.
 
 #include <cstdint>

@@ -86,6 +86,30 @@ TEST(HitSet, FrustumRasterEqualsBruteForceOnRandomRigs) {
   EXPECT_LT(tested, total / 2) << "the raster should skip most cells";
 }
 
+// A camera whose side planes run through cell centres (half-FOV 45 degrees
+// on a symmetric grid: |y| = x), the principal point moved 1e-9 px so the
+// points on one edge project just inside the image (u = 1e-9) and those on
+// the other just outside: intervals cannot decide them, they must be
+// projected, and the result still equals brute force.
+TEST(HitSet, PointsOnAFrustumEdgeAreProjected) {
+  PinholeCamera cam;
+  cam.width = cam.height = 200;
+  cam.fx = cam.fy = 100;
+  cam.cx = 100 + 1e-9;
+  cam.cy = 100;
+  cam.vehicle_T_camera = camera_mount({0, 0, 1.5}, 0.0);
+  BevGridSpec grid;
+  grid.rows = grid.cols = 50;
+  auto projector = CameraProjector::create(cam, Mat4::Identity(), Mat4::Identity());
+  ASSERT_TRUE(projector.is_ok());
+  auto fast = compute_camera_hits(grid, *projector);
+  auto brute = compute_camera_hits_brute_force(grid, *projector);
+  ASSERT_TRUE(fast.is_ok() && brute.is_ok());
+  EXPECT_EQ(*fast, *brute);
+  EXPECT_GE(fast->cells_tested, 25u) << "the diagonal cells sit on an edge and must be projected";
+  EXPECT_LT(fast->cells_tested, brute->cells.size() / 4);
+}
+
 // Hand-computed: a camera 1.5 m above the ego origin, looking along +x,
 // half-FOV atan(100 / 120) = 39.8 degrees. A cell is hit iff it is ahead
 // and its bearing |atan(y / x)| is below that.
