@@ -45,8 +45,9 @@ void AgentNode::on_frame(const vehicle::FrameTick& tick) {
 }
 
 void AgentNode::on_request(const msg::QueryRequest& request) {
-  if (!serving_) return serve(request);
-  serving_->post([this, request] { serve(request); });
+  const Stopwatch received;
+  if (!serving_) return serve(request, received);
+  serving_->post([this, request, received] { serve(request, received); });
 }
 
 void AgentNode::perceive(const vehicle::FrameTick& tick) {
@@ -61,13 +62,16 @@ void AgentNode::perceive(const vehicle::FrameTick& tick) {
     ring_.push(frame);
     ++counters_.frames;
     announce(frame->frame_id);
+    Stopwatch publish;
     if (Status s = pose_writer_->write(pose_message(*frame)); !s.is_ok()) spdlog::warn("agent {}: {}", options_.agent_id, s.message());
+    note_pose_publish(frame->frame_id, publish.elapsed());
     if (tick.last_frame) saw_last_frame_ = true;
   });
 }
 
-void AgentNode::serve(const msg::QueryRequest& request) {
+void AgentNode::serve(const msg::QueryRequest& request, Stopwatch since_received) {
   guarded("agent request", counters_.handler_exceptions, [&] {
+    const double queue_ms = since_received.lap();
     ++counters_.requests;
     if (!announced(request.frame_id())) {
       if (counters_.stale_requests++ < 3) {
@@ -76,11 +80,34 @@ void AgentNode::serve(const msg::QueryRequest& request) {
       }
       return;
     }
-    const msg::FeatureResponse response = server_.serve(request, ring_);
+    msg::FeatureResponse response = server_.serve(request, ring_);
+    response.timing(timing_of(request.frame_id(), queue_ms, since_received.elapsed()));
     pubsub::Publisher<msg::FeatureResponse>* writer = response_writer(request.ego_id());
     if (writer == nullptr) return;
     if (Status s = writer->write(response); !s.is_ok()) spdlog::warn("agent {}: {}", options_.agent_id, s.message());
   });
+}
+
+msg::AgentTiming AgentNode::timing_of(uint64_t frame_id, double queue_ms, double serve_ms) const {
+  msg::AgentTiming timing;
+  if (const auto frame = ring_.find(frame_id)) {
+    timing.render_ms(static_cast<float>(frame->timing.render_ms));
+    timing.backbone_ms(static_cast<float>(frame->timing.backbone_ms));
+  }
+  {
+    std::lock_guard lock(pose_publish_mutex_);
+    if (const auto it = pose_publish_ms_.find(frame_id); it != pose_publish_ms_.end()) timing.pose_publish_ms(static_cast<float>(it->second));
+  }
+  timing.queue_ms(static_cast<float>(queue_ms));
+  timing.serve_ms(static_cast<float>(serve_ms));
+  return timing;
+}
+
+void AgentNode::note_pose_publish(uint64_t frame_id, double ms) {
+  std::lock_guard lock(pose_publish_mutex_);
+  if (!pose_publish_ms_.empty() && frame_id <= pose_publish_ms_.rbegin()->first) pose_publish_ms_.clear();  // frames went back
+  pose_publish_ms_[frame_id] = ms;
+  while (pose_publish_ms_.size() > options_.ring_frames) pose_publish_ms_.erase(pose_publish_ms_.begin());
 }
 
 void AgentNode::announce(uint64_t frame_id) {

@@ -24,6 +24,7 @@
 #include <mutex>
 
 #include "agent/request_server.h"
+#include "common/core/stopwatch.h"
 #include "common/core/worker.h"
 #include "common/pubsub/bus.h"
 #include "common/pubsub/messages.h"
@@ -73,7 +74,10 @@ class AgentNode {
   AgentNode(pubsub::Bus& bus, AgentOptions options, std::shared_ptr<vehicle::SensorSource> sensors);
   Status open();
   void perceive(const vehicle::FrameTick& tick);
-  void serve(const msg::QueryRequest& request);
+  void serve(const msg::QueryRequest& request, Stopwatch since_received);
+  // The response's AgentTiming: the frame's capture times and pose write, the queue and serving times.
+  msg::AgentTiming timing_of(uint64_t frame_id, double queue_ms, double serve_ms) const;
+  void note_pose_publish(uint64_t frame_id, double ms);
   msg::AgentPose pose_message(const vehicle::FrameFeatures& frame) const;
   void announce(uint64_t frame_id);
   bool announced(uint64_t frame_id) const;
@@ -88,6 +92,8 @@ class AgentNode {
   std::atomic<bool> saw_last_frame_{false};
   mutable std::mutex announced_mutex_;
   std::optional<std::pair<uint64_t, uint64_t>> announced_;  // [first, last] frame announced since the frames last went back
+  mutable std::mutex pose_publish_mutex_;
+  std::map<uint64_t, double> pose_publish_ms_;  // by frame, the last ring_frames frames
 
   std::optional<pubsub::Publisher<msg::AgentPose>> pose_writer_;
   std::mutex response_mutex_;

@@ -6,6 +6,7 @@
 
 #include "common/codec/feature_codec.h"
 #include "common/codec/mask_codec.h"
+#include "common/codec/projection.h"
 #include "common/protocol/messages_io.h"
 #include "common/sampling/bilinear_sampler.h"
 #include "common/sampling/pillar_samples.h"
@@ -20,7 +21,17 @@ using protocol::response_status_name;
 
 msg::CameraFeatures encoded(const CameraFeatures& cam, msg::FeatureCodec codec, msg::PayloadLayout layout,
                             std::vector<uint8_t> validity, const std::vector<float>& map_vectors, std::size_t n) {
-  codec::EncodedFeatures enc = codec::encode_features(codec, cam.serve(map_vectors, n).data(), n, cam.served_channels());
+  std::vector<float> values;
+  int channels = cam.served_channels();
+  if (codec == msg::CODEC_PROJECTED) {  // checked by serve(): the camera has a projection
+    // P (E s) = (P E) s: straight from the map's channels, never through all C.
+    const Eigen::MatrixXf direct = cam.embedding ? Eigen::MatrixXf(*cam.projection * *cam.embedding) : *cam.projection;
+    values = codec::project(direct, map_vectors, n);
+    channels = static_cast<int>(cam.projection->rows());
+  } else {
+    values = cam.serve(map_vectors, n);
+  }
+  codec::EncodedFeatures enc = codec::encode_features(codec, values.data(), n, channels);
   msg::CameraFeatures out;
   out.camera_id(cam.camera_id);
   out.validity(std::move(validity));
@@ -96,13 +107,22 @@ msg::FeatureResponse RequestServer::serve(const msg::QueryRequest& request, cons
                      " points exceeds this agent's limit of " + std::to_string(limits_.max_cells) + " cells x " +
                      std::to_string(limits_.max_ref_points) + " points");
   }
-  if (static_cast<uint32_t>(request.codec()) > msg::CODEC_INT8) return error(request, msg::RESPONSE_BAD_REQUEST, "unknown feature codec");
+  if (static_cast<uint32_t>(request.codec()) > msg::CODEC_PROJECTED) {
+    return error(request, msg::RESPONSE_BAD_REQUEST, "unknown feature codec");
+  }
   const std::shared_ptr<const FrameFeatures> frame = ring.find(request.frame_id());
   if (!frame) {
     const auto span = ring.span();
     return error(request, msg::RESPONSE_FRAME_EVICTED,
                  "frame " + std::to_string(request.frame_id()) + " is not held" +
                      (span ? " (holding " + std::to_string(span->first) + ".." + std::to_string(span->second) + ")" : ""));
+  }
+  if (request.codec() == msg::CODEC_PROJECTED) {
+    for (const CameraFeatures& cam : frame->cameras) {
+      if (!cam.projection || cam.projection->cols() != cam.served_channels()) {
+        return error(request, msg::RESPONSE_BAD_REQUEST, "projected codec asked, but this agent's feature model has no projection");
+      }
+    }
   }
 
   msg::FeatureResponse response;

@@ -12,6 +12,7 @@ add_library(actformer_common STATIC
   sampling/pillar_samples.cpp
   codec/mask_codec.cpp
   codec/feature_codec.cpp
+  codec/projection.cpp
   protocol/messages_io.cpp
   accounting/wire_model.cpp
   accounting/bandwidth_meter.cpp

@@ -4,6 +4,7 @@
 add_library(actformer_ego STATIC
   bev_box.cpp
   selection.cpp
+  byte_budget.cpp
   psa_fusion.cpp
   detection_head.cpp
   pictures.cpp

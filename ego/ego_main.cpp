@@ -47,10 +47,24 @@ int main(int argc, char** argv) {
   app.add_option("--onnx", onnx_path, "ONNX network for --backbone onnx (its features follow --model)");
   app.add_option("--mode", mode, "single, all_hit, active or feature_map");
   app.add_option("--eps", options.eps, "selection threshold on I")->check(CLI::Range(1e-6, 0.999999));
-  app.add_option("--codec", codec, "fp32, fp16 or int8")->check(CLI::IsMember({"fp32", "fp16", "int8"}));
+  app.add_option("--codec", codec, "fp32, fp16, int8 or projected (the feature model's k-channel projection)")
+      ->check(CLI::IsMember({"fp32", "fp16", "int8", "projected"}));
   app.add_option("--reliable-range-m", options.reliable_range_m, "geometric prior: the ego trusts its own view up to this range");
   app.add_option("--max-cameras-per-cell", options.max_partner_cameras_per_cell, "active: ask at most this many partner cameras per cell")
       ->check(CLI::Range(1, 1000));
+  std::string byte_budget;
+  app.add_option("--byte-budget", byte_budget,
+                 "active: bytes each partner's response may cost per frame, or 'auto' to derive it from the link and the frame deadline")
+      ->check([](const std::string& v) {
+        if (v == "auto") return std::string();
+        try {
+          std::size_t used = 0;
+          const long long n = std::stoll(v, &used);
+          if (used == v.size() && n > 0) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "must be a positive byte count or 'auto', got '" + v + "'";
+      });
   app.add_option("--selector-weights", weights_path, "trained SelectorWeights (Protobuf); default: the geometric prior");
   app.add_option("--pose-deadline-ms", options.pose_deadline_ms, "wait this long for partners' poses");
   app.add_option("--max-partner-age-ms", options.max_partner_age_ms,
@@ -89,7 +103,12 @@ int main(int argc, char** argv) {
     }
     options.partner_models.push_back(std::move(partner).value());
   }
-  options.codec = codec == "fp32" ? msg::CODEC_FP32 : codec == "int8" ? msg::CODEC_INT8 : msg::CODEC_FP16;
+  if (byte_budget == "auto") options.budget.automatic = true;
+  else if (!byte_budget.empty()) options.budget.fixed_bytes = static_cast<std::size_t>(std::stoll(byte_budget));
+  options.codec = codec == "fp32"        ? msg::CODEC_FP32
+                  : codec == "int8"      ? msg::CODEC_INT8
+                  : codec == "projected" ? msg::CODEC_PROJECTED
+                                         : msg::CODEC_FP16;
   if (!weights_path.empty()) {
     config::SelectorWeights weights;
     auto bytes = config::read_config_file(weights_path);
@@ -184,6 +203,7 @@ int main(int argc, char** argv) {
                           {"gt_vehicles_visible", eval.ground_truth_count(grading::Category::kVehicle, true)},
                           {"partner_outcomes", ego->counters().partner_outcomes},
                           {"stray_responses", ego->counters().stray_responses},
+                          {"bad_agent_timing", ego->counters().bad_agent_timing},
                           {"forged_samples", ego->counters().forged_samples.load()},
                           {"bad_world_states", (*feed)->rejected()},
                           {"handler_exceptions", ego->counters().handler_exceptions.load()},

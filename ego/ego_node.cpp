@@ -5,6 +5,7 @@
 
 #include <chrono>
 
+#include "common/codec/feature_codec.h"
 #include "common/core/guarded.h"
 #include "common/protocol/messages_io.h"
 #include "ego/detection_head.h"
@@ -32,6 +33,25 @@ Result<Mode> parse_mode(const std::string& name) {
 
 namespace {
 
+bool plausible(const msg::AgentTiming& t) {
+  for (const float ms : {t.render_ms(), t.backbone_ms(), t.pose_publish_ms(), t.queue_ms(), t.serve_ms()}) {
+    if (!(ms >= 0.0f && ms <= 1e6f)) return false;  // also NaN
+  }
+  return true;
+}
+
+LinkBudgetOptions with_deadline(LinkBudgetOptions budget, double frame_deadline_ms) {
+  budget.frame_deadline_ms = frame_deadline_ms;
+  return budget;
+}
+
+// The bytes a response holds in features (payloads, validity, scales).
+std::size_t feature_bytes(const msg::FeatureResponse& response) {
+  std::size_t bytes = 0;
+  for (const msg::CameraFeatures& cam : response.cameras()) bytes += cam.payload().size() + cam.validity().size() + 4 * cam.scales().size();
+  return bytes;
+}
+
 int64_t steady_now() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -41,7 +61,11 @@ double ms_between(int64_t a, int64_t b) { return (b - a) / 1e6; }
 }  // namespace
 
 EgoNode::EgoNode(pubsub::Bus& bus, EgoOptions options, std::shared_ptr<vehicle::SensorSource> sensors)
-    : bus_(bus), options_(std::move(options)), sensors_(std::move(sensors)), poses_(options_.pose_window_frames) {
+    : bus_(bus),
+      options_(std::move(options)),
+      sensors_(std::move(sensors)),
+      poses_(options_.pose_window_frames),
+      budget_(with_deadline(options_.budget, options_.frame_deadline_ms)) {
   if (!options_.now_ns) options_.now_ns = steady_now;
   if (!options_.dispatch) options_.dispatch = [](std::function<void()> f) { f(); };
 }
@@ -57,6 +81,9 @@ Result<std::unique_ptr<EgoNode>> EgoNode::create(pubsub::Bus& bus, EgoOptions op
   if (Status s = options.grid.validate(); !s.is_ok()) return s;
   if (!options.model.embedding) return Status::invalid_argument("the ego needs a feature model");
   if (!sensors) return Status::invalid_argument("the ego needs a sensor source");
+  if (options.codec == msg::CODEC_PROJECTED && !options.model.projection) {
+    return Status::invalid_argument("codec projected: the feature model '" + options.model.name() + "' has no projection (actformer_fit_projection makes one)");
+  }
   if (options.mlp && options.mlp->query_dim() != options.model.channels()) {
     return Status::invalid_argument("selector weights: query_dim must equal the feature model's channels");
   }
@@ -148,6 +175,7 @@ void EgoNode::start_frame(const vehicle::FrameTick& tick) {
   }
   auto frame = std::make_unique<FrameState>();
   frame->started_ns = started;
+  frame->own_sensing_ms = ms_between(started, now());
   frame->tick = tick;
   frame->world_T_ego = own->world_T_vehicle;
   frame->own = std::move(own).value();
@@ -228,7 +256,8 @@ void EgoNode::select_and_request() {
   FrameState& f = *frame_;
   const geometry::BevGridSpec& grid = options_.grid;
   const int64_t t0 = now();
-  f.pose_wait_ms = ms_between(f.started_ns, t0);
+  f.selection_started_ns = t0;
+  f.pose_wait_ms = ms_between(f.started_ns, t0) - f.own_sensing_ms;
   for (const vehicle::CameraFeatures& cam : f.own.cameras) {
     PartnerCamera pc{0, options_.ego_id, cam.camera_id, cam.camera, f.world_T_ego};
     CameraSelection sel = score_camera(grid, pc, f.world_T_ego, nullptr);
@@ -262,10 +291,23 @@ void EgoNode::select_and_request() {
   }
   if (selector) keep_best_per_cell(f.selections, options_.max_partner_cameras_per_cell, grid.num_cells());
   for (CameraSelection& sel : f.selections) apply_threshold(sel, selector ? options_.eps : 0);
+  if (selector) apply_budgets(f);
   for (const auto& [agent, pose] : f.poses) send_request(agent, f);
   f.stage = FrameState::Stage::kWaitResponses;
   f.requests_ns = now();
   f.selection_ms = ms_between(t0, f.requests_ns);
+}
+
+void EgoNode::apply_budgets(FrameState& f) {
+  for (const auto& [agent, pose] : f.poses) {
+    const std::size_t budget = budget_.budget_for(agent);
+    if (budget == 0) continue;
+    std::map<uint32_t, int> channels;  // values per vector on the wire
+    const int projected = options_.codec == msg::CODEC_PROJECTED ? model_of(pose)->projection_rank() : 0;
+    for (const msg::CameraInfo& info : pose.cameras()) channels[info.camera_id()] = projected > 0 ? projected : static_cast<int>(info.feature_dim());
+    keep_within_budget(f.selections, agent, budget, options_.grid.n_ref, channels, codec::bytes_per_value(options_.codec));
+    f.budget_bytes[agent] = budget;
+  }
 }
 
 void EgoNode::send_request(uint32_t agent, FrameState& f) {
@@ -313,7 +355,10 @@ void EgoNode::accept_response(const msg::FeatureResponse& response) {
     ++counters_.stray_responses;
     return;
   }
-  f.latency_ms[agent] = ms_between(pending->second.sent_ns, now());
+  const int64_t received = now();
+  f.latency_ms[agent] = ms_between(pending->second.sent_ns, received);
+  if (plausible(response.timing())) f.agent_timing[agent] = response.timing();
+  else ++counters_.bad_agent_timing;
   if (response.status() != msg::RESPONSE_OK) {
     f.outcome[agent] = std::string("error:") + protocol::response_status_name(response.status());
   } else if (auto samples = decode_response(response, f, pending->second, f.poses.at(agent), options_.grid, *model_of(f.poses.at(agent)),
@@ -326,7 +371,11 @@ void EgoNode::accept_response(const msg::FeatureResponse& response) {
   } else {
     for (CameraSamples& s : *samples) f.samples.push_back(std::move(s));
     f.outcome[agent] = "ok";
+    const auto timing = f.agent_timing.find(agent);
+    const double agent_ms = timing == f.agent_timing.end() ? 0.0 : timing->second.queue_ms() + timing->second.serve_ms();
+    budget_.on_response(agent, feature_bytes(response), f.latency_ms[agent] - agent_ms);
   }
+  f.decode_ms[agent] = ms_between(received, now());
   advance();
 }
 
@@ -334,20 +383,30 @@ void EgoNode::finish() {
   FrameState& f = *frame_;
   if (f.stage == FrameState::Stage::kWaitPoses) select_and_request();
   for (const auto& [agent, pending] : f.pending) {
-    if (!f.outcome.count(agent)) f.outcome[agent] = "timeout";
+    if (f.outcome.count(agent)) continue;
+    f.outcome[agent] = "timeout";
+    budget_.on_timeout(agent);
   }
   const int64_t t_fuse = now();
   PsaFusion fusion(options_.grid);
   for (const CameraSamples& s : f.own_samples) fusion.add(s);
   for (CameraSamples& s : f.samples) fusion.add(std::move(s));
   const std::vector<FusedCell> fused = fusion.fuse();
+  const int64_t t_fused = now();
   const std::vector<BevBox> boxes = detect(options_.grid, fused);
-  const double fusion_ms = ms_between(t_fuse, now());
+  const int64_t t_head = now();
   const msg::Detections detections = detections_message(options_.ego_id, f.tick.frame_id, boxes);
   (void)detections_writer_->write(detections);
 
-  RecordInputs in{mode_name(options_.mode), &options_.partners, options_.mode != Mode::kSingle, &boxes,
-                  bus_.meter().frame_counts(f.tick.frame_id), fusion_ms, ms_between(f.started_ns, now())};
+  RecordInputs in{mode_name(options_.mode),
+                  &options_.partners,
+                  options_.mode != Mode::kSingle,
+                  &boxes,
+                  bus_.meter().frame_counts(f.tick.frame_id),
+                  ms_between(t_fuse, t_fused),
+                  ms_between(t_fused, t_head),
+                  ms_between(f.selection_started_ns, t_fused),
+                  ms_between(f.started_ns, t_head)};
   config::FrameRecord record = build_record(f, in);
   for (const config::PartnerOutcome& p : record.partners()) ++counters_.partner_outcomes[p.outcome()];
   const FrameResult result{options_.grid, detections, fused, f.selections};

@@ -43,6 +43,7 @@
 #include "common/pubsub/messages.h"
 #include "common/vehicle/sensor_source.h"
 #include "ego/frame_observer.h"
+#include "ego/byte_budget.h"
 #include "ego/frame_state.h"
 #include "ego/pose_table.h"
 
@@ -68,6 +69,9 @@ struct EgoOptions {
   std::optional<selection::ActiveMlp> mlp;  // trained weights; the geometric prior otherwise
   double reliable_range_m = 15;  // beyond this the ego's own centre estimates are too coarse
   int max_partner_cameras_per_cell = 2;  // active mode: ask at most this many partner cameras per cell
+  // Active mode: the bytes each partner's response may cost (byte_budget.h;
+  // frame_deadline_ms is taken from this struct's own field).
+  LinkBudgetOptions budget;
   uint64_t pose_window_frames = 8;       // poses further than this from the current frame are refused
   double max_partner_age_ms = 250;        // a partner's capture this much older (or newer) than the ego's is not asked
   int absent_after_frames = 3;           // consecutive frames without a pose that make a partner absent
@@ -85,6 +89,9 @@ struct EgoCounters {
   uint64_t world_restarts = 0;
   std::map<std::string, uint64_t> partner_outcomes;  // "ok", "timeout", "no_pose", "rejected:...", "error:..."
   uint64_t stray_responses = 0;  // unknown request id or late
+  // Responses whose AgentTiming was not finite times in [0, 1e6] ms: their
+  // features are used, the times are left out of the record.
+  uint64_t bad_agent_timing = 0;
   // Poses and responses whose writer is not the agent they name (the bus's
   // source; authenticated under DDS-Security), dropped unread.
   std::atomic<uint64_t> forged_samples{0};
@@ -118,6 +125,7 @@ class EgoNode {
   void advance();
   void select_and_request();
   std::unique_ptr<Selector> make_selector(FrameState& f) const;
+  void apply_budgets(FrameState& f);
   void send_request(uint32_t agent, FrameState& f);
   void accept_response(const msg::FeatureResponse& response);
   void finish();
@@ -132,6 +140,7 @@ class EgoNode {
   EgoOptions options_;
   std::shared_ptr<vehicle::SensorSource> sensors_;
   PoseTable poses_;
+  LinkBudget budget_;
   std::unique_ptr<FrameState> frame_;
   uint64_t next_request_id_ = 1;
   std::map<uint32_t, int> frames_without_pose_;  // per partner, consecutive

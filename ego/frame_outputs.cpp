@@ -90,6 +90,19 @@ config::Box to_record(const BevBox& b, bool visible) {
 
 namespace {
 
+void add_stage_times(const FrameState& f, uint32_t agent, config::PartnerOutcome& p) {
+  if (const auto it = f.budget_bytes.find(agent); it != f.budget_bytes.end()) p.set_budget_bytes(it->second);
+  if (const auto it = f.decode_ms.find(agent); it != f.decode_ms.end()) p.set_decode_ms(it->second);
+  const auto it = f.agent_timing.find(agent);
+  if (it == f.agent_timing.end()) return;
+  const msg::AgentTiming& t = it->second;
+  p.set_agent_render_ms(t.render_ms());
+  p.set_agent_backbone_ms(t.backbone_ms());
+  p.set_agent_pose_publish_ms(t.pose_publish_ms());
+  p.set_agent_queue_ms(t.queue_ms());
+  p.set_agent_serve_ms(t.serve_ms());
+}
+
 void add_partners(const FrameState& f, const RecordInputs& in, config::FrameRecord& record) {
   uint64_t ori = 0, act = 0;
   for (uint32_t agent : *in.partners) {
@@ -98,6 +111,7 @@ void add_partners(const FrameState& f, const RecordInputs& in, config::FrameReco
     p->set_agent_id(agent);
     p->set_outcome(f.outcome.count(agent) ? f.outcome.at(agent) : "not_asked");
     p->set_request_to_response_ms(f.latency_ms.count(agent) ? f.latency_ms.at(agent) : -1.0);
+    add_stage_times(f, agent, *p);
     uint64_t a_ori = 0, a_act = 0;
     for (const CameraSelection& s : f.selections) {
       if (s.camera.agent_id != agent) continue;
@@ -136,9 +150,17 @@ config::FrameRecord build_record(const FrameState& f, const RecordInputs& in) {
     b->set_overhead_bytes(count.overhead_bytes);
   }
   config::Latency* latency = record.mutable_latency();
+  latency->set_own_sensing_ms(f.own_sensing_ms);
+  latency->set_own_render_ms(f.own.timing.render_ms);
+  latency->set_own_backbone_ms(f.own.timing.backbone_ms);
   latency->set_pose_wait_ms(f.pose_wait_ms);
   latency->set_selection_ms(f.selection_ms);
+  double decode_ms = 0;
+  for (const auto& [agent, ms] : f.decode_ms) decode_ms += ms;
+  latency->set_decode_ms(decode_ms);
   latency->set_fusion_ms(in.fusion_ms);
+  latency->set_head_ms(in.head_ms);
+  latency->set_middleware_ms(in.middleware_ms);
   latency->set_total_ms(in.total_ms);
   for (const BevBox& b : *in.boxes) *record.add_detections() = to_record(b, true);
   return record;

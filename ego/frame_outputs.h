@@ -35,7 +35,8 @@ struct RecordInputs {
   bool asks_partners = true;  // false in single mode: no partner entries
   const std::vector<BevBox>* boxes = nullptr;
   std::map<accounting::TrafficKey, accounting::TrafficCount> bytes;
-  double fusion_ms = 0;
+  double fusion_ms = 0, head_ms = 0;
+  double middleware_ms = 0;  // selection start -> fusion done
   double total_ms = 0;
 };
 config::FrameRecord build_record(const FrameState& frame, const RecordInputs& in);

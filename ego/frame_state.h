@@ -31,13 +31,16 @@ struct FrameState {
   geometry::Mat4 world_T_ego = geometry::Mat4::Identity();
   vehicle::FrameFeatures own;
   Stage stage = Stage::kWaitPoses;
-  int64_t started_ns = 0, requests_ns = 0;
-  double pose_wait_ms = 0, selection_ms = 0;
+  int64_t started_ns = 0, selection_started_ns = 0, requests_ns = 0;
+  double own_sensing_ms = 0, pose_wait_ms = 0, selection_ms = 0;
   std::map<uint32_t, msg::AgentPose> poses;          // the partners' poses used, by agent
   std::vector<CameraSelection> own_selections, selections;
   std::map<uint32_t, PendingRequest> pending;        // by agent
   std::map<uint32_t, std::string> outcome;           // by agent: "ok", "timeout", ...
   std::map<uint32_t, double> latency_ms;             // request -> response, by agent
+  std::map<uint32_t, double> decode_ms;              // by agent
+  std::map<uint32_t, msg::AgentTiming> agent_timing; // as the response reported it, by agent
+  std::map<uint32_t, std::size_t> budget_bytes;      // the byte budget applied, by agent (none: unlimited)
   std::vector<CameraSamples> samples;                // accepted partner samples
   std::vector<CameraSamples> own_samples;            // the ego's own cameras at every own hit
 };

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "common/codec/feature_codec.h"
+#include "common/codec/projection.h"
 #include "common/protocol/messages_io.h"
 #include "common/sampling/bilinear_sampler.h"
 #include "common/sampling/pillar_samples.h"
@@ -32,17 +33,27 @@ const CameraSelection* selection_for(const FrameState& f, const PendingRequest& 
   return it == pending.selection_of_camera.end() ? nullptr : &f.selections[it->second];
 }
 
+// n vectors of the payload, c channels each: decoded, and for the
+// projected codec reconstructed from the model's k channels.
+Result<std::vector<float>> vectors_of(const msg::CameraFeatures& cam, std::size_t n, int c, const Eigen::MatrixXf* projection) {
+  if (cam.codec() != msg::CODEC_PROJECTED) return codec::decode_features(cam.codec(), cam.payload(), cam.scales(), n, c);
+  if (!projection) return Status::invalid_argument("the partner's feature model has no projection");
+  auto projected = codec::decode_features(cam.codec(), cam.payload(), cam.scales(), n, static_cast<int>(projection->rows()));
+  if (!projected.is_ok()) return projected.status();
+  return codec::reconstruct(*projection, *projected, n);
+}
+
 // Served features (points x c) of one camera's payload at the expected points.
 Result<std::vector<float>> served_features(const msg::CameraFeatures& cam, const PendingRequest& pending,
                                            const sampling::PillarSamples& expected, const sampling::FeatureGridShape& shape,
-                                           int c) {
-  if (static_cast<uint32_t>(cam.codec()) > msg::CODEC_INT8) return reject("unknown_codec");
+                                           int c, const Eigen::MatrixXf* projection) {
+  if (static_cast<uint32_t>(cam.codec()) > msg::CODEC_PROJECTED) return reject("unknown_codec");
   if (static_cast<uint32_t>(cam.layout()) > msg::PAYLOAD_FEATURE_MAP) return reject("unknown_layout");
   const bool map_layout = cam.layout() == msg::PAYLOAD_FEATURE_MAP;
   if (map_layout != pending.whole_maps) return reject("unexpected_layout");
   std::vector<float> served(expected.points.size() * c);
   if (map_layout) {
-    auto map = codec::decode_features(cam.codec(), cam.payload(), cam.scales(), std::size_t(shape.width) * shape.height, c);
+    auto map = vectors_of(cam, std::size_t(shape.width) * shape.height, c, projection);
     if (!map.is_ok()) return reject("bad_payload: " + map.status().message());
     sampling::FeatureMapView view{map->data(), c, shape.height, shape.width};
     auto sampler = sampling::BilinearSampler::create(view, shape.stride);
@@ -54,7 +65,7 @@ Result<std::vector<float>> served_features(const msg::CameraFeatures& cam, const
   const bool points = cam.layout() == msg::PAYLOAD_POINTS;
   const sampling::SupportPixels support(expected.points, shape);
   const std::size_t n = points ? expected.points.size() : support.pixels().size();
-  auto values = codec::decode_features(cam.codec(), cam.payload(), cam.scales(), n, c);
+  auto values = vectors_of(cam, n, c, projection);
   if (!values.is_ok()) return reject("bad_payload: " + values.status().message());
   if (points) return std::move(values).value();
   for (std::size_t i = 0; i < expected.points.size(); ++i) support.sample(i, values->data(), c, &served[i * c]);
@@ -84,7 +95,7 @@ Result<std::vector<CameraSamples>> decode_response(const msg::FeatureResponse& r
     auto projector = geometry::CameraProjector::create(camera, protocol::from_msg(pose.world_T_vehicle()), f.world_T_ego);
     if (!projector.is_ok()) return reject("bad_camera");
     const sampling::PillarSamples expected = sampling::project_pillars(grid, *projector, cells);
-    auto served = served_features(cam, pending, expected, shape, c);
+    auto served = served_features(cam, pending, expected, shape, c, model.projection.get());
     if (!served.is_ok()) return served.status();
     CameraSamples samples;
     samples.car = sel->camera.car;

@@ -50,10 +50,13 @@ target_link_libraries(actformer_world PRIVATE actformer_sim CLI11::CLI11)
 add_executable(actformer_render_frame tools/render_frame_main.cpp)
 target_compile_options(actformer_render_frame PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_render_frame PRIVATE actformer_sim CLI11::CLI11)
+add_executable(actformer_fit_projection tools/fit_projection_main.cpp)
+target_compile_options(actformer_fit_projection PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(actformer_fit_projection PRIVATE actformer_sim CLI11::CLI11)
 
 # The launcher: the main job (world + ego + agents on localhost, all modes, summary).
 add_library(actformer_launcher STATIC launcher/launcher.cpp launcher/attached_run.cpp launcher/child_commands.cpp launcher/progress_watch.cpp launcher/child_set.cpp launcher/fault_schedule.cpp launcher/fault_runner.cpp launcher/fault_report.cpp
-  launcher/run_summary.cpp launcher/sweep_report.cpp)
+  launcher/run_summary.cpp launcher/sweep_report.cpp launcher/stage_breakdown.cpp)
 target_compile_options(actformer_launcher PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_launcher PUBLIC actformer_sim)
 add_executable(actformer_launch launcher/launcher_main.cpp)

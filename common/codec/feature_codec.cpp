@@ -14,6 +14,7 @@ std::size_t bytes_per_value(msg::FeatureCodec codec) {
     case msg::CODEC_FP32: return 4;
     case msg::CODEC_FP16: return 2;
     case msg::CODEC_INT8: return 1;
+    case msg::CODEC_PROJECTED: return 2;
   }
   return 4;
 }
@@ -23,6 +24,7 @@ const char* codec_name(msg::FeatureCodec codec) {
     case msg::CODEC_FP32: return "fp32";
     case msg::CODEC_FP16: return "fp16";
     case msg::CODEC_INT8: return "int8";
+    case msg::CODEC_PROJECTED: return "projected";
   }
   return "unknown";
 }
@@ -35,7 +37,7 @@ EncodedFeatures encode_features(msg::FeatureCodec codec, const float* values, st
     // nothing to copy (values may be null)
   } else if (codec == msg::CODEC_FP32) {
     std::memcpy(out.payload.data(), values, count * sizeof(float));
-  } else if (codec == msg::CODEC_FP16) {
+  } else if (codec == msg::CODEC_FP16 || codec == msg::CODEC_PROJECTED) {
     for (std::size_t i = 0; i < count; ++i) {
       const Eigen::half h(values[i]);
       std::memcpy(&out.payload[2 * i], &h, 2);
@@ -57,7 +59,7 @@ EncodedFeatures encode_features(msg::FeatureCodec codec, const float* values, st
 
 Result<std::vector<float>> decode_features(msg::FeatureCodec codec, const std::vector<uint8_t>& payload,
                                            const std::vector<float>& scales, std::size_t n, int channels) {
-  if (static_cast<uint32_t>(codec) > msg::CODEC_INT8) {
+  if (static_cast<uint32_t>(codec) > msg::CODEC_PROJECTED) {
     return Status::invalid_argument("unknown feature codec " + std::to_string(static_cast<int64_t>(codec)));
   }
   if (channels <= 0) return Status::invalid_argument("feature vectors need at least one channel");
@@ -78,7 +80,7 @@ Result<std::vector<float>> decode_features(msg::FeatureCodec codec, const std::v
     // nothing to decode
   } else if (codec == msg::CODEC_FP32) {
     std::memcpy(values.data(), payload.data(), count * sizeof(float));
-  } else if (codec == msg::CODEC_FP16) {
+  } else if (codec == msg::CODEC_FP16 || codec == msg::CODEC_PROJECTED) {
     for (std::size_t i = 0; i < count; ++i) {
       Eigen::half h;
       std::memcpy(&h, &payload[2 * i], 2);

@@ -4,6 +4,8 @@
 //   CODEC_FP16: IEEE half floats; relative error <= 2^-11 for normal values.
 //   CODEC_INT8: per-channel symmetric int8, scale_c = max_i |x_ic| / 127;
 //               absolute error <= scale_c / 2.
+//   CODEC_PROJECTED: as fp16; the values are the k channels of a feature
+//               model's projection (projection.h), which the caller applies.
 
 #include <cstdint>
 #include <vector>

@@ -31,7 +31,7 @@ Eigen::MatrixXf generated_embedding(int channels, uint64_t seed) {
   return (qr.householderQ() * Eigen::MatrixXd::Identity(channels, kSemanticChannels)).cast<float>();
 }
 
-uint64_t digest_of(const config::FeatureModel& config, const Eigen::MatrixXf& embedding) {
+uint64_t digest_of(const config::FeatureModel& config, const Eigen::MatrixXf& embedding, const Eigen::MatrixXf* projection) {
   uint64_t hash = 0xcbf29ce484222325ull;
   auto mix = [&hash](const void* data, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) hash = (hash ^ static_cast<const uint8_t*>(data)[i]) * 0x100000001b3ull;
@@ -40,7 +40,23 @@ uint64_t digest_of(const config::FeatureModel& config, const Eigen::MatrixXf& em
   const int32_t layout[2] = {config.channels(), config.stride()};
   mix(layout, sizeof layout);
   mix(embedding.data(), sizeof(float) * static_cast<std::size_t>(embedding.size()));
+  if (projection) mix(projection->data(), sizeof(float) * static_cast<std::size_t>(projection->size()));
   return hash;
+}
+
+// The projection of `config`, if any: k x C with orthonormal rows.
+Result<std::shared_ptr<const Eigen::MatrixXf>> projection_of(const config::FeatureModel& config, const std::string& source) {
+  if (config.projection_size() == 0 && config.projection_rank() == 0) return std::shared_ptr<const Eigen::MatrixXf>();
+  const int k = config.projection_rank(), c = config.channels();
+  if (k < 1 || k > c) return Status::invalid_argument(source + ": projection_rank: must be in [1, channels], got " + std::to_string(k));
+  if (config.projection_size() != k * c) {
+    return Status::invalid_argument(source + ": projection: needs projection_rank x channels = " + std::to_string(k * c) +
+                                    " values, got " + std::to_string(config.projection_size()));
+  }
+  Eigen::MatrixXf p = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(config.projection().data(), k, c);
+  const float error = (p * p.transpose() - Eigen::MatrixXf::Identity(k, k)).cwiseAbs().maxCoeff();
+  if (!(error < 1e-3f)) return Status::invalid_argument(source + ": projection: rows are not orthonormal");
+  return std::make_shared<const Eigen::MatrixXf>(std::move(p));
 }
 
 }  // namespace
@@ -79,9 +95,12 @@ Result<FeatureModel> make_feature_model(config::FeatureModel config, const std::
   if (config.name().empty() || config.name().size() > kMaxModelName) {
     return Status::invalid_argument(source + ": name: 1 to " + std::to_string(kMaxModelName) + " characters");
   }
+  auto projection = projection_of(config, source);
+  if (!projection.is_ok()) return projection.status();
   FeatureModel model;
   model.config = std::move(config);
-  model.digest = digest_of(model.config, embedding);
+  model.projection = std::move(projection).value();
+  model.digest = digest_of(model.config, embedding, model.projection.get());
   model.embedding = std::make_shared<const Eigen::MatrixXf>(std::move(embedding));
   return model;
 }

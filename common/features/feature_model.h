@@ -21,13 +21,16 @@ struct FeatureModel {
   config::FeatureModel config;
   // C x kSemanticChannels; shared so feature maps can reference it cheaply.
   std::shared_ptr<const Eigen::MatrixXf> embedding;
-  // FNV-1a 64 over the name, channels, stride and embedding values: two
+  // k x C with orthonormal rows, for CODEC_PROJECTED; null when the model has none.
+  std::shared_ptr<const Eigen::MatrixXf> projection;
+  // FNV-1a 64 over the name, channels, stride, embedding and projection values: two
   // models with the same digest decode features the same way.
   uint64_t digest = 0;
 
   const std::string& name() const { return config.name(); }
 
   int channels() const { return config.channels(); }
+  int projection_rank() const { return projection ? static_cast<int>(projection->rows()) : 0; }
   int stride() const { return config.stride(); }
   const config::NoiseModel& noise() const { return config.noise(); }
 };

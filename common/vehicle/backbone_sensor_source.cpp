@@ -1,14 +1,19 @@
 #include "common/vehicle/backbone_sensor_source.h"
 
+#include "common/core/stopwatch.h"
+
 namespace actformer::vehicle {
 
 Result<FrameFeatures> BackboneSensorSource::capture(const FrameTick& tick) {
   std::lock_guard lock(mutex_);
+  Stopwatch watch;
   auto images = cameras_->grab(tick);
   if (!images.is_ok()) return images.status();
+  const double render_ms = watch.lap();
   auto maps = backbone_->run(*images);
   if (!maps.is_ok()) return maps.status();
   FrameFeatures frame;
+  frame.timing = {render_ms, watch.lap()};
   frame.frame_id = images->frame_id;
   frame.capture_stamp_ns = images->capture_stamp_ns;
   frame.world_T_vehicle = images->world_T_vehicle;

@@ -27,10 +27,17 @@ struct CameraFeatures {
   int stride = 8;
   sampling::FeatureMap map;
   std::shared_ptr<const Eigen::MatrixXf> embedding;  // C x map.channels, or null
+  std::shared_ptr<const Eigen::MatrixXf> projection;  // k x C for CODEC_PROJECTED (the feature model's), or null
 
   int served_channels() const { return embedding ? static_cast<int>(embedding->rows()) : map.channels; }
   // Served features of n map-space vectors (n x map.channels, vector-major) into n x served_channels().
   std::vector<float> serve(const std::vector<float>& map_vectors, std::size_t n) const;
+};
+
+// How long producing a frame took (milliseconds; 0 where a source does not
+// tell): making the images and running the backbone on them.
+struct CaptureTiming {
+  double render_ms = 0, backbone_ms = 0;
 };
 
 // The features of all cameras of one frame, and the pose they were taken at.
@@ -39,6 +46,7 @@ struct FrameFeatures {
   uint64_t capture_stamp_ns = 0;
   Eigen::Matrix4d world_T_vehicle = Eigen::Matrix4d::Identity();
   std::vector<CameraFeatures> cameras;
+  CaptureTiming timing;
 };
 
 }  // namespace actformer::vehicle

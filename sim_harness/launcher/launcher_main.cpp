@@ -122,7 +122,8 @@ int main(int argc, char** argv) {
   app.add_option("--deadline-ms", deadline_ms, "the ego's pose and response deadlines (default: 2000 lockstep, 100/80 real time)")
       ->check(CLI::PositiveNumber);
   app.add_option("--eps", spec.eps, "selection threshold");
-  app.add_option("--codec", spec.codec, "fp32, fp16 or int8")->check(CLI::IsMember({"fp32", "fp16", "int8"}));
+  app.add_option("--codec", spec.codec, "fp32, fp16, int8 or projected (needs a feature model with a projection: --child-arg/--ego-arg --model)")
+      ->check(CLI::IsMember({"fp32", "fp16", "int8", "projected"}));
   app.add_option("--ego-arg", spec.ego_args, "an extra argument for actformer_ego (repeatable), e.g. --ego-arg=--reliable-range-m=20");
   app.add_option("--agent-arg", spec.agent_args, "an extra argument for every actformer_agent (repeatable), e.g. --agent-arg=--pose-noise-m=0.4");
   std::vector<std::string> child_args;

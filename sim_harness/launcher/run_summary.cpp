@@ -1,6 +1,7 @@
 #include "sim_harness/launcher/run_summary.h"
 
 #include "sim_harness/launcher/fault_report.h"
+#include "sim_harness/launcher/stage_breakdown.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,6 +50,7 @@ nlohmann::json summarize(const std::vector<config::FrameRecord>& records, const 
                           {"total", (pose + request + response) / n}};
   s["latency_ms"] = {{"p50", quantile(latency, 0.5)}, {"p99", quantile(latency, 0.99)}};
   s["partner_outcomes"] = outcomes;
+  s["stages_ms"] = stage_times(records);
   return s;
 }
 

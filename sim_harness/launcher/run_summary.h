@@ -5,7 +5,7 @@
 // and their visible-only variants, n_ori/n_act per frame, bytes_per_frame
 // (pose, request, response, total: payload plus RTPS overhead estimate, as
 // the ego's bandwidth meter counted them), latency_ms (p50, p99 of the
-// frame latency) and the partner outcomes.
+// frame latency), the partner outcomes and stages_ms (stage_breakdown.h).
 
 #include <vector>
 

@@ -1,5 +1,7 @@
 #include "sim_harness/launcher/sweep_report.h"
 
+#include "sim_harness/launcher/stage_breakdown.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -63,7 +65,7 @@ std::string summary_table(const std::vector<nlohmann::json>& runs) {
                   r["latency_ms"]["p99"].get<double>());
     out += line;
   }
-  return out;
+  return out + stage_table(runs);
 }
 
 void write_reports(const std::string& out_dir, const std::vector<nlohmann::json>& runs) {
@@ -86,6 +88,8 @@ void write_reports(const std::string& out_dir, const std::vector<nlohmann::json>
         << r["bytes_per_frame"]["response"] << ',' << r["bytes_per_frame"]["total"] << ',' << r["latency_ms"]["p50"] << ','
         << r["latency_ms"]["p99"] << '\n';
   }
+
+  std::ofstream(out_dir + "/stages.csv") << stage_csv(runs);
 
   std::map<std::string, std::map<int, const nlohmann::json*>> by_mode;
   std::set<int> cars;

@@ -1,6 +1,6 @@
 #pragma once
-// Reports over several runs: a plain-text table for the terminal, and in
-// the run folder summary.json (the active run's keys at the top level, when
+// Reports over several runs: a plain-text table for the terminal (with the
+// stage breakdown under it), and in the run folder stages.csv, summary.json (the active run's keys at the top level, when
 // there is one, plus every run under "runs"), sweep.csv, and tables.md
 // shaped like the paper's Table 2 (AP@0.5 / AP@0.7 per N_car) and Table 5
 // (N_ori, N_act, P = N_act / N_ori).

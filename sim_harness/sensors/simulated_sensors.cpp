@@ -1,6 +1,7 @@
 #include "sim_harness/sensors/simulated_sensors.h"
 
 #include "common/config/scenario_loader.h"
+#include "common/core/stopwatch.h"
 
 namespace actformer::sim {
 
@@ -36,8 +37,10 @@ Result<vehicle::CameraFrame> SimulatedCameras::grab(const vehicle::FrameTick& ti
 }
 
 Result<vehicle::FrameFeatures> SimulatedSensors::capture(const vehicle::FrameTick& tick) {
+  Stopwatch watch;
   auto rendered = renderer_.render(tick.frame_id);
   if (!rendered.is_ok()) return rendered.status();
+  const double render_ms = watch.lap();
   RenderedFrame input;
   input.vehicle_id = renderer_.vehicle_id();
   input.frame_id = tick.frame_id;
@@ -54,6 +57,7 @@ Result<vehicle::FrameFeatures> SimulatedSensors::capture(const vehicle::FrameTic
   frame.capture_stamp_ns = rendered->world->sim_time_ns;
   frame.world_T_vehicle = rendered->world_T_vehicle;
   frame.cameras = std::move(cameras).value();
+  frame.timing = {render_ms, watch.lap()};
   return frame;
 }
 

@@ -308,3 +308,18 @@ TEST_F(RequestServing, RequestsThatWouldCostTooMuchAreRefusedBeforeAnyWork) {
 
 }  // namespace
 }  // namespace actformer::testing
+
+namespace actformer::testing {
+namespace {
+
+TEST_F(RequestServing, ProjectedCodecWithoutAProjectionIsRefusedByReason) {
+  const geometry::BevGridSpec grid = config::bev_grid_of(scenario_);
+  protocol::RequestHeader h = header(40);
+  h.codec = msg::CODEC_PROJECTED;
+  const msg::FeatureResponse& r = ask(protocol::make_query_request(h, grid, {{0, {0, 1, 2}}}));
+  EXPECT_EQ(r.status(), msg::RESPONSE_BAD_REQUEST);
+  EXPECT_NE(r.reason().find("no projection"), std::string::npos) << r.reason();
+}
+
+}  // namespace
+}  // namespace actformer::testing

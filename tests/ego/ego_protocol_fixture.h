@@ -2,9 +2,13 @@
 // The ego protocol fixture: an ego (all_hit, partners 1 and 2) on an
 // in-process hub with a hand-driven clock and fake sensors; make_agent()
 // adds a real agent node; run_frame() ticks every agent, then the ego, and
-// lets 1 ms steps pass until the frame completes.
+// lets 1 ms steps pass until the frame completes. InterceptedPartner is a
+// real agent whose responses a test rewrites.
 
 #include <gtest/gtest.h>
+
+#include <functional>
+#include <optional>
 
 #include "agent/agent_node.h"
 #include "common/pubsub/inproc/inproc_bus.h"
@@ -98,6 +102,42 @@ class EgoProtocol : public ::testing::Test {
   std::vector<agent::AgentNode*> agents_;  // ticked by run_frame
   std::vector<std::shared_ptr<pubsub::InProcessHub>> private_hubs_;  // drained after the agents' ticks
   std::unique_ptr<EgoNode> ego_;
+};
+
+// A real agent whose responses are rewritten on the way: it answers into a
+// private hub that only the rewriter hears; its poses and the requests to
+// it pass unchanged.
+struct InterceptedPartner {
+  InterceptedPartner(EgoProtocol& test, std::shared_ptr<pubsub::InProcessHub> public_hub, uint32_t id)
+      : private_hub(std::make_shared<pubsub::InProcessHub>()),
+        private_bus("agent_" + std::to_string(id), private_hub),
+        tap("tap", private_hub),
+        public_bus("agent_" + std::to_string(id), public_hub),
+        requests_in(*tap.publisher(pubsub::topics::query_request_for(id))),
+        poses_out(*public_bus.publisher(pubsub::topics::kAgentPose)),
+        responses_out(*public_bus.publisher(pubsub::topics::feature_response_for(0))) {
+    agent = test.make_agent(private_bus, id);
+    pose_tap.emplace(*tap.subscribe(pubsub::topics::kAgentPose, [this](const msg::AgentPose& p, const pubsub::SampleInfo&) {
+      (void)poses_out.write(p);
+    }));
+    response_tap.emplace(*tap.subscribe(pubsub::topics::feature_response_for(0), [this](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
+      msg::FeatureResponse rewritten = r;
+      if (rewrite) rewrite(rewritten);
+      (void)responses_out.write(rewritten);
+    }));
+    request_tap.emplace(*public_bus.subscribe(pubsub::topics::query_request_for(id), [this](const msg::QueryRequest& q, const pubsub::SampleInfo&) {
+      (void)requests_in.write(q);
+      private_hub->drain();
+    }));
+  }
+  std::shared_ptr<pubsub::InProcessHub> private_hub;
+  pubsub::InProcessBus private_bus, tap, public_bus;
+  pubsub::Publisher<msg::QueryRequest> requests_in;
+  pubsub::Publisher<msg::AgentPose> poses_out;
+  pubsub::Publisher<msg::FeatureResponse> responses_out;
+  std::unique_ptr<agent::AgentNode> agent;
+  std::optional<pubsub::Subscription> pose_tap, response_tap, request_tap;
+  std::function<void(msg::FeatureResponse&)> rewrite;
 };
 
 }  // namespace actformer::ego

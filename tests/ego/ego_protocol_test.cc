@@ -67,42 +67,6 @@ struct SilentPartner {
   bool forward_poses = true;
 };
 
-// A real agent whose responses are rewritten on the way: it answers into a
-// private hub that only the rewriter hears; its poses and the requests to
-// it pass unchanged.
-struct InterceptedPartner {
-  InterceptedPartner(EgoProtocol& test, std::shared_ptr<pubsub::InProcessHub> public_hub, uint32_t id)
-      : private_hub(std::make_shared<pubsub::InProcessHub>()),
-        private_bus("agent_" + std::to_string(id), private_hub),
-        tap("tap", private_hub),
-        public_bus("agent_" + std::to_string(id), public_hub),
-        requests_in(*tap.publisher(pubsub::topics::query_request_for(id))),
-        poses_out(*public_bus.publisher(pubsub::topics::kAgentPose)),
-        responses_out(*public_bus.publisher(pubsub::topics::feature_response_for(0))) {
-    agent = test.make_agent(private_bus, id);
-    pose_tap.emplace(*tap.subscribe(pubsub::topics::kAgentPose, [this](const msg::AgentPose& p, const pubsub::SampleInfo&) {
-      (void)poses_out.write(p);
-    }));
-    response_tap.emplace(*tap.subscribe(pubsub::topics::feature_response_for(0), [this](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
-      msg::FeatureResponse rewritten = r;
-      if (rewrite) rewrite(rewritten);
-      (void)responses_out.write(rewritten);
-    }));
-    request_tap.emplace(*public_bus.subscribe(pubsub::topics::query_request_for(id), [this](const msg::QueryRequest& q, const pubsub::SampleInfo&) {
-      (void)requests_in.write(q);
-      private_hub->drain();
-    }));
-  }
-  std::shared_ptr<pubsub::InProcessHub> private_hub;
-  pubsub::InProcessBus private_bus, tap, public_bus;
-  pubsub::Publisher<msg::QueryRequest> requests_in;
-  pubsub::Publisher<msg::AgentPose> poses_out;
-  pubsub::Publisher<msg::FeatureResponse> responses_out;
-  std::unique_ptr<agent::AgentNode> agent;
-  std::optional<pubsub::Subscription> pose_tap, response_tap, request_tap;
-  std::function<void(msg::FeatureResponse&)> rewrite;
-};
-
 TEST_F(EgoProtocol, SilentPartnerCostsAtMostTheDeadline) {
   auto a1 = make_agent(agent1_bus_, 1);
   SilentPartner a2(*this, hub_, 2);

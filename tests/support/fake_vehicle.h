@@ -69,6 +69,7 @@ class FakeSensors final : public vehicle::SensorSource {
         }
       }
       cam.embedding = model_.embedding;
+      cam.projection = model_.projection;
       frame.cameras.push_back(std::move(cam));
     }
     return frame;

@@ -24,7 +24,7 @@ TEST(HostileFeatures, OutOfRangeCodecIsRefusedNotDecoded) {
   // Once: bytes_per_value fell back to 4, the scale check passed, and the
   // int8 path read scales from an empty vector (SIGSEGV).
   const std::vector<uint8_t> payload(4 * 8, 0);
-  for (int codec : {3, 7, -1, 1 << 30}) {
+  for (int codec : {4, 7, -1, 1 << 30}) {
     auto decoded = codec::decode_features(static_cast<msg::FeatureCodec>(codec), payload, {}, 2, 4);
     ASSERT_FALSE(decoded.is_ok()) << codec;
     EXPECT_NE(decoded.status().message().find("codec"), std::string::npos) << decoded.status().message();
