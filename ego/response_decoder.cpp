@@ -1,10 +1,10 @@
 #include "ego/response_decoder.h"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include "common/codec/feature_codec.h"
-#include "common/codec/projection.h"
 #include "common/protocol/messages_io.h"
 #include "common/sampling/bilinear_sampler.h"
 #include "common/sampling/pillar_samples.h"
@@ -14,12 +14,23 @@ namespace {
 
 Status reject(const std::string& reason) { return Status::invalid_argument(reason); }
 
-// The semantic vectors (kSemanticChannels each) of served vectors: E^T f.
-std::vector<float> to_semantic(const Eigen::MatrixXf& embedding, const std::vector<float>& served, std::size_t n) {
-  std::vector<float> semantic(n * features::kSemanticChannels);
-  Eigen::Map<Eigen::MatrixXf>(semantic.data(), features::kSemanticChannels, static_cast<Eigen::Index>(n)) =
-      embedding.transpose() * Eigen::Map<const Eigen::MatrixXf>(served.data(), embedding.rows(), static_cast<Eigen::Index>(n));
+constexpr int kSemantic = features::kSemanticChannels;
+
+// The semantic vectors (kSemanticChannels each) of n wire vectors: decoder * v.
+std::vector<float> to_semantic(const Eigen::MatrixXf& decoder, const std::vector<float>& wire, std::size_t n) {
+  std::vector<float> semantic(n * kSemantic);
+  const auto cols = static_cast<Eigen::Index>(n);
+  Eigen::Map<Eigen::MatrixXf>(semantic.data(), kSemantic, cols) = decoder * Eigen::Map<const Eigen::MatrixXf>(wire.data(), decoder.cols(), cols);
   return semantic;
+}
+
+// What turns one wire vector into semantic channels: E^T for the served
+// channels, (P E)^T for the projected codec's k (as E^T P^T: the
+// reconstruction P^T y is never formed). Null: the codec cannot be decoded.
+std::optional<Eigen::MatrixXf> decoder_for(msg::FeatureCodec codec, const features::FeatureModel& model) {
+  if (codec != msg::CODEC_PROJECTED) return Eigen::MatrixXf(model.embedding->transpose());
+  if (!model.projection) return std::nullopt;
+  return Eigen::MatrixXf(model.embedding->transpose() * model.projection->transpose());
 }
 
 const CameraSelection* selection_for(const FrameState& f, const PendingRequest& pending, uint32_t agent, uint32_t camera) {
@@ -33,43 +44,43 @@ const CameraSelection* selection_for(const FrameState& f, const PendingRequest& 
   return it == pending.selection_of_camera.end() ? nullptr : &f.selections[it->second];
 }
 
-// n vectors of the payload, c channels each: decoded, and for the
-// projected codec reconstructed from the model's k channels.
-Result<std::vector<float>> vectors_of(const msg::CameraFeatures& cam, std::size_t n, int c, const Eigen::MatrixXf* projection) {
-  if (cam.codec() != msg::CODEC_PROJECTED) return codec::decode_features(cam.codec(), cam.payload(), cam.scales(), n, c);
-  if (!projection) return Status::invalid_argument("the partner's feature model has no projection");
-  auto projected = codec::decode_features(cam.codec(), cam.payload(), cam.scales(), n, static_cast<int>(projection->rows()));
-  if (!projected.is_ok()) return projected.status();
-  return codec::reconstruct(*projection, *projected, n);
-}
-
-// Served features (points x c) of one camera's payload at the expected points.
-Result<std::vector<float>> served_features(const msg::CameraFeatures& cam, const PendingRequest& pending,
-                                           const sampling::PillarSamples& expected, const sampling::FeatureGridShape& shape,
-                                           int c, const Eigen::MatrixXf* projection) {
+// Semantic vectors of one camera's payload at the expected points. Bilinear
+// sampling is linear, so support pixels and whole maps are turned into
+// semantic channels first and sampled at 16 channels instead of C.
+Result<std::vector<float>> semantic_features(const msg::CameraFeatures& cam, const PendingRequest& pending,
+                                             const sampling::PillarSamples& expected, const sampling::FeatureGridShape& shape,
+                                             const features::FeatureModel& model) {
   if (static_cast<uint32_t>(cam.codec()) > msg::CODEC_PROJECTED) return reject("unknown_codec");
   if (static_cast<uint32_t>(cam.layout()) > msg::PAYLOAD_FEATURE_MAP) return reject("unknown_layout");
+  const std::optional<Eigen::MatrixXf> decoder = decoder_for(cam.codec(), model);
+  if (!decoder) return reject("bad_payload: the partner's feature model has no projection");
+  const int wire_channels = static_cast<int>(decoder->cols());
   const bool map_layout = cam.layout() == msg::PAYLOAD_FEATURE_MAP;
   if (map_layout != pending.whole_maps) return reject("unexpected_layout");
-  std::vector<float> served(expected.points.size() * c);
+  std::vector<float> semantic(expected.points.size() * kSemantic);
   if (map_layout) {
-    auto map = vectors_of(cam, std::size_t(shape.width) * shape.height, c, projection);
+    const std::size_t pixels = std::size_t(shape.width) * shape.height;
+    auto map = codec::decode_features(cam.codec(), cam.payload(), cam.scales(), pixels, wire_channels);
     if (!map.is_ok()) return reject("bad_payload: " + map.status().message());
-    sampling::FeatureMapView view{map->data(), c, shape.height, shape.width};
+    const std::vector<float> semantic_map = to_semantic(*decoder, *map, pixels);
+    sampling::FeatureMapView view{semantic_map.data(), kSemantic, shape.height, shape.width};
     auto sampler = sampling::BilinearSampler::create(view, shape.stride);
     if (!sampler.is_ok()) return reject("bad_payload: " + sampler.status().message());
-    for (std::size_t i = 0; i < expected.points.size(); ++i) sampler->sample(expected.points[i].x(), expected.points[i].y(), &served[i * c]);
-    return served;
+    for (std::size_t i = 0; i < expected.points.size(); ++i) {
+      sampler->sample(expected.points[i].x(), expected.points[i].y(), &semantic[i * kSemantic]);
+    }
+    return semantic;
   }
   if (cam.validity() != expected.validity) return reject("validity_mismatch");
   const bool points = cam.layout() == msg::PAYLOAD_POINTS;
   const sampling::SupportPixels support(expected.points, shape);
   const std::size_t n = points ? expected.points.size() : support.pixels().size();
-  auto values = vectors_of(cam, n, c, projection);
+  auto values = codec::decode_features(cam.codec(), cam.payload(), cam.scales(), n, wire_channels);
   if (!values.is_ok()) return reject("bad_payload: " + values.status().message());
-  if (points) return std::move(values).value();
-  for (std::size_t i = 0; i < expected.points.size(); ++i) support.sample(i, values->data(), c, &served[i * c]);
-  return served;
+  const std::vector<float> decoded = to_semantic(*decoder, *values, n);
+  if (points) return decoded;
+  for (std::size_t i = 0; i < expected.points.size(); ++i) support.sample(i, decoded.data(), kSemantic, &semantic[i * kSemantic]);
+  return semantic;
 }
 
 }  // namespace
@@ -80,7 +91,6 @@ Result<std::vector<CameraSamples>> decode_response(const msg::FeatureResponse& r
                                                    uint32_t ego_id) {
   if (response.frame_id() != f.tick.frame_id) return reject("frame_mismatch");
   if (response.ego_id() != ego_id) return reject("ego_mismatch");
-  const int c = model.channels();
   std::set<uint32_t> seen;
   std::vector<CameraSamples> accepted;
   for (const msg::CameraFeatures& cam : response.cameras()) {
@@ -95,15 +105,15 @@ Result<std::vector<CameraSamples>> decode_response(const msg::FeatureResponse& r
     auto projector = geometry::CameraProjector::create(camera, protocol::from_msg(pose.world_T_vehicle()), f.world_T_ego);
     if (!projector.is_ok()) return reject("bad_camera");
     const sampling::PillarSamples expected = sampling::project_pillars(grid, *projector, cells);
-    auto served = served_features(cam, pending, expected, shape, c, model.projection.get());
-    if (!served.is_ok()) return served.status();
+    auto semantic = semantic_features(cam, pending, expected, shape, model);
+    if (!semantic.is_ok()) return semantic.status();
     CameraSamples samples;
     samples.car = sel->camera.car;
     samples.ego_T_camera = geometry::inverse_rigid(projector->camera_T_ego());
     samples.cells = cells;
     samples.scores = pending.whole_maps ? std::vector<float>(cells.size(), 1.f) : sel->kept_scores;
     samples.ref_valid = pending.whole_maps ? sel->hits.ref_valid : sel->kept_ref_valid;
-    samples.semantic = to_semantic(*model.embedding, *served, expected.points.size());
+    samples.semantic = std::move(semantic).value();
     accepted.push_back(std::move(samples));
   }
   const std::size_t wanted = pending.whole_maps ? pose.cameras().size() : pending.selection_of_camera.size();
