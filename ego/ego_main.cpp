@@ -52,6 +52,12 @@ int main(int argc, char** argv) {
   app.add_option("--reliable-range-m", options.reliable_range_m, "geometric prior: the ego trusts its own view up to this range");
   app.add_option("--max-cameras-per-cell", options.max_partner_cameras_per_cell, "active: ask at most this many partner cameras per cell")
       ->check(CLI::Range(1, 1000));
+  std::string fusion_rule = "evidence_mean";
+  app.add_option("--fusion", fusion_rule, "how cars combine: sum (evidence adds up) or evidence_mean (beliefs weighted by confidence)")
+      ->check(CLI::IsMember({"sum", "evidence_mean"}));
+  app.add_option("--fusion-prior", options.fusion.prior_weight, "evidence_mean: weight of the 'nothing seen' prior")
+      ->check(CLI::Range(0.0, 100.0));
+  app.add_option("--fusion-range-m", options.fusion.confident_range_m, "evidence_mean: range at which a sample counts half (<= 0: off)");
   std::string byte_budget;
   app.add_option("--byte-budget", byte_budget,
                  "active: bytes each partner's response may cost per frame, or 'auto' to derive it from the link and the frame deadline")
@@ -103,6 +109,7 @@ int main(int argc, char** argv) {
     }
     options.partner_models.push_back(std::move(partner).value());
   }
+  options.fusion.rule = fusion_rule == "evidence_mean" ? ego::FusionRule::kEvidenceMean : ego::FusionRule::kSum;
   if (byte_budget == "auto") options.budget.automatic = true;
   else if (!byte_budget.empty()) options.budget.fixed_bytes = static_cast<std::size_t>(std::stoll(byte_budget));
   options.codec = codec == "fp32"        ? msg::CODEC_FP32

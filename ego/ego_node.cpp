@@ -244,7 +244,7 @@ void EgoNode::advance() {
 std::unique_ptr<Selector> EgoNode::make_selector(FrameState& f) const {
   if (options_.mode != Mode::kActive) return nullptr;
   if (options_.mlp) {
-    PsaFusion own(options_.grid);
+    PsaFusion own(options_.grid, options_.fusion);
     for (const CameraSamples& s : f.own_samples) own.add(s);
     return std::make_unique<MlpSelector>(*options_.mlp, query_features(options_.grid, own.fuse(), *options_.model.embedding),
                                          options_.eps);
@@ -388,7 +388,7 @@ void EgoNode::finish() {
     budget_.on_timeout(agent);
   }
   const int64_t t_fuse = now();
-  PsaFusion fusion(options_.grid);
+  PsaFusion fusion(options_.grid, options_.fusion);
   for (const CameraSamples& s : f.own_samples) fusion.add(s);
   for (CameraSamples& s : f.samples) fusion.add(std::move(s));
   const std::vector<FusedCell> fused = fusion.fuse();

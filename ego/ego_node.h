@@ -72,6 +72,7 @@ struct EgoOptions {
   // Active mode: the bytes each partner's response may cost (byte_budget.h;
   // frame_deadline_ms is taken from this struct's own field).
   LinkBudgetOptions budget;
+  FusionOptions fusion;  // how cars' evidence combines (psa_fusion.h)
   uint64_t pose_window_frames = 8;       // poses further than this from the current frame are refused
   double max_partner_age_ms = 250;        // a partner's capture this much older (or newer) than the ego's is not asked
   int absent_after_frames = 3;           // consecutive frames without a pose that make a partner absent

@@ -36,10 +36,16 @@ std::vector<std::vector<int>> PsaFusion::kept_counts() const {
   return counts;
 }
 
+float PsaFusion::range_confidence(double range_m) const {
+  if (options_.rule != FusionRule::kEvidenceMean || options_.confident_range_m <= 0) return 1.f;
+  const double r = range_m / options_.confident_range_m;
+  return static_cast<float>(1.0 / (1.0 + r * r));
+}
+
 std::vector<FusedCell> PsaFusion::fuse() const {
   const auto counts = kept_counts();
   std::vector<Accumulator> acc(grid_.num_cells());
-  const float inv_two_sigma2 = 1.f / (2.f * sigma_ * sigma_);
+  const float inv_two_sigma2 = 1.f / (2.f * options_.attention_sigma_m * options_.attention_sigma_m);
   for (const CameraSamples& cam : cameras_) {
     const Eigen::Matrix3f rotation = cam.ego_T_camera.topLeftCorner<3, 3>().cast<float>();
     const Eigen::Vector3f translation = cam.ego_T_camera.topRightCorner<3, 1>().cast<float>();
@@ -57,18 +63,20 @@ std::vector<FusedCell> PsaFusion::fuse() const {
         const float* s = &cam.semantic[point++ * features::kSemanticChannels];
         // A sample that sees a surface well in front of the pillar point looks at
         // an occluder, not at this cell: it says nothing about the cell.
-        const double point_depth = (camera_T_ego * grid_.pillar_point(static_cast<int>(cell), ref).homogeneous()).z();
-        const bool occluded = s[features::kSurfaceDepth] * features::kDepthScale < point_depth - occlusion_margin_m_;
+        const Eigen::Vector4d point_cam = camera_T_ego * grid_.pillar_point(static_cast<int>(cell), ref).homogeneous();
+        const double point_depth = point_cam.z();
+        const bool occluded = s[features::kSurfaceDepth] * features::kDepthScale < point_depth - options_.occlusion_margin_m;
         float o = 0;
         for (int c = 0; c < features::kNumClasses; ++c) o += std::max(0.f, s[c]);
         if (occluded && o < 0.05f) continue;
-        a.weight += per_point;
+        const float point_weight = per_point * range_confidence(point_cam.head<3>().norm());
+        a.weight += point_weight;
         if (o < 0.05f) continue;
         const Eigen::Vector3f center_cam = Eigen::Vector3f(s[features::kCenterX], s[features::kCenterY], s[features::kCenterZ]) *
                                            (features::kPositionScale / o);
         const Eigen::Vector3f center = rotation * center_cam + translation;
         const float attn = std::exp(-(center.head<2>() - cell_xy).squaredNorm() * inv_two_sigma2);
-        const float wa = per_point * attn;
+        const float wa = point_weight * attn;
         if (wa <= 0) continue;
         for (int c = 0; c < features::kNumClasses; ++c) a.objectness[c] += wa * std::max(0.f, s[c]);
         const Eigen::Vector3f heading =
@@ -87,6 +95,9 @@ std::vector<FusedCell> PsaFusion::fuse() const {
     f.weight = a.weight;
     if (a.weight <= 0) continue;
     f.objectness = a.objectness;
+    if (options_.rule == FusionRule::kEvidenceMean) {
+      for (float& o : f.objectness) o /= a.weight + options_.prior_weight;
+    }
     if (a.evidence > 0) {
       f.center = a.center / a.evidence;
       f.heading = a.heading / a.evidence;

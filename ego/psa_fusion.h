@@ -6,9 +6,19 @@
 // normaliser ignores the selection).
 //
 // The sum over j is taken as the mean over the camera's valid points for the
-// cell, so each car contributes at most 1 and the fused objectness of a cell
-// is the evidence summed over the cars that see it: an object seen by several
-// cars scores higher, and views that see nothing add nothing.
+// cell, so each car contributes at most 1. How cars combine (FusionRule):
+//  - kSum: the fused objectness of a cell is the evidence summed over the
+//    cars that see it: an object seen by several cars scores higher, views
+//    that see nothing add nothing, and a duplicated car doubles a score.
+//  - kEvidenceMean: the evidence divided by the cell's coverage (the summed
+//    weight of the unoccluded samples that reached it, each car's weight
+//    being its I) plus prior_weight. Each car's belief counts by its
+//    confidence: a view that sees the cell empty lowers its score, a
+//    duplicated car leaves it (nearly) as it was, and with prior_weight > 0
+//    a cell seen by little is trusted less. A sample also counts by its
+//    camera's range to the point, 1 / (1 + (range / confident_range_m)^2):
+//    a far view resolves a cell coarsely, so its word (object or empty)
+//    weighs less than a near one's.
 //
 // Samples are the decoded semantic vectors of semantic_layout.h in the
 // camera frame. Attn gates object evidence by how close the sample's
@@ -50,10 +60,21 @@ struct FusedCell {
   float total_objectness() const;
 };
 
+enum class FusionRule { kSum, kEvidenceMean };
+
+struct FusionOptions {
+  // The defaults were chosen on the intersection (5 cars) and scale (10
+  // cars) scenarios; README "Fusion" has the held-out check.
+  FusionRule rule = FusionRule::kEvidenceMean;
+  float prior_weight = 0.0f;        // kEvidenceMean: coverage of the "nothing seen" prior
+  float confident_range_m = 15.0f;  // kEvidenceMean: range at which a sample counts half; <= 0: range does not matter
+  float attention_sigma_m = 2.0f;
+  double occlusion_margin_m = 3.0;
+};
+
 class PsaFusion {
  public:
-  explicit PsaFusion(const geometry::BevGridSpec& grid, float attention_sigma_m = 2.0f, double occlusion_margin_m = 3.0)
-      : grid_(grid), sigma_(attention_sigma_m), occlusion_margin_m_(occlusion_margin_m) {}
+  explicit PsaFusion(const geometry::BevGridSpec& grid, FusionOptions options = {}) : grid_(grid), options_(options) {}
 
   void add(CameraSamples samples) { cameras_.push_back(std::move(samples)); }
   // Fuses everything added; cells no sample reached have weight 0.
@@ -62,9 +83,11 @@ class PsaFusion {
   std::vector<std::vector<int>> kept_counts() const;
 
  private:
+  // How much a sample at this range from its camera counts (1 for kSum).
+  float range_confidence(double range_m) const;
+
   geometry::BevGridSpec grid_;
-  float sigma_;
-  double occlusion_margin_m_;
+  FusionOptions options_;
   std::vector<CameraSamples> cameras_;
 };
 

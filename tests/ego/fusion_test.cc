@@ -1,4 +1,6 @@
-// PSA fusion's normaliser on hand-made cases.
+// PSA fusion on hand-made cases: the normaliser and occlusion under the
+// summing rule, negative evidence, duplicates and range under the
+// evidence-mean rule.
 
 #include <gtest/gtest.h>
 
@@ -47,7 +49,7 @@ TEST(PsaFusion, NormalisesOverKeptCamerasOnly) {
   const geometry::BevGridSpec grid = tiny_grid();
   const uint32_t cell = 5;
   const Eigen::Vector3f center(float(grid.cell_center_x(1)), float(grid.cell_center_y(1)), 0.8f);
-  PsaFusion fusion(grid);
+  PsaFusion fusion(grid, FusionOptions{.rule = FusionRule::kSum});
   fusion.add({1, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, car_sample(1.f, center)});
   fusion.add({2, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, std::vector<float>(features::kSemanticChannels, 0.f)});
   const auto counts = fusion.kept_counts();
@@ -64,7 +66,7 @@ TEST(PsaFusion, TwoKeptCamerasOfOneCarShareItsWeight) {
   const geometry::BevGridSpec grid = tiny_grid();
   const uint32_t cell = 5;
   const Eigen::Vector3f center(float(grid.cell_center_x(1)), float(grid.cell_center_y(1)), 0.8f);
-  PsaFusion fusion(grid);
+  PsaFusion fusion(grid, FusionOptions{.rule = FusionRule::kSum});
   fusion.add({1, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, car_sample(1.f, center)});
   fusion.add({1, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, car_sample(1.f, center)});
   fusion.add({2, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, std::vector<float>(features::kSemanticChannels, 0.f)});
@@ -86,7 +88,7 @@ TEST(PsaFusion, OccludedSamplesDoNotCoverTheCell) {
   occluded[features::kSurfaceDepth] = 5.f / features::kDepthScale;  // a wall 5 m away, the cell is 12.8 m away
   std::vector<float> open_ground = occluded;
   open_ground[features::kSurfaceDepth] = 40.f / features::kDepthScale;
-  PsaFusion fusion(grid);
+  PsaFusion fusion(grid, FusionOptions{.rule = FusionRule::kSum});
   fusion.add({1, ego_T_camera, {cell}, {1.f}, {1}, car_sample(1.f, center_cam)});
   fusion.add({2, ego_T_camera, {cell}, {1.f}, {1}, occluded});
   EXPECT_NEAR(fusion.fuse()[cell].objectness[0], 1.f, 1e-5);
@@ -98,7 +100,7 @@ TEST(PsaFusion, OccludedSamplesDoNotCoverTheCell) {
 
 TEST(PsaFusion, EvidenceFarFromTheCellIsGatedOut) {
   const geometry::BevGridSpec grid = tiny_grid();
-  PsaFusion fusion(grid, 2.0f);
+  PsaFusion fusion(grid, FusionOptions{.rule = FusionRule::kSum, .attention_sigma_m = 2.0f});
   // The sample says the car is 20 m from the cell: attention ~ exp(-50).
   const Eigen::Vector3f far(float(grid.cell_center_x(1)) + 20, float(grid.cell_center_y(1)), 0.8f);
   fusion.add({1, geometry::Mat4::Identity(), {5}, {1.f}, {1}, car_sample(1.f, far)});
@@ -140,6 +142,70 @@ TEST(OwnSamples, NetworkFeaturesAreDecodedWithTheOwnModel) {
   // Maps of another channel count are not the own model's: skipped.
   for (vehicle::CameraFeatures& cam : network.own.cameras) cam.map = sampling::FeatureMap(32, cam.map.height, cam.map.width);
   EXPECT_TRUE(own_samples(grid, network, model).empty());
+}
+
+}  // namespace
+}  // namespace actformer::ego
+
+namespace actformer::ego {
+namespace {
+
+// The evidence-mean rule on hand cases: the ego sees a car at the cell;
+// a partner camera that sees the cell empty lowers the score, a partner
+// that also sees the car keeps it, and a duplicated partner does not
+// double it.
+class EvidenceMean : public ::testing::Test {
+ protected:
+  float objectness_with(const std::vector<std::pair<int, float>>& cars) const {
+    PsaFusion fusion(grid_, FusionOptions{.rule = FusionRule::kEvidenceMean, .prior_weight = 0.25f, .confident_range_m = 0});
+    for (const auto& [car, o] : cars) fusion.add({car, geometry::Mat4::Identity(), {kCell}, {1.f}, {1}, car_sample(o, center_)});
+    return fusion.fuse()[kCell].objectness[0];
+  }
+  static constexpr uint32_t kCell = 5;
+  const geometry::BevGridSpec grid_ = tiny_grid();
+  const Eigen::Vector3f center_{float(grid_.cell_center_x(1)), float(grid_.cell_center_y(1)), 0.8f};
+};
+
+TEST_F(EvidenceMean, AViewThatSeesTheCellEmptyLowersItsScore) {
+  const float alone = objectness_with({{0, 1.f}});
+  EXPECT_NEAR(alone, 1.f / 1.25f, 1e-5);
+  EXPECT_NEAR(objectness_with({{0, 1.f}, {1, 0.f}}), 1.f / 2.25f, 1e-5);
+  EXPECT_LT(objectness_with({{0, 1.f}, {1, 0.f}}), alone);
+  EXPECT_GT(objectness_with({{0, 1.f}, {1, 1.f}}), alone) << "agreement, less prior: a little higher";
+}
+
+TEST_F(EvidenceMean, ADuplicatedPartnerDoesNotDoubleADetection) {
+  const float once = objectness_with({{0, 0.f}, {1, 1.f}});
+  const float twice = objectness_with({{0, 0.f}, {1, 1.f}, {2, 1.f}});  // car 2: car 1's samples again
+  EXPECT_LT(twice, 1.5f * once);
+  EXPECT_LT(twice, 1.f) << "a mean of beliefs stays within them";
+  PsaFusion sum(grid_, FusionOptions{.rule = FusionRule::kSum});  // the summing rule, for contrast: it does double
+  sum.add({1, geometry::Mat4::Identity(), {kCell}, {1.f}, {1}, car_sample(1.f, center_)});
+  sum.add({2, geometry::Mat4::Identity(), {kCell}, {1.f}, {1}, car_sample(1.f, center_)});
+  EXPECT_NEAR(sum.fuse()[kCell].objectness[0], 2.f, 1e-5);
+}
+
+TEST_F(EvidenceMean, LowConfidenceViewsCountLess) {
+  PsaFusion fusion(grid_, FusionOptions{.rule = FusionRule::kEvidenceMean, .prior_weight = 0.f, .confident_range_m = 0});
+  fusion.add({0, geometry::Mat4::Identity(), {kCell}, {1.f}, {1}, car_sample(1.f, center_)});
+  fusion.add({1, geometry::Mat4::Identity(), {kCell}, {0.25f}, {1}, car_sample(0.f, center_)});  // I = 0.25, sees nothing
+  EXPECT_NEAR(fusion.fuse()[kCell].objectness[0], 1.f / 1.25f, 1e-5);
+}
+
+TEST_F(EvidenceMean, AFarViewWeighsLessThanANearOne) {
+  // The ego sees the car; a partner camera sees the cell empty, from the
+  // cell's own position (near) or from 60 m away (far).
+  const auto score = [&](double partner_offset_m) {
+    PsaFusion fusion(grid_, FusionOptions{.rule = FusionRule::kEvidenceMean, .prior_weight = 0.f, .confident_range_m = 25.f});
+    geometry::Mat4 ego_T_partner = geometry::Mat4::Identity();
+    ego_T_partner(0, 3) = grid_.cell_center_x(1) - partner_offset_m;
+    ego_T_partner(1, 3) = grid_.cell_center_y(1);
+    ego_T_partner(2, 3) = -1.0;  // the point lies ahead along +z: put the camera below it, looking up
+    fusion.add({0, geometry::Mat4::Identity(), {kCell}, {1.f}, {1}, car_sample(1.f, center_)});
+    fusion.add({1, ego_T_partner, {kCell}, {1.f}, {1}, car_sample(0.f, center_)});
+    return fusion.fuse()[kCell].objectness[0];
+  };
+  EXPECT_LT(score(0.0), score(60.0)) << "the near empty view lowers the score more";
 }
 
 }  // namespace
