@@ -58,6 +58,14 @@ std::size_t keep_within_budget(std::vector<CameraSelection>& selections, uint32_
   return spent;
 }
 
+std::map<uint32_t, int> wire_channels(const msg::AgentPose& pose, msg::FeatureCodec codec, int projection_rank) {
+  std::map<uint32_t, int> channels;
+  for (const msg::CameraInfo& info : pose.cameras()) {
+    channels[info.camera_id()] = codec == msg::CODEC_PROJECTED ? projection_rank : static_cast<int>(info.feature_dim());
+  }
+  return channels;
+}
+
 std::size_t LinkBudget::budget_for(uint32_t agent) const {
   if (options_.fixed_bytes > 0) return options_.fixed_bytes;
   if (!options_.automatic) return 0;
@@ -73,7 +81,7 @@ void LinkBudget::set(uint32_t agent, double bytes) {
 void LinkBudget::on_response(uint32_t agent, std::size_t response_bytes, double transfer_ms) {
   if (!options_.automatic || options_.fixed_bytes > 0) return;
   const double rate = static_cast<double>(response_bytes) / std::max(transfer_ms, 0.1);  // bytes per ms
-  set(agent, rate * options_.fill * options_.frame_deadline_ms);
+  set(agent, rate * options_.fill * frame_deadline_ms_);
 }
 
 void LinkBudget::on_timeout(uint32_t agent) {

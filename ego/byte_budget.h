@@ -21,6 +21,7 @@
 #include <map>
 #include <vector>
 
+#include "common/pubsub/messages.h"
 #include "ego/selection.h"
 
 namespace actformer::ego {
@@ -33,10 +34,13 @@ std::size_t pair_cost_bytes(uint8_t ref_valid, int n_ref, int served_channels, s
 std::size_t keep_within_budget(std::vector<CameraSelection>& selections, uint32_t agent, std::size_t budget_bytes, int n_ref,
                                const std::map<uint32_t, int>& served_channels, std::size_t bytes_per_value);
 
+// Values per feature vector on the wire, by camera of `pose`: the
+// projection's rank for the projected codec, the camera's feature_dim otherwise.
+std::map<uint32_t, int> wire_channels(const msg::AgentPose& pose, msg::FeatureCodec codec, int projection_rank);
+
 struct LinkBudgetOptions {
   std::size_t fixed_bytes = 0;  // > 0: this budget for every partner, every frame
   bool automatic = false;       // else: derive from the link (above)
-  double frame_deadline_ms = 80;
   double fill = 0.6;
   std::size_t initial_bytes = 256 * 1024;
   std::size_t min_bytes = 16 * 1024;
@@ -44,7 +48,7 @@ struct LinkBudgetOptions {
 
 class LinkBudget {
  public:
-  explicit LinkBudget(LinkBudgetOptions options) : options_(options) {}
+  LinkBudget(LinkBudgetOptions options, double frame_deadline_ms) : options_(options), frame_deadline_ms_(frame_deadline_ms) {}
   // 0: unlimited.
   std::size_t budget_for(uint32_t agent) const;
   void on_response(uint32_t agent, std::size_t response_bytes, double transfer_ms);
@@ -53,6 +57,7 @@ class LinkBudget {
  private:
   void set(uint32_t agent, double bytes);
   LinkBudgetOptions options_;
+  double frame_deadline_ms_;
   std::map<uint32_t, double> budget_;  // automatic: by agent
 };
 

@@ -33,25 +33,6 @@ Result<Mode> parse_mode(const std::string& name) {
 
 namespace {
 
-bool plausible(const msg::AgentTiming& t) {
-  for (const float ms : {t.render_ms(), t.backbone_ms(), t.pose_publish_ms(), t.queue_ms(), t.serve_ms()}) {
-    if (!(ms >= 0.0f && ms <= 1e6f)) return false;  // also NaN
-  }
-  return true;
-}
-
-LinkBudgetOptions with_deadline(LinkBudgetOptions budget, double frame_deadline_ms) {
-  budget.frame_deadline_ms = frame_deadline_ms;
-  return budget;
-}
-
-// The bytes a response holds in features (payloads, validity, scales).
-std::size_t feature_bytes(const msg::FeatureResponse& response) {
-  std::size_t bytes = 0;
-  for (const msg::CameraFeatures& cam : response.cameras()) bytes += cam.payload().size() + cam.validity().size() + 4 * cam.scales().size();
-  return bytes;
-}
-
 int64_t steady_now() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -65,7 +46,7 @@ EgoNode::EgoNode(pubsub::Bus& bus, EgoOptions options, std::shared_ptr<vehicle::
       options_(std::move(options)),
       sensors_(std::move(sensors)),
       poses_(options_.pose_window_frames),
-      budget_(with_deadline(options_.budget, options_.frame_deadline_ms)) {
+      budget_(options_.budget, options_.frame_deadline_ms) {
   if (!options_.now_ns) options_.now_ns = steady_now;
   if (!options_.dispatch) options_.dispatch = [](std::function<void()> f) { f(); };
 }
@@ -302,10 +283,8 @@ void EgoNode::apply_budgets(FrameState& f) {
   for (const auto& [agent, pose] : f.poses) {
     const std::size_t budget = budget_.budget_for(agent);
     if (budget == 0) continue;
-    std::map<uint32_t, int> channels;  // values per vector on the wire
-    const int projected = options_.codec == msg::CODEC_PROJECTED ? model_of(pose)->projection_rank() : 0;
-    for (const msg::CameraInfo& info : pose.cameras()) channels[info.camera_id()] = projected > 0 ? projected : static_cast<int>(info.feature_dim());
-    keep_within_budget(f.selections, agent, budget, options_.grid.n_ref, channels, codec::bytes_per_value(options_.codec));
+    keep_within_budget(f.selections, agent, budget, options_.grid.n_ref, wire_channels(pose, options_.codec, model_of(pose)->projection_rank()),
+                       codec::bytes_per_value(options_.codec));
     f.budget_bytes[agent] = budget;
   }
 }
@@ -357,7 +336,7 @@ void EgoNode::accept_response(const msg::FeatureResponse& response) {
   }
   const int64_t received = now();
   f.latency_ms[agent] = ms_between(pending->second.sent_ns, received);
-  if (plausible(response.timing())) f.agent_timing[agent] = response.timing();
+  if (plausible_timing(response.timing())) f.agent_timing[agent] = response.timing();
   else ++counters_.bad_agent_timing;
   if (response.status() != msg::RESPONSE_OK) {
     f.outcome[agent] = std::string("error:") + protocol::response_status_name(response.status());
@@ -373,7 +352,7 @@ void EgoNode::accept_response(const msg::FeatureResponse& response) {
     f.outcome[agent] = "ok";
     const auto timing = f.agent_timing.find(agent);
     const double agent_ms = timing == f.agent_timing.end() ? 0.0 : timing->second.queue_ms() + timing->second.serve_ms();
-    budget_.on_response(agent, feature_bytes(response), f.latency_ms[agent] - agent_ms);
+    budget_.on_response(agent, response_feature_bytes(response), f.latency_ms[agent] - agent_ms);
   }
   f.decode_ms[agent] = ms_between(received, now());
   advance();

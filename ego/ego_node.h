@@ -69,8 +69,7 @@ struct EgoOptions {
   std::optional<selection::ActiveMlp> mlp;  // trained weights; the geometric prior otherwise
   double reliable_range_m = 15;  // beyond this the ego's own centre estimates are too coarse
   int max_partner_cameras_per_cell = 2;  // active mode: ask at most this many partner cameras per cell
-  // Active mode: the bytes each partner's response may cost (byte_budget.h;
-  // frame_deadline_ms is taken from this struct's own field).
+  // Active mode: the bytes each partner's response may cost (byte_budget.h).
   LinkBudgetOptions budget;
   FusionOptions fusion;  // how cars' evidence combines (psa_fusion.h)
   uint64_t pose_window_frames = 8;       // poses further than this from the current frame are refused

@@ -121,4 +121,17 @@ Result<std::vector<CameraSamples>> decode_response(const msg::FeatureResponse& r
   return accepted;
 }
 
+bool plausible_timing(const msg::AgentTiming& t) {
+  for (const float ms : {t.render_ms(), t.backbone_ms(), t.pose_publish_ms(), t.queue_ms(), t.serve_ms()}) {
+    if (!(ms >= 0.0f && ms <= 1e6f)) return false;  // also NaN
+  }
+  return true;
+}
+
+std::size_t response_feature_bytes(const msg::FeatureResponse& response) {
+  std::size_t bytes = 0;
+  for (const msg::CameraFeatures& cam : response.cameras()) bytes += cam.payload().size() + cam.validity().size() + 4 * cam.scales().size();
+  return bytes;
+}
+
 }  // namespace actformer::ego

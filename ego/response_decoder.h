@@ -23,4 +23,9 @@ Result<std::vector<CameraSamples>> decode_response(const msg::FeatureResponse& r
                                                    const geometry::BevGridSpec& grid, const features::FeatureModel& model,
                                                    uint32_t ego_id);
 
+// True iff every time of an agent's AgentTiming is finite and in [0, 1e6] ms.
+bool plausible_timing(const msg::AgentTiming& timing);
+// The bytes a response holds in features (payloads, validity bitmaps, int8 scales).
+std::size_t response_feature_bytes(const msg::FeatureResponse& response);
+
 }  // namespace actformer::ego

@@ -50,21 +50,20 @@ TEST(ByteBudget, ACheaperPairFurtherDownStillFits) {
 }
 
 TEST(ByteBudget, FixedBudgetIsTheFlag) {
-  LinkBudget fixed({.fixed_bytes = 5000});
+  LinkBudget fixed({.fixed_bytes = 5000}, 80);
   fixed.on_timeout(1);
   EXPECT_EQ(fixed.budget_for(1), 5000u);
-  LinkBudget none({});
+  LinkBudget none({}, 80);
   EXPECT_EQ(none.budget_for(1), 0u) << "no budget: unlimited";
 }
 
 TEST(ByteBudget, AutomaticBudgetFollowsTheLinkWithinLimits) {
   LinkBudgetOptions o;
   o.automatic = true;
-  o.frame_deadline_ms = 100;
   o.fill = 0.5;
   o.initial_bytes = 100'000;
   o.min_bytes = 10'000;
-  LinkBudget b(o);
+  LinkBudget b(o, 100);
   EXPECT_EQ(b.budget_for(1), 100'000u);
   // 100 kB in 20 ms: 5 kB/ms -> 0.5 * 100 ms * 5 kB/ms = 250 kB, capped at x2.
   b.on_response(1, 100'000, 20);
