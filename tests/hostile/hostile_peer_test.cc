@@ -57,6 +57,17 @@ struct LiveRun {
   }
 };
 
+// On a failure of the test it guards, prints the end of each process log
+// of the run (CI keeps only the test's output).
+struct LogsOnFailure {
+  const LiveRun& run;
+  std::vector<std::string> names;
+  ~LogsOnFailure() {
+    if (!::testing::Test::HasFailure()) return;
+    for (const std::string& name : names) std::printf("%s\n", testing::tail(run.dir + "/" + name + ".log", 15).c_str());
+  }
+};
+
 // A writer opened once and matched before the attack, so the samples reach
 // the victims while the frames they name are still held.
 template <class T>
@@ -166,6 +177,7 @@ TEST(HostilePeer, AgentAndEgoSurviveEveryMalformedKindAndHonestFramesComplete) {
 TEST(HostilePeer, PartnersContributeAgainSoonAfterAWorldRestart) {
   LiveRun run{::testing::TempDir() + "/restart", 82};
   std::filesystem::create_directories(run.dir);
+  const LogsOnFailure logs{run, {"world", "world_restarted", "ego", "agent_1", "agent_2"}};
   auto agent1 = run.spawn("agent_1", {ACTFORMER_AGENT, "--id", "1"});
   auto agent2 = run.spawn("agent_2", {ACTFORMER_AGENT, "--id", "2"});
   auto ego = run.spawn("ego", {ACTFORMER_EGO, "--mode", "active", "--pose-deadline-ms", "150", "--frame-deadline-ms", "150",
@@ -196,10 +208,15 @@ TEST(HostilePeer, PartnersContributeAgainSoonAfterAWorldRestart) {
     for (const auto& p : (*records)[i].partners()) ok += p.outcome() == "ok";
     if (ok == 2) recovered = (*records)[i].frame_id();
   }
-  ASSERT_TRUE(recovered.has_value()) << "partners never contributed again after the restart";
+  std::string outcomes;  // per frame of the new run: the partners' outcomes, for a failure message
+  for (std::size_t i = restart; i < records->size() && i < restart + 15; ++i) {
+    outcomes += "\n  frame " + std::to_string((*records)[i].frame_id()) + ":";
+    for (const auto& p : (*records)[i].partners()) outcomes += " " + p.outcome();
+  }
+  ASSERT_TRUE(recovered.has_value()) << "partners never contributed again after the restart" << outcomes;
   std::printf("world restart: first frame with both partners is frame %llu of the new run (%.1f s at 5 Hz)\n",
               static_cast<unsigned long long>(*recovered), (*recovered + 1) * 0.2);
-  EXPECT_LT(*recovered, 10u) << "more than 2 s (10 frames at 5 Hz) without partners";
+  EXPECT_LT(*recovered, 10u) << "more than 2 s (10 frames at 5 Hz) without partners" << outcomes;
 }
 
 }  // namespace
