@@ -24,10 +24,8 @@ msg::CameraFeatures encoded(const CameraFeatures& cam, msg::FeatureCodec codec, 
   std::vector<float> values;
   int channels = cam.served_channels();
   if (codec == msg::CODEC_PROJECTED) {  // checked by serve(): the camera has a projection
-    // P (E s) = (P E) s: straight from the map's channels, never through all C.
-    const Eigen::MatrixXf direct = cam.embedding ? Eigen::MatrixXf(*cam.projection * *cam.embedding) : *cam.projection;
-    values = codec::project(direct, map_vectors, n);
-    channels = static_cast<int>(cam.projection->rows());
+    values = codec::project(*cam.map_projection, map_vectors, n);  // straight from the map's channels, never through all C
+    channels = static_cast<int>(cam.map_projection->rows());
   } else {
     values = cam.serve(map_vectors, n);
   }
@@ -119,7 +117,7 @@ msg::FeatureResponse RequestServer::serve(const msg::QueryRequest& request, cons
   }
   if (request.codec() == msg::CODEC_PROJECTED) {
     for (const CameraFeatures& cam : frame->cameras) {
-      if (!cam.projection || cam.projection->cols() != cam.served_channels()) {
+      if (!cam.map_projection || cam.map_projection->cols() != cam.map.channels) {
         return error(request, msg::RESPONSE_BAD_REQUEST, "projected codec asked, but this agent's feature model has no projection");
       }
     }

@@ -377,15 +377,9 @@ void EgoNode::finish() {
   const msg::Detections detections = detections_message(options_.ego_id, f.tick.frame_id, boxes);
   (void)detections_writer_->write(detections);
 
-  RecordInputs in{mode_name(options_.mode),
-                  &options_.partners,
-                  options_.mode != Mode::kSingle,
-                  &boxes,
-                  bus_.meter().frame_counts(f.tick.frame_id),
-                  ms_between(t_fuse, t_fused),
-                  ms_between(t_fused, t_head),
-                  ms_between(f.selection_started_ns, t_fused),
-                  ms_between(f.started_ns, t_head)};
+  RecordInputs in{mode_name(options_.mode), &options_.partners, options_.mode != Mode::kSingle, &boxes,
+                  bus_.meter().frame_counts(f.tick.frame_id), ms_between(t_fuse, t_fused), ms_between(t_fused, t_head),
+                  ms_between(f.selection_started_ns, t_fused), ms_between(f.started_ns, t_head)};
   config::FrameRecord record = build_record(f, in);
   for (const config::PartnerOutcome& p : record.partners()) ++counters_.partner_outcomes[p.outcome()];
   const FrameResult result{options_.grid, detections, fused, f.selections};

@@ -1,7 +1,6 @@
 #include "ego/response_decoder.h"
 
 #include <algorithm>
-#include <optional>
 #include <set>
 
 #include "common/codec/feature_codec.h"
@@ -16,21 +15,21 @@ Status reject(const std::string& reason) { return Status::invalid_argument(reaso
 
 constexpr int kSemantic = features::kSemanticChannels;
 
-// The semantic vectors (kSemanticChannels each) of n wire vectors: decoder * v.
-std::vector<float> to_semantic(const Eigen::MatrixXf& decoder, const std::vector<float>& wire, std::size_t n) {
+// The semantic vectors (kSemanticChannels each) of n wire vectors:
+// basis^T v, basis being wire channels x kSemanticChannels.
+std::vector<float> to_semantic(const Eigen::MatrixXf& basis, const std::vector<float>& wire, std::size_t n) {
   std::vector<float> semantic(n * kSemantic);
   const auto cols = static_cast<Eigen::Index>(n);
-  Eigen::Map<Eigen::MatrixXf>(semantic.data(), kSemantic, cols) = decoder * Eigen::Map<const Eigen::MatrixXf>(wire.data(), decoder.cols(), cols);
+  Eigen::Map<Eigen::MatrixXf>(semantic.data(), kSemantic, cols) =
+      basis.transpose() * Eigen::Map<const Eigen::MatrixXf>(wire.data(), basis.rows(), cols);
   return semantic;
 }
 
-// What turns one wire vector into semantic channels: E^T for the served
-// channels, (P E)^T for the projected codec's k (as E^T P^T: the
-// reconstruction P^T y is never formed). Null: the codec cannot be decoded.
-std::optional<Eigen::MatrixXf> decoder_for(msg::FeatureCodec codec, const features::FeatureModel& model) {
-  if (codec != msg::CODEC_PROJECTED) return Eigen::MatrixXf(model.embedding->transpose());
-  if (!model.projection) return std::nullopt;
-  return Eigen::MatrixXf(model.embedding->transpose() * model.projection->transpose());
+// The basis of one wire vector in semantic channels: E for the served
+// channels, P E for the projected codec's k (the reconstruction P^T y is
+// never formed). Null: the model cannot decode the codec.
+const Eigen::MatrixXf* semantic_basis(msg::FeatureCodec codec, const features::FeatureModel& model) {
+  return codec == msg::CODEC_PROJECTED ? model.projected_embedding.get() : model.embedding.get();
 }
 
 const CameraSelection* selection_for(const FrameState& f, const PendingRequest& pending, uint32_t agent, uint32_t camera) {
@@ -52,9 +51,9 @@ Result<std::vector<float>> semantic_features(const msg::CameraFeatures& cam, con
                                              const features::FeatureModel& model) {
   if (static_cast<uint32_t>(cam.codec()) > msg::CODEC_PROJECTED) return reject("unknown_codec");
   if (static_cast<uint32_t>(cam.layout()) > msg::PAYLOAD_FEATURE_MAP) return reject("unknown_layout");
-  const std::optional<Eigen::MatrixXf> decoder = decoder_for(cam.codec(), model);
-  if (!decoder) return reject("bad_payload: the partner's feature model has no projection");
-  const int wire_channels = static_cast<int>(decoder->cols());
+  const Eigen::MatrixXf* basis = semantic_basis(cam.codec(), model);
+  if (!basis) return reject("bad_payload: the partner's feature model has no projection");
+  const int wire_channels = static_cast<int>(basis->rows());
   const bool map_layout = cam.layout() == msg::PAYLOAD_FEATURE_MAP;
   if (map_layout != pending.whole_maps) return reject("unexpected_layout");
   std::vector<float> semantic(expected.points.size() * kSemantic);
@@ -62,7 +61,7 @@ Result<std::vector<float>> semantic_features(const msg::CameraFeatures& cam, con
     const std::size_t pixels = std::size_t(shape.width) * shape.height;
     auto map = codec::decode_features(cam.codec(), cam.payload(), cam.scales(), pixels, wire_channels);
     if (!map.is_ok()) return reject("bad_payload: " + map.status().message());
-    const std::vector<float> semantic_map = to_semantic(*decoder, *map, pixels);
+    const std::vector<float> semantic_map = to_semantic(*basis, *map, pixels);
     sampling::FeatureMapView view{semantic_map.data(), kSemantic, shape.height, shape.width};
     auto sampler = sampling::BilinearSampler::create(view, shape.stride);
     if (!sampler.is_ok()) return reject("bad_payload: " + sampler.status().message());
@@ -77,7 +76,7 @@ Result<std::vector<float>> semantic_features(const msg::CameraFeatures& cam, con
   const std::size_t n = points ? expected.points.size() : support.pixels().size();
   auto values = codec::decode_features(cam.codec(), cam.payload(), cam.scales(), n, wire_channels);
   if (!values.is_ok()) return reject("bad_payload: " + values.status().message());
-  const std::vector<float> decoded = to_semantic(*decoder, *values, n);
+  const std::vector<float> decoded = to_semantic(*basis, *values, n);
   if (points) return decoded;
   for (std::size_t i = 0; i < expected.points.size(); ++i) support.sample(i, decoded.data(), kSemantic, &semantic[i * kSemantic]);
   return semantic;

@@ -9,12 +9,4 @@ std::vector<float> project(const Eigen::MatrixXf& p, const std::vector<float>& v
   return out;
 }
 
-std::vector<float> reconstruct(const Eigen::MatrixXf& p, const std::vector<float>& projected, std::size_t n) {
-  std::vector<float> out(n * static_cast<std::size_t>(p.cols()));
-  const auto cols = static_cast<Eigen::Index>(n);
-  Eigen::Map<Eigen::MatrixXf>(out.data(), p.cols(), cols) =
-      p.transpose() * Eigen::Map<const Eigen::MatrixXf>(projected.data(), p.rows(), cols);
-  return out;
-}
-
 }  // namespace actformer::codec

@@ -100,6 +100,7 @@ Result<FeatureModel> make_feature_model(config::FeatureModel config, const std::
   FeatureModel model;
   model.config = std::move(config);
   model.projection = std::move(projection).value();
+  if (model.projection) model.projected_embedding = std::make_shared<const Eigen::MatrixXf>(*model.projection * embedding);
   model.digest = digest_of(model.config, embedding, model.projection.get());
   model.embedding = std::make_shared<const Eigen::MatrixXf>(std::move(embedding));
   return model;

@@ -23,6 +23,10 @@ struct FeatureModel {
   std::shared_ptr<const Eigen::MatrixXf> embedding;
   // k x C with orthonormal rows, for CODEC_PROJECTED; null when the model has none.
   std::shared_ptr<const Eigen::MatrixXf> projection;
+  // projection * embedding (k x kSemanticChannels), made once: what the
+  // projected codec applies to semantic vectors, and (transposed) what
+  // decodes its k values to semantic channels. Null without a projection.
+  std::shared_ptr<const Eigen::MatrixXf> projected_embedding;
   // FNV-1a 64 over the name, channels, stride, embedding and projection values: two
   // models with the same digest decode features the same way.
   uint64_t digest = 0;

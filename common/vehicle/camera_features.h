@@ -27,7 +27,10 @@ struct CameraFeatures {
   int stride = 8;
   sampling::FeatureMap map;
   std::shared_ptr<const Eigen::MatrixXf> embedding;  // C x map.channels, or null
-  std::shared_ptr<const Eigen::MatrixXf> projection;  // k x C for CODEC_PROJECTED (the feature model's), or null
+  // CODEC_PROJECTED: k x map.channels, the feature model's projection as it
+  // applies to this map's vectors (P E for a semantic map, P for one of
+  // served channels); null: the codec is not offered.
+  std::shared_ptr<const Eigen::MatrixXf> map_projection;
 
   int served_channels() const { return embedding ? static_cast<int>(embedding->rows()) : map.channels; }
   // Served features of n map-space vectors (n x map.channels, vector-major) into n x served_channels().

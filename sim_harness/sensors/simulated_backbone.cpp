@@ -125,7 +125,7 @@ vehicle::CameraFeatures SimulatedBackbone::run_camera(const RenderedFrame& input
   out.stride = stride();
   out.map = sampling::FeatureMap(features::kSemanticChannels, shape.height, shape.width);
   out.embedding = model_.embedding;
-  out.projection = model_.projection;
+  out.map_projection = model_.projected_embedding;
   for (int fy = 0; fy < shape.height; ++fy) {
     for (int fx = 0; fx < shape.width; ++fx) {
       const int x0 = fx * stride(), y0 = fy * stride();

@@ -41,7 +41,8 @@ TEST(ProjectedCodec, ExactOnTheRowSpaceAndDropsWhatIsOffIt) {
   const std::vector<float> projected = project(p, vectors, 2);
   ASSERT_EQ(projected.size(), 2u * k);
   for (int i = 0; i < k; ++i) EXPECT_NEAR(projected[i], coeff[i], 1e-5);
-  const std::vector<float> back = reconstruct(p, projected, 2);
+  std::vector<float> back(2u * c);  // P^T (P f)
+  Eigen::Map<Eigen::MatrixXf>(back.data(), c, 2) = p.transpose() * Eigen::Map<const Eigen::MatrixXf>(projected.data(), k, 2);
   ASSERT_EQ(back.size(), 2u * c);
   for (int i = 0; i < c; ++i) {
     EXPECT_NEAR(back[i], in_span[i], 1e-5) << "in the row space: exact";

@@ -69,7 +69,7 @@ class FakeSensors final : public vehicle::SensorSource {
         }
       }
       cam.embedding = model_.embedding;
-      cam.projection = model_.projection;
+      cam.map_projection = model_.projected_embedding;
       frame.cameras.push_back(std::move(cam));
     }
     return frame;
