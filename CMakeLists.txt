@@ -40,6 +40,11 @@ add_subdirectory(common)
 add_subdirectory(agent)
 add_subdirectory(ego)
 add_subdirectory(sim_harness)
+# libtorch, for the selection head's trainer (optional: without it the
+# trainer and its tests are not built). Found here so its imported targets
+# are seen by training/ and tests/ alike.
+find_package(Torch QUIET)
+add_subdirectory(training)
 add_subdirectory(interop)
 
 if(ACTFORMER_BUILD_TESTS)

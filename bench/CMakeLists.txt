@@ -15,7 +15,7 @@ target_link_libraries(bench_request_serving PRIVATE actformer_agent benchmark::b
 
 add_executable(bench_selection selection_bench.cc)
 target_compile_options(bench_selection PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(bench_selection PRIVATE actformer_ego benchmark::benchmark)
+target_link_libraries(bench_selection PRIVATE actformer_ego actformer_sim benchmark::benchmark)
 
 # Not Google Benchmark: a driver that runs the system under each fault and
 # prints one table row per fault (faults.md).

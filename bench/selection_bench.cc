@@ -4,6 +4,12 @@
 // (query, camera) pair). With and without the optional ReLU. Same run, so
 // compare the ratios.
 //
+// And the ego's whole selection step on a simulated intersection frame (5
+// cars, the ego's defaults): the geometric prior (what the ego sees well,
+// then the prior's I) against the shipped learned head (the ego's own fused
+// cells, the query features, the head's I), each followed by the per-cell
+// camera limit and eps.
+//
 //   build/bench/bench_selection --benchmark_counters_tabular=true
 
 #include <benchmark/benchmark.h>
@@ -11,7 +17,12 @@
 #include <random>
 
 #include "common/geometry/hit_set.h"
+#include "common/selection/selector_weights.h"
+#include "ego/camera_sampling.h"
 #include "ego/selection.h"
+#include "sim_harness/scenarios/builtin_scenarios.h"
+#include "sim_harness/sensors/simulated_sensors.h"
+#include "sim_harness/world/world.h"
 
 namespace actformer::ego {
 namespace {
@@ -92,6 +103,78 @@ void BM_SelectNaiveDense(benchmark::State& state) {
   state.counters["N_act"] = static_cast<double>(kept);
 }
 
+// One simulated frame of the default intersection: the ego's own features and its own samples, the partners' cameras.
+struct SimulatedFrame {
+  geometry::BevGridSpec grid;
+  features::FeatureModel model = *features::load_feature_model("");
+  vehicle::FrameFeatures own;
+  std::vector<CameraSamples> own_samples;
+  std::vector<PartnerCamera> partners;
+
+  SimulatedFrame() {
+    const config::Scenario scenario = *sim::load_scenario(sim::kDefaultScenario);
+    grid = config::bev_grid_of(scenario);
+    auto world = sim::World::create(scenario);
+    auto history = std::make_shared<sim::WorldHistory>(2);
+    auto frame = std::make_shared<sim::WorldFrame>();
+    frame->actors = world->actors();
+    history->push(frame);
+    for (int v = 0; v < scenario.connected().count(); ++v) {
+      sim::SimulatedSensors sensors(scenario, static_cast<uint32_t>(v), history, model);
+      const vehicle::FrameFeatures features = *sensors.capture({0, 0, false, 0});
+      if (v == 0) own = features;
+      for (const vehicle::CameraFeatures& cam : features.cameras) {
+        partners.push_back({v, static_cast<uint32_t>(v), cam.camera_id, cam.camera, features.world_T_vehicle});
+      }
+    }
+    partners.erase(partners.begin(), partners.begin() + static_cast<std::ptrdiff_t>(own.cameras.size()));
+    for (const vehicle::CameraFeatures& cam : own.cameras) {
+      const CameraSelection sel = score_camera(grid, {0, 0, cam.camera_id, cam.camera, own.world_T_vehicle}, own.world_T_vehicle, nullptr);
+      if (auto s = sample_camera(grid, cam, own.world_T_vehicle, own.world_T_vehicle, sel.hits.cells, sel.hits.ref_valid, model, 0)) own_samples.push_back(*s);
+    }
+  }
+
+  // Scores every partner camera, then the per-cell limit and eps: the kept pairs.
+  std::size_t select(const Selector& selector, double eps) const {
+    std::vector<CameraSelection> selections;
+    for (const PartnerCamera& cam : partners) selections.push_back(score_camera(grid, cam, own.world_T_vehicle, &selector));
+    keep_best_per_cell(selections, 2, grid.num_cells());
+    std::size_t kept = 0;
+    for (CameraSelection& sel : selections) {
+      apply_threshold(sel, eps);
+      kept += sel.kept_cells.size();
+    }
+    return kept;
+  }
+};
+
+void BM_EgoSelectionPrior(benchmark::State& state) {
+  const SimulatedFrame f;
+  std::size_t kept = 0;
+  for (auto _ : state) {
+    const GeometricPrior prior(f.grid, ego_sees_well(f.grid, f.own, 15, 2.0));
+    kept = f.select(prior, 0.01);
+  }
+  state.counters["N_act_partners"] = static_cast<double>(kept);
+}
+
+void BM_EgoSelectionLearned(benchmark::State& state) {
+  const SimulatedFrame f;
+  const config::SelectorWeights weights = *selection::shipped_selector_weights();
+  const selection::ActiveMlp mlp = *selection::ActiveMlp::create(weights);
+  const QueryTermCache cache(mlp, f.grid, *f.model.embedding);  // once, as the ego makes it
+  std::size_t kept = 0;
+  for (auto _ : state) {
+    PsaFusion own(f.grid);
+    for (const CameraSamples& s : f.own_samples) own.add(s);
+    const MlpSelector learned(mlp, weights.eps(), cache.terms(own.fuse()));
+    kept = f.select(learned, weights.eps());
+  }
+  state.counters["N_act_partners"] = static_cast<double>(kept);
+}
+
+BENCHMARK(BM_EgoSelectionPrior)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EgoSelectionLearned)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelectSplitFrustum)->ArgsProduct({{50, 200}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelectNaiveDense)->ArgsProduct({{50, 200}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -10,6 +10,7 @@ add_library(actformer_ego STATIC
   pictures.cpp
   pose_table.cpp
   response_decoder.cpp
+  camera_sampling.cpp
   frame_outputs.cpp
   frame_recorder.cpp
   ego_node.cpp)

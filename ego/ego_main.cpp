@@ -21,7 +21,7 @@
 #include "common/pubsub/dds/transport_cli.h"
 #include "common/pubsub/link_stats_publisher.h"
 #include "common/pubsub/messages.h"
-#include "common/config/config_file.h"
+#include "common/selection/selector_weights.h"
 #include "common/config/scenario_loader.h"
 #include "ego/ego_node.h"
 #include "ego/frame_recorder.h"
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   CLI::App app{"ActFormer-DDS ego"};
   ego::EgoOptions options;
   ego::RecorderOptions recorder_options;
-  std::string scenario_name = sim::kDefaultScenario, model_path, weights_path, mode = "active", codec = "fp16";
+  std::string scenario_name = sim::kDefaultScenario, model_path, weights_path, mode = "active", codec = "fp16", selector = "learned";
   std::string stats_path;
   double idle_exit_s = 0;
   app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   app.add_option("--codec", codec, "fp32, fp16, int8 or projected (the feature model's k-channel projection)")
       ->check(CLI::IsMember({"fp32", "fp16", "int8", "projected"}));
   app.add_option("--reliable-range-m", options.reliable_range_m, "geometric prior: the ego trusts its own view up to this range");
-  app.add_option("--max-cameras-per-cell", options.max_partner_cameras_per_cell, "active: ask at most this many partner cameras per cell")
+  app.add_option("--max-cameras-per-cell", options.max_partner_cameras_per_cell, "active: ask at most this many partner cameras per cell (default: 3 learned, 2 prior)")
       ->check(CLI::Range(1, 1000));
   std::string fusion_rule = "evidence_mean";
   app.add_option("--fusion", fusion_rule, "how cars combine: sum (evidence adds up) or evidence_mean (beliefs weighted by confidence)")
@@ -71,7 +71,9 @@ int main(int argc, char** argv) {
         }
         return "must be a positive byte count or 'auto', got '" + v + "'";
       });
-  app.add_option("--selector-weights", weights_path, "trained SelectorWeights (Protobuf); default: the geometric prior");
+  app.add_option("--selector", selector, "active: learned (the selection head) or prior (the geometric prior)")
+      ->check(CLI::IsMember({"learned", "prior"}));
+  app.add_option("--selector-weights", weights_path, "learned: SelectorWeights (binary Protobuf) instead of the shipped ones");
   app.add_option("--pose-deadline-ms", options.pose_deadline_ms, "wait this long for partners' poses");
   app.add_option("--max-partner-age-ms", options.max_partner_age_ms,
                  "do not ask a partner whose capture is this much older or newer than the ego's (needs synchronized clocks)")
@@ -116,19 +118,18 @@ int main(int argc, char** argv) {
                   : codec == "int8"      ? msg::CODEC_INT8
                   : codec == "projected" ? msg::CODEC_PROJECTED
                                          : msg::CODEC_FP16;
-  if (!weights_path.empty()) {
-    config::SelectorWeights weights;
-    auto bytes = config::read_config_file(weights_path);
-    if (!bytes.is_ok() || !weights.ParseFromString(*bytes)) {
-      spdlog::error("{}: cannot read SelectorWeights{}", weights_path, bytes.is_ok() ? "" : ": " + bytes.status().message());
-      return 2;
-    }
-    auto mlp = selection::ActiveMlp::create(weights);
+  if (selector == "learned") {
+    auto weights = weights_path.empty() ? selection::shipped_selector_weights() : selection::read_selector_weights(weights_path);
+    auto mlp = weights.is_ok() ? selection::ActiveMlp::create(*weights) : weights.status();
     if (!mlp.is_ok()) {
-      spdlog::error("{}: {}", weights_path, mlp.status().message());
+      spdlog::error("--selector learned: {}", mlp.status().message());
       return 2;
     }
     options.mlp = std::move(mlp).value();
+    if (app.count("--eps") == 0 && weights->has_eps()) options.eps = weights->eps();  // the threshold trained with the weights
+    // The learned head asks up to 3 partner cameras per cell (the prior 2):
+    // chosen on validation seeds 7 and 8 of the intersection (README "Learned selection").
+    if (app.count("--max-cameras-per-cell") == 0) options.max_partner_cameras_per_cell = 3;
   }
   auto transport_config = transport.resolve();
   if (!transport_config.is_ok()) {

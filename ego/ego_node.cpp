@@ -49,6 +49,7 @@ EgoNode::EgoNode(pubsub::Bus& bus, EgoOptions options, std::shared_ptr<vehicle::
       budget_(options_.budget, options_.frame_deadline_ms) {
   if (!options_.now_ns) options_.now_ns = steady_now;
   if (!options_.dispatch) options_.dispatch = [](std::function<void()> f) { f(); };
+  if (options_.mlp) query_terms_.emplace(*options_.mlp, options_.grid, *options_.model.embedding);
 }
 
 EgoNode::~EgoNode() = default;
@@ -227,8 +228,7 @@ std::unique_ptr<Selector> EgoNode::make_selector(FrameState& f) const {
   if (options_.mlp) {
     PsaFusion own(options_.grid, options_.fusion);
     for (const CameraSamples& s : f.own_samples) own.add(s);
-    return std::make_unique<MlpSelector>(*options_.mlp, query_features(options_.grid, own.fuse(), *options_.model.embedding),
-                                         options_.eps);
+    return std::make_unique<MlpSelector>(*options_.mlp, options_.eps, query_terms_->terms(own.fuse()));
   }
   return std::make_unique<GeometricPrior>(options_.grid, ego_sees_well(options_.grid, f.own, options_.reliable_range_m, 2.0));
 }
@@ -273,6 +273,7 @@ void EgoNode::select_and_request() {
   if (selector) keep_best_per_cell(f.selections, options_.max_partner_cameras_per_cell, grid.num_cells());
   for (CameraSelection& sel : f.selections) apply_threshold(sel, selector ? options_.eps : 0);
   if (selector) apply_budgets(f);
+  if (selector && options_.mlp) fuse_kept_at_full_weight(f.selections);
   for (const auto& [agent, pose] : f.poses) send_request(agent, f);
   f.stage = FrameState::Stage::kWaitResponses;
   f.requests_ns = now();

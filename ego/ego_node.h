@@ -141,6 +141,7 @@ class EgoNode {
   std::shared_ptr<vehicle::SensorSource> sensors_;
   PoseTable poses_;
   LinkBudget budget_;
+  std::optional<QueryTermCache> query_terms_;  // with a learned head
   std::unique_ptr<FrameState> frame_;
   uint64_t next_request_id_ = 1;
   std::map<uint32_t, int> frames_without_pose_;  // per partner, consecutive

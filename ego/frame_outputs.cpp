@@ -2,12 +2,7 @@
 
 #include <chrono>
 
-#include <Eigen/Core>
-
-#include "common/features/feature_model.h"
-#include "common/features/semantic_layout.h"
-#include "common/sampling/bilinear_sampler.h"
-#include "common/sampling/pillar_samples.h"
+#include "ego/camera_sampling.h"
 
 namespace actformer::ego {
 
@@ -15,28 +10,8 @@ std::vector<CameraSamples> own_samples(const geometry::BevGridSpec& grid, const 
   std::vector<CameraSamples> out;
   for (std::size_t i = 0; i < f.own_selections.size() && i < f.own.cameras.size(); ++i) {
     const CameraSelection& sel = f.own_selections[i];
-    const vehicle::CameraFeatures& cam = f.own.cameras[i];
-    auto projector = geometry::CameraProjector::create(cam.camera, f.world_T_ego, f.world_T_ego);
-    auto sampler = sampling::BilinearSampler::create(cam.map.view(), cam.stride);
-    if (!projector.is_ok() || !sampler.is_ok() || sel.hits.cells.empty()) continue;
-    const bool semantic = cam.map.channels == features::kSemanticChannels;
-    if (!semantic && (cam.embedding || cam.map.channels != own_model.channels())) continue;  // neither semantic nor the own model's
-    const sampling::PillarSamples points = sampling::project_pillars(grid, *projector, sel.hits.cells);
-    CameraSamples samples{0, geometry::inverse_rigid(projector->camera_T_ego()), sel.hits.cells,
-                          std::vector<float>(sel.hits.cells.size(), 1.f), sel.hits.ref_valid, {}};
-    samples.semantic.resize(points.points.size() * features::kSemanticChannels);
-    // Semantic maps are sampled in place; a network's maps into a scratch
-    // point that the own model's decoder turns into semantic channels.
-    std::vector<float> point(semantic ? 0 : static_cast<std::size_t>(cam.map.channels));
-    for (std::size_t p = 0; p < points.points.size(); ++p) {
-      float* out_point = &samples.semantic[p * features::kSemanticChannels];
-      sampler->sample(points.points[p].x(), points.points[p].y(), semantic ? out_point : point.data());
-      if (!semantic) {
-        Eigen::Map<Eigen::VectorXf>(out_point, features::kSemanticChannels) =
-            own_model.embedding->transpose() * Eigen::Map<const Eigen::VectorXf>(point.data(), cam.map.channels);
-      }
-    }
-    out.push_back(std::move(samples));
+    auto samples = sample_camera(grid, f.own.cameras[i], f.world_T_ego, f.world_T_ego, sel.hits.cells, sel.hits.ref_valid, own_model, 0);
+    if (samples) out.push_back(std::move(*samples));
   }
   return out;
 }

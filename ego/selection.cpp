@@ -1,5 +1,6 @@
 #include "ego/selection.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -62,9 +63,7 @@ void GeometricPrior::score(const geometry::CameraProjector& projector, CameraSel
   }
 }
 
-Eigen::MatrixXf query_features(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& own,
-                               const Eigen::MatrixXf& embedding) {
-  const Eigen::Index dim = embedding.rows();
+Eigen::MatrixXf own_semantic(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& own) {
   Eigen::MatrixXf semantic = Eigen::MatrixXf::Zero(features::kSemanticChannels, grid.num_cells());
   for (int q = 0; q < grid.num_cells(); ++q) {
     const FusedCell& c = own[q];
@@ -77,21 +76,30 @@ Eigen::MatrixXf query_features(const geometry::BevGridSpec& grid, const std::vec
     for (int k = 0; k < 3; ++k) semantic(features::kLength + k, q) = c.size[k] / features::kSizeScale;
     semantic(features::kBias, q) = 1.f;
   }
-  Eigen::MatrixXf queries = embedding * semantic;
-  // bev_pos: sin/cos of the normalised cell centre at geometric frequencies, x in the first half, y in the second.
+  return semantic;
+}
+
+Eigen::MatrixXf bev_positional_encoding(const geometry::BevGridSpec& grid, Eigen::Index dim) {
+  // sin/cos of the normalised cell centre at geometric frequencies, x in the first half, y in the second.
+  Eigen::MatrixXf pos = Eigen::MatrixXf::Zero(dim, grid.num_cells());
   const Eigen::Index half = dim / 2;
   for (int q = 0; q < grid.num_cells(); ++q) {
     const double u = (grid.cell_center_x(q % grid.cols) - grid.x_min) / (grid.x_max - grid.x_min);
     const double v = (grid.cell_center_y(q / grid.cols) - grid.y_min) / (grid.y_max - grid.y_min);
     for (Eigen::Index i = 0; i + 1 < half; i += 2) {
       const double frequency = 2.0 * 3.14159265358979323846 * std::pow(64.0, double(i) / half);
-      queries(i, q) += static_cast<float>(std::sin(frequency * u));
-      queries(i + 1, q) += static_cast<float>(std::cos(frequency * u));
-      queries(half + i, q) += static_cast<float>(std::sin(frequency * v));
-      queries(half + i + 1, q) += static_cast<float>(std::cos(frequency * v));
+      pos(i, q) = static_cast<float>(std::sin(frequency * u));
+      pos(i + 1, q) = static_cast<float>(std::cos(frequency * u));
+      pos(half + i, q) = static_cast<float>(std::sin(frequency * v));
+      pos(half + i + 1, q) = static_cast<float>(std::cos(frequency * v));
     }
   }
-  return queries;
+  return pos;
+}
+
+Eigen::MatrixXf query_features(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& own,
+                               const Eigen::MatrixXf& embedding) {
+  return embedding * own_semantic(grid, own) + bev_positional_encoding(grid, embedding.rows());
 }
 
 Eigen::Matrix4d ego_to_image(const geometry::CameraProjector& projector) {
@@ -154,6 +162,10 @@ void apply_threshold(CameraSelection& sel, double eps) {
     sel.kept_scores.push_back(sel.scores[i]);
     sel.kept_ref_valid.push_back(sel.hits.ref_valid[i]);
   }
+}
+
+void fuse_kept_at_full_weight(std::vector<CameraSelection>& selections) {
+  for (CameraSelection& sel : selections) std::fill(sel.kept_scores.begin(), sel.kept_scores.end(), 1.f);
 }
 
 }  // namespace actformer::ego

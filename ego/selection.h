@@ -72,7 +72,10 @@ class MlpSelector final : public Selector {
   // queries: query_dim x cells. Pairs whose logit is at or below
   // log(eps / (1 - eps)) score 0 without evaluating the sigmoid.
   MlpSelector(const selection::ActiveMlp& mlp, const Eigen::MatrixXf& queries, double eps)
-      : mlp_(mlp), query_terms_(mlp.query_terms(queries)), threshold_(selection::logit_threshold(eps)) {}
+      : MlpSelector(mlp, eps, mlp.query_terms(queries)) {}
+  // From the head's query terms of the queries (QueryTermCache::terms).
+  MlpSelector(const selection::ActiveMlp& mlp, double eps, Eigen::MatrixXf query_terms)
+      : mlp_(mlp), query_terms_(std::move(query_terms)), threshold_(selection::logit_threshold(eps)) {}
   void score(const geometry::CameraProjector& projector, CameraSelection& sel) const override;
 
  private:
@@ -87,6 +90,28 @@ class MlpSelector final : public Selector {
 // cell centre, as the reference's `query + bev_pos`.
 Eigen::MatrixXf query_features(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& own,
                                const Eigen::MatrixXf& embedding);
+// Its two parts: the fused cells as semantic channels (kSemanticChannels x
+// cells) and bev_pos (dim x cells); query_features = embedding * semantic + bev_pos.
+Eigen::MatrixXf own_semantic(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& own);
+Eigen::MatrixXf bev_positional_encoding(const geometry::BevGridSpec& grid, Eigen::Index dim);
+
+// The head's query terms of query_features(grid, own, embedding), the fast
+// way: they are linear in the query, so they equal (terms of the embedding)
+// * semantic + (terms of bev_pos), and the second part is fixed for a grid.
+// Made once per head, grid and embedding; a frame then costs one
+// hidden x 16 by 16 x cells product instead of the 256-wide one and the
+// positional encoding. Equal to mlp.query_terms(query_features(...)) up to
+// float rounding.
+class QueryTermCache {
+ public:
+  QueryTermCache(const selection::ActiveMlp& mlp, const geometry::BevGridSpec& grid, const Eigen::MatrixXf& embedding)
+      : grid_(grid), of_semantic_(mlp.query_terms(embedding)), of_position_(mlp.query_terms(bev_positional_encoding(grid, embedding.rows()))) {}
+  Eigen::MatrixXf terms(const std::vector<FusedCell>& own) const { return of_semantic_ * own_semantic(grid_, own) + of_position_; }
+
+ private:
+  geometry::BevGridSpec grid_;
+  Eigen::MatrixXf of_semantic_, of_position_;
+};
 
 // The 4x4 ego-to-image matrix of a camera (intrinsics times camera_T_ego).
 Eigen::Matrix4d ego_to_image(const geometry::CameraProjector& projector);
@@ -99,5 +124,10 @@ CameraSelection score_camera(const geometry::BevGridSpec& grid, const PartnerCam
 void keep_best_per_cell(std::vector<CameraSelection>& selections, int k, int num_cells);
 // Fills the kept lists: pairs with score > eps (eps <= 0 keeps every hit).
 void apply_threshold(CameraSelection& sel, double eps);
+// The learned head's I is the probability that a pair adds evidence the ego
+// lacks (its training target), not a confidence in that evidence: once the
+// pairs are chosen, its kept pairs fuse at weight 1, as all_hit's do (the
+// fusion's range confidence still weighs them). Sets every kept score to 1.
+void fuse_kept_at_full_weight(std::vector<CameraSelection>& selections);
 
 }  // namespace actformer::ego

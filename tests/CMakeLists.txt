@@ -106,3 +106,25 @@ add_test(NAME ComposeScenario.IntersectionMatchesLocalhost
   COMMAND ${PROJECT_SOURCE_DIR}/tests/docker/compose_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(ComposeScenario.IntersectionMatchesLocalhost PROPERTIES
   LABELS docker TIMEOUT 2700 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
+# Training the selection head: the oracle and simulated training frames,
+# and (with libtorch) the trainer on a tiny set. Full training runs by hand
+# (scripts/train-selector); the check that it reproduces the shipped
+# weights has the label "train" and stays out of CI.
+actformer_test(actformer_training_tests
+  SOURCES training/pair_oracle_test.cc
+  LIBS actformer_training_data)
+if(Torch_FOUND)
+  actformer_test(actformer_trainer_tests
+    SOURCES training/selector_trainer_test.cc
+    LIBS actformer_selector_training)
+  actformer_test(actformer_learned_selection_tests
+    SOURCES training/learned_selection_test.cc
+    LIBS actformer_common
+    DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>" ACTFORMER_TRAIN_SELECTOR="$<TARGET_FILE:actformer_train_selector>"
+    DEPENDS actformer_launch actformer_train_selector
+    TIMEOUT 400 SERIAL)
+  add_test(NAME ShippedWeights.AreReproducedByTheDocumentedCommand
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/training/reproduce_weights.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(ShippedWeights.AreReproducedByTheDocumentedCommand PROPERTIES LABELS train TIMEOUT 3600 RUN_SERIAL TRUE)
+endif()

@@ -52,13 +52,13 @@ std::set<uint32_t> Grader::visible_actors(const sim::WorldFrame& frame) const {
   return visible;
 }
 
-std::vector<GroundTruthBox> Grader::ground_truth(const sim::WorldFrame& frame, const geometry::BevGridSpec& grid) const {
-  const std::set<uint32_t> visible = visible_actors(frame);
-  const sim::ActorBox& ego = frame.actors[ego_id_];
+std::vector<GroundTruthBox> ground_truth_in_range(const sim::WorldFrame& frame, uint32_t ego_id, const geometry::BevGridSpec& grid,
+                                                  const std::set<uint32_t>& visible) {
+  const sim::ActorBox& ego = frame.actors[ego_id];
   const geometry::Mat4 ego_T_world = geometry::inverse_rigid(sim::vehicle_pose_of(ego));
   std::vector<GroundTruthBox> truth;
   for (const sim::ActorBox& a : frame.actors) {
-    if (a.id == ego_id_) continue;
+    if (a.id == ego_id) continue;
     const Eigen::Vector3d c = (ego_T_world * a.center.homogeneous()).head<3>();
     if (c.x() < grid.x_min || c.x() > grid.x_max || c.y() < grid.y_min || c.y() > grid.y_max) continue;
     GroundTruthBox g;
@@ -70,6 +70,10 @@ std::vector<GroundTruthBox> Grader::ground_truth(const sim::WorldFrame& frame, c
     truth.push_back(g);
   }
   return truth;
+}
+
+std::vector<GroundTruthBox> Grader::ground_truth(const sim::WorldFrame& frame, const geometry::BevGridSpec& grid) const {
+  return ground_truth_in_range(frame, ego_id_, grid, visible_actors(frame));
 }
 
 void Grader::on_frame(const ego::FrameResult& result, config::FrameRecord& record) {

@@ -20,6 +20,12 @@
 
 namespace actformer::grading {
 
+// The ground-truth boxes of a frame whose centre lies in the BEV range, in
+// the frame of connected vehicle `ego_id`; visible iff the actor's id is in
+// `visible` (the Grader's targets; the selector's trainer passes none).
+std::vector<GroundTruthBox> ground_truth_in_range(const sim::WorldFrame& frame, uint32_t ego_id, const geometry::BevGridSpec& grid,
+                                                  const std::set<uint32_t>& visible = {});
+
 class Grader final : public ego::FrameObserver {
  public:
   Grader(const config::Scenario& scenario, uint32_t ego_id, std::shared_ptr<const sim::WorldHistory> history);

@@ -107,11 +107,11 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
     args.insert(args.end(), spec.agent_args.begin(), spec.agent_args.end());
     commands.push_back({"agent_" + std::to_string(k), args});
   }
-  std::vector<std::string> ego = {find_binary(spec.bin_dir, "actformer_ego"), "--mode", spec.mode, "--eps", std::to_string(spec.eps),
-                                  "--codec", spec.codec, "--pose-deadline-ms", pose_deadline, "--frame-deadline-ms", frame_deadline,
+  std::vector<std::string> ego = {find_binary(spec.bin_dir, "actformer_ego"), "--mode", spec.mode, "--codec", spec.codec, "--pose-deadline-ms", pose_deadline, "--frame-deadline-ms", frame_deadline,
                                   "--records", spec.out_dir + "/records.pb", "--pictures", spec.out_dir + "/png",
                                   "--picture-every", std::to_string(spec.picture_every), "--stats", spec.out_dir + "/ego_stats.json",
                                   "--idle-exit", "60"};
+  if (spec.eps > 0) ego.insert(ego.end(), {"--eps", std::to_string(spec.eps)});
   ego.insert(ego.end(), spec.ego_args.begin(), spec.ego_args.end());
   commands.push_back({"ego", ego});
   std::string expected = "ego_0";

@@ -29,7 +29,7 @@ struct RunSpec {
   std::string bin_dir;  // where actformer_world, actformer_agent, actformer_ego are
   pubsub::TransportConfig transport;
   bool lockstep = true;
-  double eps = 0.01;
+  double eps = 0;  // the ego's --eps; 0: its selector's own (trained with the weights, or 0.01)
   std::string codec = "fp16";
   double pose_deadline_ms = 0;   // 0: 2000 in lockstep, 100 in real time
   double frame_deadline_ms = 0;  // 0: 2000 in lockstep, 80 in real time

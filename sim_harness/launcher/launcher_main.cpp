@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Run ActFormer-DDS end to end on localhost and compare the modes"};
   std::string scenario_name = sim::kDefaultScenario, modes = "single,all_hit,active,feature_map", out, transport = "shm";
   std::string sweep_cars, sweep_eps, scale_scenario = "scale";
+  uint64_t seed = 0;
   int cars = 0, frames = 20, image_width = 0;
   bool realtime = false;
   launcher::RunSpec spec;
@@ -121,7 +122,8 @@ int main(int argc, char** argv) {
   double deadline_ms = 0;
   app.add_option("--deadline-ms", deadline_ms, "the ego's pose and response deadlines (default: 2000 lockstep, 100/80 real time)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--eps", spec.eps, "selection threshold");
+  app.add_option("--eps", spec.eps, "selection threshold (default: the selector's own: trained with the weights, or 0.01)");
+  app.add_option("--seed", seed, "the world's seed (default: the scenario's)")->envname("ACTFORMER_SEED");
   app.add_option("--codec", spec.codec, "fp32, fp16, int8 or projected (needs a feature model with a projection: --child-arg/--ego-arg --model)")
       ->check(CLI::IsMember({"fp32", "fp16", "int8", "projected"}));
   app.add_option("--ego-arg", spec.ego_args, "an extra argument for actformer_ego (repeatable), e.g. --ego-arg=--reliable-range-m=20");
@@ -178,6 +180,7 @@ int main(int argc, char** argv) {
   }
   auto prepare = [&](config::Scenario& s) {
     s.set_frames(frames);
+    if (seed > 0) s.set_seed(seed);
     if (image_width > 0) {
       s.mutable_rig()->set_image_height(image_width * s.rig().image_height() / s.rig().image_width());
       s.mutable_rig()->set_image_width(image_width);

@@ -1,5 +1,6 @@
 // Selection: the split MLP equals the naive concat MLP; N_ori and N_act
-// from frustum-rasterized, split evaluation equal a brute-force count.
+// from frustum-rasterized, split evaluation equal a brute-force count; the
+// ego's cached query terms equal the terms of the reference-form queries.
 
 #include <gtest/gtest.h>
 
@@ -52,6 +53,32 @@ TEST(ActiveMlp, LogitThresholdMatchesSigmoid) {
 
 // Counts over random rigs: the protocol path (frustum hits, split MLP,
 // logit threshold) against brute force (every cell tested, naive MLP).
+TEST(ActiveMlp, CachedQueryTermsEqualTheTermsOfTheQueryFeatures) {
+  geometry::BevGridSpec grid;
+  grid.rows = 12;
+  grid.cols = 9;
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  std::vector<FusedCell> own(grid.num_cells());
+  for (FusedCell& c : own) {
+    for (float& o : c.objectness) o = std::abs(u(rng));
+    c.center = {30 * u(rng), 30 * u(rng)};
+    c.heading = {u(rng), u(rng)};
+    c.size = {4 + u(rng), 2 + u(rng), 1.5f};
+    c.weight = std::abs(u(rng));
+  }
+  Eigen::MatrixXf embedding(64, features::kSemanticChannels);
+  for (Eigen::Index i = 0; i < embedding.size(); ++i) embedding.data()[i] = u(rng);
+  for (bool relu : {false, true}) {
+    const auto mlp = selection::ActiveMlp::random(64, 48, 16, relu, 22);
+    const Eigen::MatrixXf reference = mlp.query_terms(query_features(grid, own, embedding));
+    const Eigen::MatrixXf cached = QueryTermCache(mlp, grid, embedding).terms(own);
+    ASSERT_EQ(cached.rows(), reference.rows());
+    ASSERT_EQ(cached.cols(), grid.num_cells());
+    EXPECT_LT((cached - reference).cwiseAbs().maxCoeff(), 1e-4f * (1 + reference.cwiseAbs().maxCoeff())) << (relu ? "relu" : "linear");
+  }
+}
+
 TEST(Selection, CountsEqualBruteForce) {
   const auto mlp = selection::ActiveMlp::random(32, 32, 16, true, 11);
   const double eps = 0.3;

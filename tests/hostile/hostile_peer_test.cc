@@ -155,7 +155,11 @@ TEST(HostilePeer, AgentAndEgoSurviveEveryMalformedKindAndHonestFramesComplete) {
   const int frames = stats["frames"];
   std::printf("honest frames during and around the attack: %d\n", frames);
   EXPECT_GT(frames, 20);
-  EXPECT_EQ(stats["partner_outcomes"].value("ok", 0), 2 * frames) << stats.dump();
+  // Every partner of every honest frame answered, unless the selection kept
+  // no pair worth asking it ("not_asked": the learned head may ask nothing).
+  const int answered = stats["partner_outcomes"].value("ok", 0), not_asked = stats["partner_outcomes"].value("not_asked", 0);
+  EXPECT_EQ(answered + not_asked, 2 * frames) << stats.dump();
+  EXPECT_GE(answered, frames) << stats.dump();
   EXPECT_EQ(stats["handler_exceptions"], 0);
   EXPECT_EQ(stats["callback_exceptions"], 0);
   // The ego recorded why it refused what it refused.
