@@ -7,8 +7,8 @@
 // And the ego's whole selection step on a simulated intersection frame (5
 // cars, the ego's defaults): the geometric prior (what the ego sees well,
 // then the prior's I) against the shipped learned head (the ego's own fused
-// cells, the query features, the head's I), each followed by the per-cell
-// camera limit and eps.
+// cells, the cached query terms, the head's I), each followed by the
+// per-cell camera limit (2 and 3) and eps.
 //
 //   build/bench/bench_selection --benchmark_counters_tabular=true
 
@@ -135,10 +135,10 @@ struct SimulatedFrame {
   }
 
   // Scores every partner camera, then the per-cell limit and eps: the kept pairs.
-  std::size_t select(const Selector& selector, double eps) const {
+  std::size_t select(const Selector& selector, double eps, int cameras_per_cell) const {
     std::vector<CameraSelection> selections;
     for (const PartnerCamera& cam : partners) selections.push_back(score_camera(grid, cam, own.world_T_vehicle, &selector));
-    keep_best_per_cell(selections, 2, grid.num_cells());
+    keep_best_per_cell(selections, cameras_per_cell, grid.num_cells());
     std::size_t kept = 0;
     for (CameraSelection& sel : selections) {
       apply_threshold(sel, eps);
@@ -153,7 +153,7 @@ void BM_EgoSelectionPrior(benchmark::State& state) {
   std::size_t kept = 0;
   for (auto _ : state) {
     const GeometricPrior prior(f.grid, ego_sees_well(f.grid, f.own, 15, 2.0));
-    kept = f.select(prior, 0.01);
+    kept = f.select(prior, 0.01, 2);
   }
   state.counters["N_act_partners"] = static_cast<double>(kept);
 }
@@ -168,7 +168,7 @@ void BM_EgoSelectionLearned(benchmark::State& state) {
     PsaFusion own(f.grid);
     for (const CameraSamples& s : f.own_samples) own.add(s);
     const MlpSelector learned(mlp, weights.eps(), cache.terms(own.fuse()));
-    kept = f.select(learned, weights.eps());
+    kept = f.select(learned, weights.eps(), 3);
   }
   state.counters["N_act_partners"] = static_cast<double>(kept);
 }

@@ -1,7 +1,7 @@
 // The shipped weights against random ones of the same shape, on held-out
-// frames (urban_grid, a scenario the trainer never saw), over real Fast DDS
-// through the launcher: the learned head keeps fewer pairs at equal or
-// better AP. Random weights come from actformer_train_selector --epochs 0
+// frames (the intersection's own seed, which the trainer never saw; its
+// seeds are 101-108), over real Fast DDS through the launcher: the learned
+// head keeps fewer pairs at equal or better AP. Random weights come from actformer_train_selector --epochs 0
 // (the seeded initial network).
 
 #include <gtest/gtest.h>
@@ -19,8 +19,8 @@ namespace {
 nlohmann::json run_active(const std::string& name, std::vector<std::string> extra) {
   const std::string out = ::testing::TempDir() + "/" + name;
   std::filesystem::remove_all(out);
-  std::vector<std::string> args = {ACTFORMER_LAUNCH, "--scenario", "urban_grid", "--modes", "active", "--cars", "5", "--frames", "12",
-                                   "--image-size", "400", "--out", out, "--deadline-ms", "20000"};
+  std::vector<std::string> args = {ACTFORMER_LAUNCH, "--scenario", "intersection", "--modes", "active", "--cars", "5", "--frames", "12",
+                                   "--out", out, "--deadline-ms", "20000"};
   args.insert(args.end(), extra.begin(), extra.end());
   auto launch = process::ChildProcess::spawn(args, out + ".log");
   EXPECT_TRUE(launch.is_ok());

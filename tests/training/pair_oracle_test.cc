@@ -10,6 +10,7 @@
 #include "common/features/feature_model.h"
 #include "common/features/semantic_layout.h"
 #include "training/pair_oracle.h"
+#include "tests/support/tiny_frame_spec.h"
 #include "training/training_frames.h"
 
 namespace actformer::training {
@@ -78,13 +79,7 @@ TEST(PairOracle, APartnerHelpsWhereTheEgoIsWrongAndNotWhereItIsRight) {
 TEST(TrainingFrames, SimulatedFramesCarryLabelledPairsOfEveryPartnerCamera) {
   auto model = features::load_feature_model("");
   ASSERT_TRUE(model.is_ok());
-  FrameSpec spec;
-  spec.seeds = {101};
-  spec.cars = 3;
-  spec.frames = 1;
-  spec.egos_per_frame = 2;
-  spec.image_width = 320;
-  auto frames = make_training_frames(spec, *model);
+  auto frames = make_training_frames(testing::tiny_frame_spec(1, 2), *model);
   ASSERT_TRUE(frames.is_ok()) << frames.status().message();
   ASSERT_EQ(frames->size(), 2u);  // two egos of one world frame
   for (const TrainingFrame& f : *frames) {

@@ -10,6 +10,7 @@
 
 #include "common/features/feature_model.h"
 #include "common/selection/active_mlp.h"
+#include "tests/support/tiny_frame_spec.h"
 #include "training/selector_net.h"
 #include "training/selector_trainer.h"
 
@@ -48,14 +49,7 @@ TEST(SelectorTrainer, ExportedWeightsComputeTheNetworksLogits) {
 
 std::vector<TrainingFrame> tiny_set() {
   auto model = features::load_feature_model("");
-  FrameSpec spec;
-  spec.seeds = {101};
-  spec.cars = 3;
-  spec.frames = 3;
-  spec.frame_step = 2;
-  spec.egos_per_frame = 2;
-  spec.image_width = 320;
-  auto frames = make_training_frames(spec, *model);
+  auto frames = make_training_frames(testing::tiny_frame_spec(3, 2), *model);
   EXPECT_TRUE(frames.is_ok()) << frames.status().message();
   return frames.is_ok() ? *frames : std::vector<TrainingFrame>{};
 }
