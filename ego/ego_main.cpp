@@ -121,6 +121,10 @@ int main(int argc, char** argv) {
   if (selector == "learned") {
     auto weights = weights_path.empty() ? selection::shipped_selector_weights() : selection::read_selector_weights(weights_path);
     auto mlp = weights.is_ok() ? selection::ActiveMlp::create(*weights) : weights.status();
+    if (mlp.is_ok() && mlp->query_dim() != options.model.embedding->rows()) {
+      mlp = Status::invalid_argument("selector weights take " + std::to_string(mlp->query_dim()) + "-dimensional queries, the feature model makes " +
+                                     std::to_string(options.model.embedding->rows()));
+    }
     if (!mlp.is_ok()) {
       spdlog::error("--selector learned: {}", mlp.status().message());
       return 2;

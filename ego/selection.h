@@ -2,14 +2,15 @@
 // Active selection over the partner cameras (docs/CONVENTIONS.md, docs/ARCHITECTURE.md): R_hit
 // by frustum rasterization, an interest score I per (cell, camera) pair of
 // R_hit only, and the kept pairs (I > eps). Two selectors:
-//   GeometricPrior (default until trained weights exist): a partner camera
+//   MlpSelector (the default, with the shipped weights): ActFormer's head
+//     (ActiveMlp) on the ego's query features and the pose embedding of
+//     each camera's ego-to-image matrix (trained by training/).
+//   GeometricPrior (--selector prior): a partner camera
 //     is asked about a cell only where the ego does not see the cell well
 //     (outside its cameras, beyond reliable_range_m, or behind an occluder
 //     according to its own depth features) and the partner camera sees it;
 //     I falls off with the partner camera's distance to the cell
 //     (prior_interest), over all of (0, 1], so every eps means something.
-//   MlpSelector: ActFormer's head (ActiveMlp) on the ego's query features and
-//     the pose embedding of each camera's ego-to-image matrix.
 
 #include <memory>
 #include <vector>

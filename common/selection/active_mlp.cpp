@@ -28,6 +28,7 @@ Result<ActiveMlp> ActiveMlp::create(const config::SelectorWeights& w) {
   if (w.query_dim() < 1 || w.pose_dim() < 1 || w.hidden_dim() < 1) {
     return Status::invalid_argument("selector weights: dimensions must be positive");
   }
+  if (w.has_eps() && !(w.eps() > 0 && w.eps() < 1)) return Status::invalid_argument("selector weights: eps must lie in (0, 1)");
   ActiveMlp mlp;
   mlp.query_dim_ = w.query_dim();
   mlp.pose_dim_ = w.pose_dim();

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "common/geometry/hit_set.h"
@@ -53,6 +54,27 @@ TEST(ActiveMlp, LogitThresholdMatchesSigmoid) {
 
 // Counts over random rigs: the protocol path (frustum hits, split MLP,
 // logit threshold) against brute force (every cell tested, naive MLP).
+TEST(ActiveMlp, WeightsWithAnEpsOutsideZeroOneAreRefusedByName) {
+  config::SelectorWeights w;
+  w.set_query_dim(2);
+  w.set_pose_dim(2);
+  w.set_hidden_dim(1);
+  for (int i = 0; i < 4; ++i) w.add_w1(0.1f);
+  w.add_b1(0);
+  w.add_w2(1);
+  for (int i = 0; i < 32; ++i) w.add_pose_weight(0.1f);
+  for (int i = 0; i < 2; ++i) w.add_pose_bias(0);
+  ASSERT_TRUE(selection::ActiveMlp::create(w).is_ok());
+  for (double eps : {0.0, 1.0, -0.5, std::nan("")}) {
+    w.set_eps(eps);
+    const auto mlp = selection::ActiveMlp::create(w);
+    ASSERT_FALSE(mlp.is_ok()) << eps;
+    EXPECT_NE(mlp.status().message().find("eps"), std::string::npos) << mlp.status().message();
+  }
+  w.set_eps(0.08);
+  EXPECT_TRUE(selection::ActiveMlp::create(w).is_ok());
+}
+
 TEST(ActiveMlp, CachedQueryTermsEqualTheTermsOfTheQueryFeatures) {
   geometry::BevGridSpec grid;
   grid.rows = 12;
