@@ -83,7 +83,7 @@ double choose_eps(std::vector<ScoredPair> scored, double keep_gain) {
 }
 
 // Fractions of the pairs, of their positive gain and of their negative gain that p > eps keeps.
-PriorStats kept_share(const std::vector<ScoredPair>& scored, double eps) {
+KeptShare kept_share(const std::vector<ScoredPair>& scored, double eps) {
   double kept = 0, gain = 0, gain_kept = 0, hurt = 0, hurt_kept = 0;
   for (const ScoredPair& s : scored) {
     const bool keep = s.p > eps;
@@ -98,7 +98,7 @@ PriorStats kept_share(const std::vector<ScoredPair>& scored, double eps) {
 
 }  // namespace
 
-PriorStats prior_stats(const std::vector<TrainingFrame>& frames, double eps) {
+KeptShare prior_share(const std::vector<TrainingFrame>& frames, double eps) {
   std::vector<ScoredPair> scored;
   for (const TrainingFrame& f : frames) {
     for (const PairExample& p : f.pairs) scored.push_back({p.prior, p.gain});
@@ -137,10 +137,7 @@ TrainResult train_selector(const std::vector<TrainingFrame>& train, const std::v
     s.epoch = epoch;
     s.train_loss = train_loss;
     s.heldout_loss = mean_loss(net, heldout_t, o);
-    const PriorStats kept = kept_share(scored_pairs(net, heldout_t), choose_eps(scored_pairs(net, eps_sample), o.keep_gain));
-    s.heldout_kept = kept.kept;
-    s.heldout_gain_kept = kept.gain_kept;
-    s.heldout_hurt_kept = kept.hurt_kept;
+    s.heldout = kept_share(scored_pairs(net, heldout_t), choose_eps(scored_pairs(net, eps_sample), o.keep_gain));
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.curve.push_back(s);
     if (progress) progress(s);

@@ -33,20 +33,20 @@ struct TrainOptions {
   uint64_t seed = 1;
 };
 
+// Of some pairs, the shares that I > eps keeps: of the pairs, of their
+// positive gain, and of their negative gain (pairs that mislead).
+struct KeptShare {
+  double kept = 0, gain_kept = 0, hurt_kept = 0;
+};
+// What the geometric prior keeps of the frames' pairs (its I > eps), for comparison.
+KeptShare prior_share(const std::vector<TrainingFrame>& frames, double eps);
+
 struct EpochStats {
   int epoch = 0;  // 0: before training
   double train_loss = 0, heldout_loss = 0;
-  double heldout_kept = 0;       // fraction of held-out pairs kept at the chosen eps
-  double heldout_gain_kept = 0;  // fraction of their positive gain those pairs hold
-  double heldout_hurt_kept = 0;  // fraction of their negative gain (pairs that mislead) those pairs hold
-  double seconds = 0;            // since training started
+  KeptShare heldout;   // of the held-out pairs, at the eps chosen on the training pairs
+  double seconds = 0;  // since training started
 };
-
-// What the geometric prior keeps of the same pairs (I > eps), for comparison.
-struct PriorStats {
-  double kept = 0, gain_kept = 0, hurt_kept = 0;
-};
-PriorStats prior_stats(const std::vector<TrainingFrame>& frames, double eps);
 
 struct TrainResult {
   config::SelectorWeights weights;  // with eps set

@@ -94,13 +94,13 @@ int main(int argc, char** argv) {
     train = std::move(t).value();
     heldout = std::move(h).value();
   }
-  const training::PriorStats prior = training::prior_stats(heldout, 0.01);
+  const training::KeptShare prior = training::prior_share(heldout, 0.01);
   spdlog::info("the geometric prior (eps 0.01) keeps {:.3f} of the held-out pairs, holding {:.3f} of the gain and {:.3f} of the harm", prior.kept,
                prior.gain_kept, prior.hurt_kept);
   const double data_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const training::TrainResult result = training::train_selector(train, heldout, options, [](const training::EpochStats& s) {
     spdlog::info("epoch {:3d}  train loss {:.5f}  held-out loss {:.5f}  held-out kept {:.3f} holding {:.3f} of the gain, {:.3f} of the harm  ({:.1f} s)",
-                 s.epoch, s.train_loss, s.heldout_loss, s.heldout_kept, s.heldout_gain_kept, s.heldout_hurt_kept, s.seconds);
+                 s.epoch, s.train_loss, s.heldout_loss, s.heldout.kept, s.heldout.gain_kept, s.heldout.hurt_kept, s.seconds);
   });
   std::ofstream weights_file(out, std::ios::binary);
   if (!weights_file || !result.weights.SerializeToOstream(&weights_file)) {
@@ -111,8 +111,8 @@ int main(int argc, char** argv) {
     std::ofstream csv(curve_path);
     csv << "epoch,train_loss,heldout_loss,heldout_kept,heldout_gain_kept,heldout_hurt_kept,seconds\n";
     for (const auto& s : result.curve) {
-      csv << s.epoch << ',' << s.train_loss << ',' << s.heldout_loss << ',' << s.heldout_kept << ',' << s.heldout_gain_kept << ','
-          << s.heldout_hurt_kept << ',' << s.seconds << '\n';
+      csv << s.epoch << ',' << s.train_loss << ',' << s.heldout_loss << ',' << s.heldout.kept << ',' << s.heldout.gain_kept << ','
+          << s.heldout.hurt_kept << ',' << s.seconds << '\n';
     }
   }
   spdlog::info("wrote {} (eps {:.4g}); {:.3f} of training pairs worth asking; frames {:.1f} s, training {:.1f} s", out, result.weights.eps(),

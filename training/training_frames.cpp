@@ -51,18 +51,16 @@ TrainingFrame frame_for_ego(const geometry::BevGridSpec& grid, const std::vector
     if (v == ego_index) continue;
     for (const vehicle::CameraFeatures& cam : vehicles[v].cameras) {
       const ego::PartnerCamera pc{car, static_cast<uint32_t>(v), cam.camera_id, cam.camera, vehicles[v].world_T_vehicle};
-      const ego::CameraSelection sel = ego::score_camera(grid, pc, own.world_T_vehicle, nullptr);
+      const ego::CameraSelection sel = ego::score_camera(grid, pc, own.world_T_vehicle, &prior);  // R_hit, and the prior's I there
       auto samples = ego::sample_camera(grid, cam, vehicles[v].world_T_vehicle, own.world_T_vehicle, sel.hits.cells, sel.hits.ref_valid, model, car);
       if (!samples) continue;
-      ego::CameraSelection scored = sel;
       const auto projector = geometry::CameraProjector::create(cam.camera, vehicles[v].world_T_vehicle, own.world_T_vehicle);
-      prior.score(*projector, scored);
       ego::PsaFusion with = own_fusion;
       with.add(std::move(*samples));
       const std::vector<float> gains = pair_gains(own_cells, with.fuse(), targets, sel.hits.cells, cell_size);
       const auto camera = static_cast<uint32_t>(frame.ego_to_image.size());
       frame.ego_to_image.push_back(ego::ego_to_image(*projector));
-      for (std::size_t i = 0; i < gains.size(); ++i) frame.pairs.push_back({sel.hits.cells[i], camera, gains[i], scored.scores[i]});
+      for (std::size_t i = 0; i < gains.size(); ++i) frame.pairs.push_back({sel.hits.cells[i], camera, gains[i], sel.scores[i]});
     }
     ++car;
   }
