@@ -152,7 +152,7 @@ void BM_EgoSelectionPrior(benchmark::State& state) {
   const SimulatedFrame f;
   std::size_t kept = 0;
   for (auto _ : state) {
-    const GeometricPrior prior(f.grid, ego_sees_well(f.grid, f.own, 15, 2.0));
+    const GeometricPrior prior(f.grid, ego_sees_well(f.grid, f.own, kDefaultReliableRangeM, kPriorOcclusionMarginM));
     kept = f.select(prior, 0.01, 2);
   }
   state.counters["N_act_partners"] = static_cast<double>(kept);

@@ -230,7 +230,7 @@ std::unique_ptr<Selector> EgoNode::make_selector(FrameState& f) const {
     for (const CameraSamples& s : f.own_samples) own.add(s);
     return std::make_unique<MlpSelector>(*options_.mlp, options_.eps, query_terms_->terms(own.fuse()));
   }
-  return std::make_unique<GeometricPrior>(options_.grid, ego_sees_well(options_.grid, f.own, options_.reliable_range_m, 2.0));
+  return std::make_unique<GeometricPrior>(options_.grid, ego_sees_well(options_.grid, f.own, options_.reliable_range_m, kPriorOcclusionMarginM));
 }
 
 void EgoNode::select_and_request() {
@@ -273,7 +273,6 @@ void EgoNode::select_and_request() {
   if (selector) keep_best_per_cell(f.selections, options_.max_partner_cameras_per_cell, grid.num_cells());
   for (CameraSelection& sel : f.selections) apply_threshold(sel, selector ? options_.eps : 0);
   if (selector) apply_budgets(f);
-  if (selector && options_.mlp) fuse_kept_at_full_weight(f.selections);
   for (const auto& [agent, pose] : f.poses) send_request(agent, f);
   f.stage = FrameState::Stage::kWaitResponses;
   f.requests_ns = now();
@@ -293,6 +292,7 @@ void EgoNode::apply_budgets(FrameState& f) {
 void EgoNode::send_request(uint32_t agent, FrameState& f) {
   PendingRequest pending;
   pending.whole_maps = options_.mode == Mode::kFeatureMap;
+  pending.full_weight = pending.whole_maps || options_.mlp.has_value();
   std::map<uint32_t, std::vector<uint32_t>> cells;
   for (std::size_t i = 0; i < f.selections.size(); ++i) {
     const CameraSelection& sel = f.selections[i];

@@ -67,7 +67,7 @@ struct EgoOptions {
   double pose_deadline_ms = 150;
   double frame_deadline_ms = 150;
   std::optional<selection::ActiveMlp> mlp;  // trained weights; the geometric prior otherwise
-  double reliable_range_m = 15;  // beyond this the ego's own centre estimates are too coarse
+  double reliable_range_m = kDefaultReliableRangeM;  // the geometric prior's (selection.h)
   int max_partner_cameras_per_cell = 2;  // active mode: ask at most this many partner cameras per cell
   // Active mode: the bytes each partner's response may cost (byte_budget.h).
   LinkBudgetOptions budget;

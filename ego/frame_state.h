@@ -21,6 +21,12 @@ struct PendingRequest {
   uint64_t request_id = 0;
   std::map<uint32_t, std::size_t> selection_of_camera;  // camera id -> index into FrameState::selections
   bool whole_maps = false;
+  // The answered samples fuse at weight 1 instead of their pairs' I: whole
+  // maps (no selection), and the learned head, whose I is the probability
+  // that a pair adds evidence the ego lacks (its training target), not a
+  // confidence in that evidence (the fusion's range confidence still
+  // weighs them).
+  bool full_weight = false;
   int64_t sent_ns = 0;
 };
 

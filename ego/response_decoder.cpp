@@ -110,7 +110,7 @@ Result<std::vector<CameraSamples>> decode_response(const msg::FeatureResponse& r
     samples.car = sel->camera.car;
     samples.ego_T_camera = geometry::inverse_rigid(projector->camera_T_ego());
     samples.cells = cells;
-    samples.scores = pending.whole_maps ? std::vector<float>(cells.size(), 1.f) : sel->kept_scores;
+    samples.scores = pending.full_weight ? std::vector<float>(cells.size(), 1.f) : sel->kept_scores;
     samples.ref_valid = pending.whole_maps ? sel->hits.ref_valid : sel->kept_ref_valid;
     samples.semantic = std::move(semantic).value();
     accepted.push_back(std::move(samples));

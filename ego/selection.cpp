@@ -1,6 +1,5 @@
 #include "ego/selection.h"
 
-#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -162,10 +161,6 @@ void apply_threshold(CameraSelection& sel, double eps) {
     sel.kept_scores.push_back(sel.scores[i]);
     sel.kept_ref_valid.push_back(sel.hits.ref_valid[i]);
   }
-}
-
-void fuse_kept_at_full_weight(std::vector<CameraSelection>& selections) {
-  for (CameraSelection& sel : selections) std::fill(sel.kept_scores.begin(), sel.kept_scores.end(), 1.f);
 }
 
 }  // namespace actformer::ego

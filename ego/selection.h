@@ -46,6 +46,12 @@ class Selector {
   virtual void score(const geometry::CameraProjector& projector, CameraSelection& sel) const = 0;
 };
 
+// The geometric prior's defaults: the ego trusts its own view up to this
+// range (beyond it its own centre estimates are too coarse), and a sample
+// whose surface lies this far in front of the pillar point sees an occluder.
+inline constexpr double kDefaultReliableRangeM = 15;
+inline constexpr double kPriorOcclusionMarginM = 2.0;
+
 // What the ego's own cameras tell about each cell: seen well or not.
 std::vector<uint8_t> ego_sees_well(const geometry::BevGridSpec& grid, const vehicle::FrameFeatures& own,
                                    double reliable_range_m, double occlusion_margin_m);
@@ -125,10 +131,5 @@ CameraSelection score_camera(const geometry::BevGridSpec& grid, const PartnerCam
 void keep_best_per_cell(std::vector<CameraSelection>& selections, int k, int num_cells);
 // Fills the kept lists: pairs with score > eps (eps <= 0 keeps every hit).
 void apply_threshold(CameraSelection& sel, double eps);
-// The learned head's I is the probability that a pair adds evidence the ego
-// lacks (its training target), not a confidence in that evidence: once the
-// pairs are chosen, its kept pairs fuse at weight 1, as all_hit's do (the
-// fusion's range confidence still weighs them). Sets every kept score to 1.
-void fuse_kept_at_full_weight(std::vector<CameraSelection>& selections);
 
 }  // namespace actformer::ego

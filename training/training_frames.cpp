@@ -15,9 +15,6 @@
 namespace actformer::training {
 namespace {
 
-// The ego's geometric prior at its defaults (ego_node.h, EgoNode::make_selector).
-constexpr double kReliableRangeM = 15, kOcclusionMarginM = 2.0;
-
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
   std::stringstream in(text);
@@ -45,7 +42,7 @@ TrainingFrame frame_for_ego(const geometry::BevGridSpec& grid, const std::vector
   TrainingFrame frame;
   frame.queries = ego::query_features(grid, own_cells, *model.embedding);
   const float cell_size = static_cast<float>(std::min(grid.dx(), grid.dy()));
-  const ego::GeometricPrior prior(grid, ego::ego_sees_well(grid, own, kReliableRangeM, kOcclusionMarginM));
+  const ego::GeometricPrior prior(grid, ego::ego_sees_well(grid, own, ego::kDefaultReliableRangeM, ego::kPriorOcclusionMarginM));
   int car = 1;
   for (std::size_t v = 0; v < vehicles.size(); ++v) {
     if (v == ego_index) continue;

@@ -15,7 +15,7 @@ Result<config::SelectorWeights> parse_selector_weights(const std::string& bytes,
 
 Result<config::SelectorWeights> read_selector_weights(const std::string& path) {
   auto bytes = config::read_config_file(path);
-  if (!bytes.is_ok()) return Status::invalid_argument(path + ": " + bytes.status().message());
+  if (!bytes.is_ok()) return bytes.status();  // names the path
   return parse_selector_weights(*bytes, path);
 }
 
