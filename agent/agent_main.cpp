@@ -112,6 +112,14 @@ int main(int argc, char** argv) {
     spdlog::error("{}", feed.status().message());
     return 2;
   }
+  auto paths = pubsub::FramePathReport::create(**bus);  // after the node and the feed: stops first
+  if (!paths.is_ok()) {
+    spdlog::error("{}", paths.status().message());
+    return 2;
+  }
+  (*node)->declare_paths(**paths);
+  (*feed)->declare_paths(**paths);
+  (*paths)->start();
   pubsub::install_stop_handlers();
   spdlog::info("{} up: scenario '{}', {} cameras", name, scenario->name(), scenario->rig().camera_size());
   auto last_frame_at = std::chrono::steady_clock::time_point::max();

@@ -39,6 +39,15 @@ Status AgentNode::open() {
   return Status::ok();
 }
 
+void AgentNode::declare_paths(pubsub::FramePathReport& report) {
+  for (uint32_t ego : options_.egos) {
+    const std::string peer = pubsub::ego_node_name(ego);
+    report.writes(pubsub::topics::kAgentPose.name, peer, pubsub::readers_of(*pose_writer_));
+    report.reads(pubsub::topics::query_request_for(options_.agent_id).name, peer, pubsub::writers_of(*request_sub_));
+    report.writes(pubsub::topics::feature_response_for(ego).name, peer, pubsub::readers_of(*response_writer(ego)));
+  }
+}
+
 void AgentNode::on_frame(const vehicle::FrameTick& tick) {
   if (!perception_) return perceive(tick);
   counters_.frames_skipped += perception_->post([this, tick] { perceive(tick); });

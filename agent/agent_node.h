@@ -27,6 +27,7 @@
 #include "common/core/stopwatch.h"
 #include "common/core/worker.h"
 #include "common/pubsub/bus.h"
+#include "common/pubsub/frame_path_report.h"
 #include "common/pubsub/messages.h"
 #include "common/vehicle/frame_ring.h"
 #include "common/vehicle/sensor_source.h"
@@ -67,6 +68,9 @@ class AgentNode {
   const AgentCounters& counters() const { return counters_; }
   const RequestServer& server() const { return server_; }
   const vehicle::FrameRing& ring() const { return ring_; }
+  // Declares the paths every frame uses, for each ego of options.egos: the
+  // poses and responses to it, the requests from it.
+  void declare_paths(pubsub::FramePathReport& report);
   // True once a tick flagged last_frame was processed.
   bool saw_last_frame() const { return saw_last_frame_; }
 

@@ -20,6 +20,7 @@ add_library(actformer_common STATIC
   pubsub/bus.cpp
   pubsub/messages.cpp
   pubsub/link_stats_publisher.cpp
+  pubsub/frame_path_report.cpp
   pubsub/inproc/inproc_bus.cpp
   pubsub/dds/transport_config.cpp
   pubsub/dds/dds_profiles.cpp
@@ -29,6 +30,7 @@ add_library(actformer_common STATIC
   pubsub/faults/fault_spec.cpp
   pubsub/faults/fault_injector.cpp
   pubsub/faults/rtps_payload.cpp
+  pubsub/faults/rtps_sender.cpp
   pubsub/faults/fault_transport.cpp
   process/child_process.cpp
 )

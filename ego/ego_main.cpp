@@ -176,6 +176,14 @@ int main(int argc, char** argv) {
     spdlog::error("{}", feed.status().message());
     return 2;
   }
+  auto paths = pubsub::FramePathReport::create(**bus);  // after the node and the feed: stops first
+  if (!paths.is_ok()) {
+    spdlog::error("{}", paths.status().message());
+    return 2;
+  }
+  ego->declare_paths(**paths);
+  (*feed)->declare_paths(**paths);
+  (*paths)->start();
   pubsub::install_stop_handlers();
   spdlog::info("ego up: mode {}, scenario '{}'", mode, scenario->name());
   std::atomic<bool> finished{false};

@@ -99,6 +99,18 @@ Status EgoNode::open() {
   return Status::ok();
 }
 
+void EgoNode::declare_paths(pubsub::FramePathReport& report) const {
+  const pubsub::Subscription& poses = subscriptions_.at(0);
+  const pubsub::Subscription& responses = subscriptions_.at(1);
+  for (uint32_t agent : options_.partners) {
+    const std::string peer = pubsub::agent_node_name(agent);
+    report.reads(pubsub::topics::kAgentPose.name, peer, pubsub::writers_of(poses));
+    report.reads(pubsub::topics::feature_response_for(options_.ego_id).name, peer, pubsub::writers_of(responses));
+    report.writes(pubsub::topics::query_request_for(agent).name, peer, pubsub::readers_of(*request_writers_.at(agent)));
+  }
+  report.writes(pubsub::topics::kFrameDone.name, pubsub::kWorldNodeName, pubsub::readers_of(*done_writer_));
+}
+
 const features::FeatureModel* EgoNode::model_of(const msg::AgentPose& pose) const {
   const auto matches = [&pose](const features::FeatureModel& m) {
     return m.digest == pose.feature_model_digest() && m.name() == pose.feature_model();

@@ -40,6 +40,7 @@
 #include "actformer/config/record.pb.h"
 #include "common/features/feature_model.h"
 #include "common/pubsub/bus.h"
+#include "common/pubsub/frame_path_report.h"
 #include "common/pubsub/messages.h"
 #include "common/vehicle/sensor_source.h"
 #include "ego/frame_observer.h"
@@ -116,6 +117,9 @@ class EgoNode {
   const config::FrameRecord& last_record() const { return last_record_; }
   // Waits until the last FrameDone written was acknowledged by its readers.
   Status flush(std::chrono::milliseconds timeout);
+  // Declares the paths every frame uses: from each partner its poses and
+  // responses, to it its requests, and FrameDone to the world.
+  void declare_paths(pubsub::FramePathReport& report) const;
 
  private:
   EgoNode(pubsub::Bus& bus, EgoOptions options, std::shared_ptr<vehicle::SensorSource> sensors);
@@ -153,7 +157,7 @@ class EgoNode {
   std::optional<pubsub::Publisher<msg::Detections>> detections_writer_;
   std::optional<pubsub::Publisher<msg::FrameDone>> done_writer_;
   std::map<uint32_t, std::unique_ptr<pubsub::Publisher<msg::QueryRequest>>> request_writers_;
-  std::vector<pubsub::Subscription> subscriptions_;  // last: stop callbacks first
+  std::vector<pubsub::Subscription> subscriptions_;  // poses, responses; last: stop callbacks first
 };
 
 }  // namespace actformer::ego

@@ -24,6 +24,7 @@ actformer_fuzzer(query_request LIBS actformer_agent actformer_ego)
 actformer_fuzzer(feature_response LIBS actformer_ego)
 actformer_fuzzer(agent_pose LIBS actformer_ego)
 actformer_fuzzer(world_state LIBS actformer_sim)
+actformer_fuzzer(node_ready LIBS actformer_sim)
 actformer_fuzzer(scenario_text LIBS actformer_config)
 
 add_executable(fuzz_make_seeds make_seeds.cc)

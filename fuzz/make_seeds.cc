@@ -13,6 +13,7 @@
 
 #include "agent/agent_node.h"
 #include "common/codec/mask_codec.h"
+#include "common/pubsub/frame_path_report.h"
 #include "common/pubsub/inproc/inproc_bus.h"
 #include "common/sampling/pillar_samples.h"
 #include "fuzz/fuzz_context.h"
@@ -91,6 +92,11 @@ int main(int argc, char** argv) {
     (void)requests.write(request);
   }
   hub->drain();
+  // The agent's report of its frame paths.
+  auto report = pubsub::FramePathReport::create(agent_bus);
+  if (!report.is_ok()) return 1;
+  (*agent)->declare_paths(**report);
+  write_sample(out / "node_ready", "agent_1", (*report)->current());
   for (std::size_t i = 0; i < poses.size(); ++i) write_sample(out / "agent_pose", "pose_" + std::to_string(i), poses[i]);
   for (const msg::FeatureResponse& r : responses) {
     write_sample(out / "feature_response", "response_" + std::to_string(r.request_id()), r);

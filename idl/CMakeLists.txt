@@ -1,6 +1,6 @@
 # The DDS topic types. fastddsgen generates their C++ into the build tree at build
 # time; nothing generated is committed.
-set(ACTFORMER_IDLS common_types world_state agent_pose query detections link_stats)
+set(ACTFORMER_IDLS common_types world_state agent_pose query detections link_stats node_ready)
 set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated/actformer/msg)
 
 set(GEN_SOURCES "")

@@ -12,7 +12,7 @@ set(ACTFORMER_CYCLONE_FOUND ON PARENT_SCOPE)
 set(IDL_DIR ${PROJECT_SOURCE_DIR}/idl)
 idlc_generate(TARGET actformer_cyclone_types
   FILES ${IDL_DIR}/common_types.idl ${IDL_DIR}/agent_pose.idl ${IDL_DIR}/query.idl ${IDL_DIR}/detections.idl
-        ${IDL_DIR}/world_state.idl ${IDL_DIR}/link_stats.idl
+        ${IDL_DIR}/world_state.idl ${IDL_DIR}/link_stats.idl ${IDL_DIR}/node_ready.idl
   INCLUDES ${IDL_DIR}
   WARNINGS no-implicit-extensibility)
 

@@ -32,6 +32,7 @@ add_library(actformer_sim STATIC
   render/frame_view.cpp
   sensors/world_history.cpp
   sensors/world_feed.cpp
+  world_server/start_gate.cpp
   sensors/simulated_backbone.cpp
   sensors/simulated_sensors.cpp
   sensors/vehicle_sensors.cpp)

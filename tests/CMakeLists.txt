@@ -43,7 +43,7 @@ actformer_test(actformer_dds_tests
 # The simulated world: scenarios, kinematics, renderer, world server.
 actformer_test(actformer_sim_tests
   SOURCES sim/scenario_config_test.cc sim/world_test.cc sim/render_test.cc sim/world_server_test.cc sim/evaluation_test.cc
-          sim/fault_schedule_test.cc sim/run_folder_test.cc sim/stage_breakdown_test.cc sim/fit_projection_test.cc
+          sim/fault_schedule_test.cc sim/run_folder_test.cc sim/stage_breakdown_test.cc sim/fit_projection_test.cc sim/start_gate_test.cc
   LIBS actformer_grading actformer_launcher
   DEFINES ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>" ACTFORMER_FIT_PROJECTION="$<TARGET_FILE:actformer_fit_projection>"
   DEPENDS actformer_world actformer_fit_projection)
@@ -59,12 +59,12 @@ actformer_test(actformer_agent_tests
 # The ego: selection, fusion, and the protocol over the in-process bus with
 # fake sensors (no simulator linked).
 actformer_test(actformer_ego_tests
-  SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/projected_exchange_test.cc
+  SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/projected_exchange_test.cc ego/frame_paths_test.cc
   LIBS actformer_ego actformer_agent)
 
 # End to end: the launcher over real Fast DDS, alone on the machine.
 actformer_test(actformer_e2e_tests
-  SOURCES e2e/end_to_end_test.cc e2e/hosts_of_their_own_test.cc e2e/secure_run_test.cc e2e/onnx_run_test.cc
+  SOURCES e2e/end_to_end_test.cc e2e/hosts_of_their_own_test.cc e2e/secure_run_test.cc e2e/onnx_run_test.cc e2e/start_gate_test.cc
   LIBS actformer_launcher
   DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>"
   DEPENDS actformer_launch

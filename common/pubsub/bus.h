@@ -53,6 +53,8 @@ class RawReader {
  public:
   virtual ~RawReader() = default;
   virtual std::size_t matched_writers() const = 0;
+  // The node names of the matched writers, as matched_reader_nodes().
+  virtual std::vector<std::string> matched_writer_nodes() const = 0;
 };
 
 using RawCallback = std::function<void(const void* sample, const SampleInfo& info)>;
@@ -92,6 +94,7 @@ class Subscription {
  public:
   explicit Subscription(std::unique_ptr<RawReader> reader) : reader_(std::move(reader)) {}
   std::size_t matched_writers() const { return reader_->matched_writers(); }
+  std::vector<std::string> matched_writer_nodes() const { return reader_->matched_writer_nodes(); }
 
  private:
   std::unique_ptr<RawReader> reader_;

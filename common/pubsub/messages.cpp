@@ -1,6 +1,8 @@
 #include "common/pubsub/messages.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cstring>
 #include <limits>
 #include <mutex>
@@ -12,6 +14,7 @@
 #include "actformer/msg/agent_posePubSubTypes.h"
 #include "actformer/msg/detectionsPubSubTypes.h"
 #include "actformer/msg/link_statsPubSubTypes.h"
+#include "actformer/msg/node_readyPubSubTypes.h"
 #include "actformer/msg/queryPubSubTypes.h"
 #include "actformer/msg/world_statePubSubTypes.h"
 #include "common/pubsub/type_support.h"
@@ -164,6 +167,7 @@ ACTFORMER_TYPE_SUPPORT(FeatureResponse)
 ACTFORMER_TYPE_SUPPORT(Detections)
 ACTFORMER_TYPE_SUPPORT(LinkStats)
 ACTFORMER_TYPE_SUPPORT(FrameDone)
+ACTFORMER_TYPE_SUPPORT(NodeReady)
 
 #undef ACTFORMER_TYPE_SUPPORT
 
@@ -174,13 +178,23 @@ uint64_t sum_over_types(uint64_t (TypeSupport::*count)() const) {
   const TypeSupport* types[] = {&type_support<msg::WorldState>(), &type_support<msg::AgentPose>(),
                                 &type_support<msg::QueryRequest>(), &type_support<msg::FeatureResponse>(),
                                 &type_support<msg::Detections>(), &type_support<msg::LinkStats>(),
-                                &type_support<msg::FrameDone>()};
+                                &type_support<msg::FrameDone>(), &type_support<msg::NodeReady>()};
   uint64_t total = 0;
   for (const TypeSupport* type : types) total += (type->*count)();
   return total;
 }
 
 }  // namespace
+
+bool reports_frame_paths(const std::string& node_name) {
+  for (const std::string prefix : {"ego_", "agent_"}) {
+    if (node_name.size() > prefix.size() && node_name.compare(0, prefix.size(), prefix) == 0 &&
+        std::all_of(node_name.begin() + prefix.size(), node_name.end(), [](unsigned char c) { return std::isdigit(c); })) {
+      return true;
+    }
+  }
+  return false;
+}
 
 uint64_t corrupt_samples_total() { return sum_over_types(&TypeSupport::corrupt_samples); }
 uint64_t malformed_samples_total() { return sum_over_types(&TypeSupport::malformed_samples); }

@@ -7,6 +7,7 @@
 #include "actformer/msg/agent_pose.h"
 #include "actformer/msg/detections.h"
 #include "actformer/msg/link_stats.h"
+#include "actformer/msg/node_ready.h"
 #include "actformer/msg/query.h"
 #include "actformer/msg/world_state.h"
 #include "common/pubsub/topic.h"
@@ -22,6 +23,7 @@ inline const Topic<msg::FeatureResponse> kFeatureResponse{"FeatureResponse", Top
 inline const Topic<msg::Detections> kDetections{"Detections", TopicQos::kDetections};
 inline const Topic<msg::LinkStats> kLinkStats{"LinkStats", TopicQos::kLinkStats};
 inline const Topic<msg::FrameDone> kFrameDone{"FrameDone", TopicQos::kFrameDone};
+inline const Topic<msg::NodeReady> kNodeReady{"NodeReady", TopicQos::kNodeReady};
 // Requests travel on one topic per partner, responses on one per ego, so
 // nobody receives samples meant for someone else.
 inline Topic<msg::QueryRequest> query_request_for(uint32_t agent_id) {
@@ -36,6 +38,10 @@ inline Topic<msg::FeatureResponse> feature_response_for(uint32_t ego_id) {
 // their CN, so a secure peer cannot write under another node's name.
 inline std::string agent_node_name(uint32_t agent_id) { return "agent_" + std::to_string(agent_id); }
 inline std::string ego_node_name(uint32_t ego_id) { return "ego_" + std::to_string(ego_id); }
+inline constexpr const char* kWorldNodeName = "world";
+// True for the names of the nodes that report their frame paths (NodeReady):
+// ego_<N> and agent_<N>.
+bool reports_frame_paths(const std::string& node_name);
 
 // Samples of every topic type dropped as malformed in this process.
 uint64_t malformed_samples_total();
@@ -49,5 +55,6 @@ template <> const TypeSupport& type_support<msg::FeatureResponse>();
 template <> const TypeSupport& type_support<msg::Detections>();
 template <> const TypeSupport& type_support<msg::LinkStats>();
 template <> const TypeSupport& type_support<msg::FrameDone>();
+template <> const TypeSupport& type_support<msg::NodeReady>();
 
 }  // namespace actformer::pubsub

@@ -15,6 +15,7 @@ enum class TopicQos {
   kDetections,       // best effort, keep-last 1
   kLinkStats,        // best effort, keep-last 1
   kFrameDone,        // reliable, transient-local, keep-last 16
+  kNodeReady,        // reliable, transient-local; writer keep-last 1 (each node its own), reader keep-last 256
 };
 
 template <class T>

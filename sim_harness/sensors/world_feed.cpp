@@ -63,4 +63,8 @@ Status WorldFeed::accept(const msg::WorldState& state) {
   return Status::ok();
 }
 
+void WorldFeed::declare_paths(pubsub::FramePathReport& report) const {
+  report.reads(pubsub::topics::kWorldState.name, pubsub::kWorldNodeName, pubsub::writers_of(*subscription_));
+}
+
 }  // namespace actformer::sim

@@ -17,6 +17,7 @@
 
 #include "actformer/config/scenario.pb.h"
 #include "common/pubsub/bus.h"
+#include "common/pubsub/frame_path_report.h"
 #include "common/pubsub/messages.h"
 #include "common/vehicle/sensor_source.h"
 #include "sim_harness/sensors/world_history.h"
@@ -38,6 +39,8 @@ class WorldFeed {
 
   // The entry point of every sample: validate, store, tick. Never throws.
   Status accept(const msg::WorldState& state);
+  // Declares the path frames start from: WorldState from the world.
+  void declare_paths(pubsub::FramePathReport& report) const;
   uint64_t accepted() const { return accepted_; }
   uint64_t rejected() const { return rejected_; }
 

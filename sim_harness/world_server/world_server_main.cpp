@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <random>
 #include <thread>
@@ -20,9 +21,12 @@
 #include "common/pubsub/messages.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 #include "sim_harness/world/world.h"
+#include "sim_harness/world_server/start_gate.h"
 
 namespace {
 
+namespace pubsub = actformer::pubsub;
+namespace sim = actformer::sim;
 using Clock = std::chrono::steady_clock;
 
 // The newest frame the ego reported done in this world's run. FrameDone is
@@ -45,7 +49,7 @@ class DoneTracker {
     std::unique_lock lock(mutex_);
     const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
     while (!(done_ && *done_ >= frame)) {
-      if (actformer::pubsub::stop_requested() || Clock::now() >= deadline) return false;
+      if (pubsub::stop_requested() || Clock::now() >= deadline) return false;
       cv_.wait_until(lock, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
     }
     return true;
@@ -63,14 +67,22 @@ class DoneTracker {
   uint64_t stale_ = 0;
 };
 
-// The expected nodes that have no matched WorldState reader yet. Readers of
-// other participants (monitors, foreign vendors) do not count.
-std::vector<std::string> missing_nodes(const std::vector<std::string>& expected, const std::vector<std::string>& matched) {
-  std::vector<std::string> missing;
-  for (const std::string& node : expected) {
-    if (std::find(matched.begin(), matched.end(), node) == matched.end()) missing.push_back(node);
+// Waits until every path of the expected nodes is matched (start_gate.h),
+// the stop or the deadline; logs what was still missing at the deadline.
+void wait_for_frame_paths(const sim::StartGate& gate, const std::function<sim::WorldEnds()>& world_ends, double timeout_s) {
+  const auto start = Clock::now();
+  const auto deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  std::vector<std::string> gaps = gate.gaps(world_ends());
+  while (!pubsub::stop_requested() && !gaps.empty() && Clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    gaps = gate.gaps(world_ends());
   }
-  return missing;
+  const double waited_s = std::chrono::duration<double>(Clock::now() - start).count();
+  if (gaps.empty()) {
+    spdlog::info("every frame path matched after {:.2f} s", waited_s);
+  } else if (!pubsub::stop_requested()) {
+    spdlog::warn("starting after {} s with {} frame paths not matched: {}", timeout_s, gaps.size(), fmt::join(gaps, "; "));
+  }
 }
 
 }  // namespace
@@ -88,9 +100,11 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate, "override the scenario's rate (Hz)")->check(CLI::NonNegativeNumber);
   app.add_flag("--lockstep", lockstep, "advance only when the ego reports each frame done");
   app.add_option("--lockstep-timeout", lockstep_timeout, "seconds to wait for FrameDone before moving on");
-  app.add_option("--wait-for", wait_for, "nodes (e.g. ego_0 agent_1) whose WorldState readers must match before frame 0 (lockstep: ego_0)")
+  app.add_option("--wait-for", wait_for,
+                 "nodes (e.g. ego_0 agent_1) whose frame paths must all be matched before frame 0: their WorldState readers, "
+                 "and for egos and agents every path their NodeReady reports (lockstep default: ego_0)")
       ->delimiter(',');
-  app.add_option("--start-timeout", start_timeout, "seconds to wait for those nodes");
+  app.add_option("--start-timeout", start_timeout, "seconds to wait for those paths; then frame 0 goes anyway, and the log names what was missing");
   pubsub::TransportOptions transport;
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
@@ -128,16 +142,17 @@ int main(int argc, char** argv) {
   if (!done_sub.is_ok()) return 2;
 
   pubsub::install_stop_handlers();
-  if (lockstep && wait_for.empty()) wait_for = {"ego_0"};
-  const auto start_deadline = Clock::now() + std::chrono::duration<double>(start_timeout);
-  std::vector<std::string> missing = missing_nodes(wait_for, publisher->matched_reader_nodes());
-  while (!pubsub::stop_requested() && !missing.empty() && Clock::now() < start_deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    missing = missing_nodes(wait_for, publisher->matched_reader_nodes());
-  }
-  if (!missing.empty() && !pubsub::stop_requested()) {
-    spdlog::warn("starting without {} (not matched within {} s)", fmt::join(missing, ", "), start_timeout);
-  }
+  if (lockstep && wait_for.empty()) wait_for = {pubsub::ego_node_name(0)};
+  sim::StartGate gate(wait_for);
+  auto ready_sub = (*bus)->subscribe(pubsub::topics::kNodeReady, [&gate](const msg::NodeReady& r, const pubsub::SampleInfo& info) {
+    if (Status s = gate.accept(r, info.source); !s.is_ok() && gate.refused() <= 10) spdlog::warn("{}", s.message());
+  });
+  if (!ready_sub.is_ok()) return 2;
+  const auto world_ends = [&] {
+    return sim::WorldEnds{{pubsub::topics::kWorldState.name, publisher->matched_reader_nodes()},
+                          {pubsub::topics::kFrameDone.name, done_sub->matched_writer_nodes()}};
+  };
+  wait_for_frame_paths(gate, world_ends, start_timeout);
   spdlog::info("scenario '{}': {} frames at {} Hz, {} actors, {}", scenario->name(), scenario->frames(),
                scenario->rate_hz(), world->actors().size(), lockstep ? "lockstep" : "real time");
 

@@ -13,6 +13,7 @@
 #include "common/process/child_process.h"
 #include "common/protocol/messages_io.h"
 #include "common/pubsub/dds/dds_bus.h"
+#include "common/pubsub/frame_path_report.h"
 #include "common/pubsub/messages.h"
 #include "common/sampling/pillar_samples.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
@@ -39,6 +40,14 @@ TEST(AgentProcess, AnswersAHandBuiltRequestOverDds) {
                                         [&](const msg::FeatureResponse& r, const pubsub::SampleInfo&) { responses.put(r.request_id(), r); });
   auto requests = (*bus)->publisher(pubsub::topics::query_request_for(1));
   ASSERT_TRUE(pose_sub.is_ok() && world_sub.is_ok() && response_sub.is_ok() && requests.is_ok());
+  // What an ego reports before the world starts (NodeReady): its paths to the agent and the world.
+  auto paths = pubsub::FramePathReport::create(**bus);
+  ASSERT_TRUE(paths.is_ok());
+  (*paths)->reads(pubsub::topics::kAgentPose.name, "agent_1", pubsub::writers_of(*pose_sub));
+  (*paths)->reads(pubsub::topics::feature_response_for(0).name, "agent_1", pubsub::writers_of(*response_sub));
+  (*paths)->writes(pubsub::topics::query_request_for(1).name, "agent_1", pubsub::readers_of(*requests));
+  (*paths)->reads(pubsub::topics::kWorldState.name, pubsub::kWorldNodeName, pubsub::writers_of(*world_sub));
+  (*paths)->start();
 
   const std::string dir = ::testing::TempDir();
   auto agent = process::ChildProcess::spawn({ACTFORMER_AGENT, "--id", "1", "--domain", std::to_string(domain)}, dir + "/agent_1.log");

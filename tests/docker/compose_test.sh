@@ -54,7 +54,27 @@ echo "== intersection on localhost"
 ACTFORMER_DOMAIN=79 "$build/sim_harness/actformer_launch" --modes active --frames "$frames" --transport udp --out "$work/local" >"$work/local.log" 2>&1 ||
   { tail -n 20 "$work/local.log"; exit 1; }
 
+# Every partner outcome that is not ok, by frame and partner (records.pb
+# through actformer_records --json), so a failure says where it happened.
+not_ok_outcomes() {
+  "$build/ego/actformer_records" --json "$1/records.pb" >"$1/records.jsonl"
+  /usr/bin/python3 - "$1/records.jsonl" "$2" <<'PY'
+import json, sys
+found = 0
+for line in open(sys.argv[1]):
+    record = json.loads(line)
+    for p in record.get("partners", []):
+        outcome = p.get("outcome", "not_asked")
+        if outcome != "ok":
+            found += 1
+            print(f"  frame {record.get('frameId', 0)}: agent_{p.get('agentId', 0)} {outcome}")
+print(f"{sys.argv[2]}: {found} partner outcomes not ok")
+PY
+}
+
 echo "== compare"
+not_ok_outcomes "$work/compose/5cars_active" compose
+not_ok_outcomes "$work/secure/5cars_active" secure
 /usr/bin/python3 - "$work/compose/5cars_active/summary.json" "$work/local/5cars_active/summary.json" "$frames" <<'PY'
 import json, sys
 compose, local, frames = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), int(sys.argv[3])

@@ -10,6 +10,7 @@
 
 #include "common/process/child_process.h"
 #include "common/pubsub/dds/dds_bus.h"
+#include "common/pubsub/frame_path_report.h"
 #include "common/pubsub/messages.h"
 
 namespace actformer {
@@ -42,6 +43,12 @@ TEST(WorldServer, LockstepAdvancesOnlyOnFrameDone) {
     EXPECT_GT(s.actors().size(), 5u);
   });
   ASSERT_TRUE(sub.is_ok());
+  // What an ego reports before the world starts (NodeReady).
+  auto paths = pubsub::FramePathReport::create(**bus);
+  ASSERT_TRUE(paths.is_ok());
+  (*paths)->reads(pubsub::topics::kWorldState.name, pubsub::kWorldNodeName, pubsub::writers_of(*sub));
+  (*paths)->writes(pubsub::topics::kFrameDone.name, pubsub::kWorldNodeName, pubsub::readers_of(*done));
+  (*paths)->start();
   const std::string log = ::testing::TempDir() + "/world_lockstep.log";
   auto world = process::ChildProcess::spawn({ACTFORMER_WORLD, "--scenario", "intersection", "--frames", "4", "--lockstep",
                                              "--domain", std::to_string(domain), "--lockstep-timeout", "20"},
@@ -115,6 +122,10 @@ TEST(WorldServer, AForeignReaderDoesNotOpenTheStartGate) {
   std::atomic<int> seen_by_ego{0};
   auto ego_sub = (*ego)->subscribe(pubsub::topics::kWorldState, [&](const msg::WorldState&, const pubsub::SampleInfo&) { ++seen_by_ego; });
   ASSERT_TRUE(ego_sub.is_ok());
+  auto paths = pubsub::FramePathReport::create(**ego);
+  ASSERT_TRUE(paths.is_ok());
+  (*paths)->reads(pubsub::topics::kWorldState.name, pubsub::kWorldNodeName, pubsub::writers_of(*ego_sub));
+  (*paths)->start();
   EXPECT_EQ(world->wait_for(std::chrono::seconds(20)), 0);
   EXPECT_EQ(seen_by_ego.load(), 5) << "the expected node must see every frame from frame 0";
 }

@@ -9,6 +9,7 @@
 
 #include "common/pubsub/faults/fault_injector.h"
 #include "common/pubsub/faults/rtps_payload.h"
+#include "common/pubsub/faults/rtps_sender.h"
 #include "common/pubsub/messages.h"
 
 namespace actformer::pubsub {
@@ -16,7 +17,7 @@ namespace {
 
 TEST(FaultSpec, ParsesEveryKeyAndRoundTrips) {
   auto spec = FaultSpec::parse("drop=0.1, delay_ms=20,jitter_ms=10,dup=0.01,corrupt=0.001,corrupt_any=0.0005,seed=7,peer=agent_2,peer=ego_0,"
-                               "partition_at_s=3,partition_s=5");
+                               "partition_at_s=3,partition_s=5,from=agent_1");
   ASSERT_TRUE(spec.is_ok()) << spec.status().message();
   EXPECT_DOUBLE_EQ(spec->drop, 0.1);
   EXPECT_DOUBLE_EQ(spec->delay_ms, 20);
@@ -30,6 +31,8 @@ TEST(FaultSpec, ParsesEveryKeyAndRoundTrips) {
   EXPECT_TRUE(spec->applies_to("agent_2"));
   EXPECT_TRUE(spec->applies_to("ego_0"));
   EXPECT_FALSE(spec->applies_to("agent_1"));
+  EXPECT_TRUE(spec->hits_datagrams_of("agent_1"));
+  EXPECT_FALSE(spec->hits_datagrams_of("agent_2"));
   auto again = FaultSpec::parse(spec->to_string());
   ASSERT_TRUE(again.is_ok());
   EXPECT_EQ(again->to_string(), spec->to_string());
@@ -162,6 +165,70 @@ struct Datagram {
     zeros(28);
   }
 };
+
+// A participant announcement (SPDP DATA(p)) from `prefix` naming `name`,
+// little-endian as Fast DDS writes it, with its GUID and name parameters
+// after another one; `sender` is the prefix in the RTPS header.
+std::vector<uint8_t> spdp_announcement(uint8_t sender, uint8_t prefix, const std::string& name) {
+  Datagram d;
+  d.bytes[8] = sender;
+  std::vector<uint8_t> params = {0x15, 0x00, 4, 0, 2, 3, 0, 0};  // PID_PROTOCOL_VERSION
+  params.insert(params.end(), {0x50, 0x00, 16, 0});              // PID_PARTICIPANT_GUID
+  for (int i = 0; i < 12; ++i) params.push_back(i == 0 ? prefix : 0);
+  params.insert(params.end(), {0, 0, 1, 0xc1});
+  const std::size_t padded = (4 + name.size() + 1 + 3) / 4 * 4;
+  params.insert(params.end(), {0x62, 0x00, static_cast<uint8_t>(padded), 0});  // PID_ENTITY_NAME
+  params.insert(params.end(), {static_cast<uint8_t>(name.size() + 1), 0, 0, 0});
+  params.insert(params.end(), name.begin(), name.end());
+  params.resize(params.size() + padded - 4 - name.size(), 0);
+  params.insert(params.end(), {0x01, 0x00, 0, 0});  // sentinel
+  d.bytes.insert(d.bytes.end(), {0x15, 0x05});
+  d.u16(static_cast<uint16_t>(20 + 4 + params.size()));
+  d.u16(0);
+  d.u16(16);
+  d.bytes.insert(d.bytes.end(), {0x00, 0x01, 0x00, 0xc7, 0x00, 0x01, 0x00, 0xc2});  // SPDP reader, writer
+  d.zeros(8);
+  d.bytes.insert(d.bytes.end(), {0x00, 0x03, 0x00, 0x00});  // PL_CDR_LE
+  d.bytes.insert(d.bytes.end(), params.begin(), params.end());
+  return d.bytes;
+}
+
+TEST(RtpsSender, ReadsTheSenderAndTheAnnouncedParticipant) {
+  const std::vector<uint8_t> spdp = spdp_announcement(7, 9, "agent_2");
+  ASSERT_TRUE(rtps_sender(spdp.data(), spdp.size()));
+  EXPECT_EQ((*rtps_sender(spdp.data(), spdp.size()))[0], 7);
+  const auto announced = announced_participant(spdp.data(), spdp.size());
+  ASSERT_TRUE(announced);
+  EXPECT_EQ(announced->name, "agent_2");
+  EXPECT_EQ(announced->prefix[0], 9);  // from its GUID, not from the header (a relayed announcement)
+  Datagram user;
+  user.data(0x15, 0x02, 40);
+  EXPECT_FALSE(announced_participant(user.bytes.data(), user.bytes.size()));
+  for (std::size_t n = 0; n < spdp.size(); ++n) {  // every truncation: nothing, and no read past the end (ASan)
+    const std::vector<uint8_t> cut(spdp.begin(), spdp.begin() + static_cast<long>(n));
+    EXPECT_FALSE(announced_participant(cut.data(), cut.size())) << n;
+  }
+}
+
+TEST(FaultInjector, FromHitsOnlyTheNamedSendersDatagrams) {
+  FaultInjector injector(*FaultSpec::parse("from=agent_2,partition_at_s=0,partition_s=1000"), "ego_0");
+  Datagram unknown;  // a sender not announced yet: spared
+  unknown.data(0x15, 0x02, 40);
+  EXPECT_FALSE(injector.on_receive(unknown.bytes.data(), unknown.bytes.size()).drop);
+  const std::vector<uint8_t> agent2 = spdp_announcement(5, 5, "agent_2"), agent1 = spdp_announcement(6, 6, "agent_1");
+  EXPECT_TRUE(injector.on_receive(agent2.data(), agent2.size()).drop);  // its discovery included
+  EXPECT_FALSE(injector.on_receive(agent1.data(), agent1.size()).drop);
+  Datagram from2, from1;
+  from2.bytes[8] = 5;
+  from1.bytes[8] = 6;
+  from2.data(0x15, 0x02, 40);
+  from1.data(0x15, 0x02, 40);
+  EXPECT_TRUE(injector.on_receive(from2.bytes.data(), from2.bytes.size()).drop);
+  EXPECT_FALSE(injector.on_receive(from1.bytes.data(), from1.bytes.size()).drop);
+  EXPECT_FALSE(injector.blocks_send());  // we still speak: only hearing agent_2 is cut
+  EXPECT_EQ(injector.counts().partitioned_in, 2u);
+  EXPECT_EQ(injector.counts().spared, 3u);
+}
 
 TEST(RtpsPayload, FindsTheUserPayloadsAndNothingElse) {
   Datagram d;

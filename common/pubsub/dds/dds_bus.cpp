@@ -190,6 +190,23 @@ class DdsReader final : public RawReader, public dds::DataReaderListener {
     }
   }
 
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& info) override {
+    eprosima::fastrtps::rtps::GUID_t guid;
+    eprosima::fastrtps::rtps::iHandle2GUID(guid, info.last_publication_handle);
+    std::lock_guard lock(writers_mutex_);
+    if (info.current_count_change > 0) {
+      writers_.insert(guid);
+    } else if (info.current_count_change < 0) {
+      writers_.erase(guid);
+    }
+  }
+  std::vector<std::string> matched_writer_nodes() const override {
+    std::lock_guard lock(writers_mutex_);
+    std::vector<std::string> nodes;
+    for (const auto& guid : writers_) nodes.push_back(owner_->peer_name(guid.guidPrefix));
+    return nodes;
+  }
+
   std::size_t matched_writers() const override {
     dds::SubscriptionMatchedStatus status;
     reader_->get_subscription_matched_status(status);
@@ -203,6 +220,8 @@ class DdsReader final : public RawReader, public dds::DataReaderListener {
   RawCallback callback_;
   dds::DataReader* reader_ = nullptr;
   std::mutex take_mutex_;
+  mutable std::mutex writers_mutex_;
+  std::set<eprosima::fastrtps::rtps::GUID_t> writers_;
 };
 
 }  // namespace
@@ -236,7 +255,7 @@ Result<std::unique_ptr<RawReader>> DdsBus::open_reader(const TopicSpec& spec, Ra
   if (!topic.is_ok()) return topic.status();
   auto reader = std::make_unique<DdsReader>(participant_, spec, std::move(callback));
   dds::DataReader* dds_reader = participant_->subscriber()->create_datareader(
-      *topic, dds_profiles::reader_qos(spec.qos), reader.get(), dds::StatusMask::data_available());
+      *topic, dds_profiles::reader_qos(spec.qos), reader.get(), dds::StatusMask::data_available() << dds::StatusMask::subscription_matched());
   if (dds_reader == nullptr) return Status::transport("cannot create a reader on " + spec.name);
   reader->attach(dds_reader);
   return std::unique_ptr<RawReader>(std::move(reader));

@@ -42,6 +42,8 @@ Profile profile_of(TopicQos qos) {
     case TopicQos::kDetections: return {false, false, 1, false};
     case TopicQos::kLinkStats: return {false, false, 1, false};
     case TopicQos::kFrameDone: return {true, true, 16, false};
+    // Like poses: each node's writer keeps its last report, for a late world.
+    case TopicQos::kNodeReady: return {true, true, 1, false, 256};
   }
   return {true, false, 1, false};
 }

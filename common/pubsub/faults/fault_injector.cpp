@@ -47,6 +47,10 @@ FaultInjector::Verdict FaultInjector::on_receive(const uint8_t* datagram, std::s
   std::lock_guard lock(mutex_);
   ++counts_.received;
   Verdict verdict;
+  if (!aimed_at(datagram, size)) {
+    ++counts_.spared;
+    return verdict;
+  }
   if (partitioned(now)) {
     ++counts_.partitioned_in;
     verdict.drop = true;
@@ -79,6 +83,19 @@ FaultInjector::Verdict FaultInjector::on_receive(const uint8_t* datagram, std::s
   return verdict;
 }
 
+bool FaultInjector::aimed_at(const uint8_t* datagram, std::size_t size) {
+  if (spec_.from.empty()) return true;
+  if (auto announced = announced_participant(datagram, size)) {
+    if (sender_names_.size() < kMaxKnownSenders || sender_names_.count(announced->prefix)) {
+      sender_names_[announced->prefix] = announced->name;
+    }
+  }
+  const auto sender = rtps_sender(datagram, size);
+  if (!sender) return false;
+  const auto name = sender_names_.find(*sender);
+  return name != sender_names_.end() && spec_.hits_datagrams_of(name->second);
+}
+
 std::size_t FaultInjector::pick_payload_byte(const std::vector<ByteRange>& ranges) {
   std::size_t total = 0;
   for (const ByteRange& r : ranges) total += r.end - r.begin;
@@ -94,7 +111,7 @@ std::size_t FaultInjector::pick_payload_byte(const std::vector<ByteRange>& range
 bool FaultInjector::blocks_send(Clock::time_point now) {
   std::lock_guard lock(mutex_);
   ++counts_.sent;
-  if (!partitioned(now)) return false;
+  if (!spec_.from.empty() || !partitioned(now)) return false;
   ++counts_.partitioned_out;
   return true;
 }
@@ -112,9 +129,9 @@ FaultCounts FaultInjector::counts() const {
 std::string FaultInjector::summary() const {
   const FaultCounts c = counts();
   return fmt::format("faults[{}] {}: received {}, dropped {}, corrupted {}, duplicated {}, delayed {}, "
-                     "partition swallowed {} in / {} out of {} sent, delay-line overflow {}",
+                     "partition swallowed {} in / {} out of {} sent, delay-line overflow {}, other senders spared {}",
                      node_name_, spec_.to_string(), c.received, c.dropped, c.corrupted, c.duplicated, c.delayed,
-                     c.partitioned_in, c.partitioned_out, c.sent, c.delay_overflow);
+                     c.partitioned_in, c.partitioned_out, c.sent, c.delay_overflow, c.spared);
 }
 
 }  // namespace actformer::pubsub

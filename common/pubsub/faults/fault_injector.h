@@ -4,10 +4,14 @@
 // for `corrupt`, anywhere for `corrupt_any`), duplicate it, or hold it
 // back, drawn from one random stream seeded by the spec's seed and the node
 // name, plus the partition window.
+// With `from=`, only datagrams whose sender is one of the named nodes are
+// faulted; the injector learns senders' names from the SPDP announcements
+// it receives (at most kMaxKnownSenders). Sends are then never blocked.
 // Counts what it did. Thread-safe: transports receive on several threads.
 
 #include <atomic>
 #include <chrono>
+#include <map>
 #include <cstddef>
 #include <cstdint>
 #include <mutex>
@@ -17,6 +21,7 @@
 
 #include "common/pubsub/faults/fault_spec.h"
 #include "common/pubsub/faults/rtps_payload.h"
+#include "common/pubsub/faults/rtps_sender.h"
 
 namespace actformer::pubsub {
 
@@ -25,11 +30,13 @@ struct FaultCounts {
   uint64_t dropped = 0, duplicated = 0, corrupted = 0, delayed = 0;
   uint64_t partitioned_in = 0, partitioned_out = 0;
   uint64_t delay_overflow = 0;  // held back beyond the delay line's bound: dropped
+  uint64_t spared = 0;          // with from=: datagrams of other senders, passed intact
 };
 
 class FaultInjector {
  public:
   using Clock = std::chrono::steady_clock;
+  static constexpr std::size_t kMaxKnownSenders = 1024;
 
   struct Verdict {
     bool drop = false;
@@ -59,6 +66,8 @@ class FaultInjector {
 
  private:
   bool partitioned(Clock::time_point now);
+  // False when `from=` names senders and this datagram's is none of them.
+  bool aimed_at(const uint8_t* datagram, std::size_t size);
   // A uniform byte of the ranges; SIZE_MAX when they are empty.
   std::size_t pick_payload_byte(const std::vector<ByteRange>& ranges);
 
@@ -68,6 +77,7 @@ class FaultInjector {
   mutable std::mutex mutex_;
   std::mt19937_64 random_;
   FaultCounts counts_;
+  std::map<RtpsGuidPrefix, std::string> sender_names_;  // learned from SPDP, with from=
   int partition_phase_ = 0;  // 0 before, 1 during, 2 healed (for the log)
 };
 

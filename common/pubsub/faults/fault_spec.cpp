@@ -26,6 +26,11 @@ Status set(FaultSpec& spec, const std::string& key, const std::string& value) {
     spec.peers.push_back(value);
     return Status::ok();
   }
+  if (key == "from") {
+    if (value.empty()) return Status::invalid_argument("fault 'from' needs a node name, e.g. from=agent_2");
+    spec.from.push_back(value);
+    return Status::ok();
+  }
   if (key == "signals") {
     if (value != "0" && value != "1") return Status::invalid_argument("fault 'signals' must be 0 or 1, got '" + value + "'");
     spec.signals = value == "1";
@@ -56,7 +61,7 @@ Status set(FaultSpec& spec, const std::string& key, const std::string& value) {
     return Status::ok();
   }
   return Status::invalid_argument("unknown fault '" + key +
-                                  "' (known: drop, dup, corrupt, corrupt_any, delay_ms, jitter_ms, partition_at_s, partition_s, signals, seed, peer)");
+                                  "' (known: drop, dup, corrupt, corrupt_any, delay_ms, jitter_ms, partition_at_s, partition_s, signals, seed, peer, from)");
 }
 
 }  // namespace
@@ -82,11 +87,16 @@ bool FaultSpec::applies_to(const std::string& node_name) const {
   return peers.empty() || std::find(peers.begin(), peers.end(), node_name) != peers.end();
 }
 
+bool FaultSpec::hits_datagrams_of(const std::string& sender) const {
+  return from.empty() || std::find(from.begin(), from.end(), sender) != from.end();
+}
+
 std::string FaultSpec::to_string() const {
   std::ostringstream text;
   text << std::setprecision(12) << "drop=" << drop << ",dup=" << dup << ",corrupt=" << corrupt << ",corrupt_any=" << corrupt_any << ",delay_ms=" << delay_ms << ",jitter_ms=" << jitter_ms
        << ",partition_at_s=" << partition_at_s << ",partition_s=" << partition_s << ",signals=" << signals << ",seed=" << seed;
   for (const std::string& peer : peers) text << ",peer=" << peer;
+  for (const std::string& sender : from) text << ",from=" << sender;
   return text.str();
 }
 

@@ -19,6 +19,13 @@
 //   seed                  the random stream (default 1)
 //   peer                  a node name the faults apply to (repeatable);
 //                         without one they apply to every process
+//   from                  a node name (repeatable): the faults hit only the
+//                         datagrams that node's participant sent (known by
+//                         its SPDP announcement, rtps_sender.h), so one link
+//                         of the process is faulty and its others are not.
+//                         A partition then drops what arrives from that
+//                         node (its discovery included) and sends everything:
+//                         the node cannot be heard, though it hears us
 // An empty text is "no faults". Parse errors name the bad key or value.
 
 #include <cstdint>
@@ -36,12 +43,15 @@ struct FaultSpec {
   uint64_t seed = 1;
   bool signals = false;
   std::vector<std::string> peers;
+  std::vector<std::string> from;
 
   static Result<FaultSpec> parse(const std::string& text);
   // True when anything at all would be done to datagrams.
   bool any() const;
   // True when the faults are meant for the node called `node_name`.
   bool applies_to(const std::string& node_name) const;
+  // True when datagrams from the node called `sender` are to be faulted.
+  bool hits_datagrams_of(const std::string& sender) const;
   // The canonical text form; parse(to_string()) gives the same spec.
   std::string to_string() const;
 };

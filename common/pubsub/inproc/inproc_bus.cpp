@@ -4,7 +4,7 @@ namespace actformer::pubsub {
 
 Status InProcessHub::bind_topic(const TopicSpec& spec) {
   std::lock_guard lock(mutex_);
-  auto [it, inserted] = topics_.try_emplace(spec.name, TopicState{spec.type->type_name(), spec.qos, {}, {}});
+  auto [it, inserted] = topics_.try_emplace(spec.name, TopicState{spec.type->type_name(), spec.qos, {}, {}, {}});
   if (!inserted && it->second.type_name != spec.type->type_name()) {
     return Status::invalid_argument("topic '" + spec.name + "' carries " + it->second.type_name + ", not " +
                                     spec.type->type_name());
@@ -30,7 +30,7 @@ void InProcessHub::publish(const TopicSpec& spec, const void* sample, const std:
   std::shared_ptr<void> copy = spec.type->clone(sample);
   std::lock_guard lock(mutex_);
   TopicState& topic = topics_.at(spec.name);
-  if (topic.qos == TopicQos::kAgentPose) {
+  if (topic.qos == TopicQos::kAgentPose || topic.qos == TopicQos::kNodeReady) {
     const std::string key = source + "/" + spec.type->key(sample).value_or("");  // the last sample of each writer
     topic.last_by_key[key] = copy;
     topic.source_by_key[key] = source;
@@ -59,12 +59,25 @@ std::vector<std::string> InProcessHub::reader_nodes_on(const std::string& topic)
 std::size_t InProcessHub::writers_on(const std::string& topic) const {
   std::lock_guard lock(mutex_);
   const auto it = topics_.find(topic);
-  return it == topics_.end() ? 0 : it->second.writers;
+  return it == topics_.end() ? 0 : it->second.writer_nodes.size();
 }
 
-void InProcessHub::count_writer(const std::string& topic, int delta) {
+std::vector<std::string> InProcessHub::writer_nodes_on(const std::string& topic) const {
   std::lock_guard lock(mutex_);
-  topics_.at(topic).writers += delta;
+  const auto it = topics_.find(topic);
+  if (it == topics_.end()) return {};
+  return {it->second.writer_nodes.begin(), it->second.writer_nodes.end()};
+}
+
+void InProcessHub::add_writer(const std::string& topic, const std::string& node) {
+  std::lock_guard lock(mutex_);
+  topics_.at(topic).writer_nodes.insert(node);
+}
+
+void InProcessHub::remove_writer(const std::string& topic, const std::string& node) {
+  std::lock_guard lock(mutex_);
+  auto& nodes = topics_.at(topic).writer_nodes;
+  if (auto it = nodes.find(node); it != nodes.end()) nodes.erase(it);
 }
 
 std::size_t InProcessHub::pending() const {
@@ -97,9 +110,9 @@ class InProcessWriter final : public RawWriter {
  public:
   InProcessWriter(std::shared_ptr<InProcessHub> hub, TopicSpec spec, std::string source)
       : hub_(std::move(hub)), spec_(std::move(spec)), source_(std::move(source)) {
-    hub_->count_writer(spec_.name, +1);
+    hub_->add_writer(spec_.name, source_);
   }
-  ~InProcessWriter() override { hub_->count_writer(spec_.name, -1); }
+  ~InProcessWriter() override { hub_->remove_writer(spec_.name, source_); }
   Status write(const void* sample) override {
     hub_->publish(spec_, sample, source_);
     return Status::ok();
@@ -120,6 +133,7 @@ class InProcessReader final : public RawReader {
       : hub_(std::move(hub)), topic_(std::move(topic)), id_(id) {}
   ~InProcessReader() override { hub_->remove_reader(id_); }
   std::size_t matched_writers() const override { return hub_->writers_on(topic_); }
+  std::vector<std::string> matched_writer_nodes() const override { return hub_->writer_nodes_on(topic_); }
 
  private:
   std::shared_ptr<InProcessHub> hub_;

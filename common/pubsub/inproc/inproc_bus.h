@@ -4,14 +4,15 @@
 // sample and queues one delivery per subscribed reader; nothing is
 // delivered until drain(), which runs callbacks in FIFO order (including
 // deliveries queued by callbacks) until the queue is empty. Topics with the
-// AgentPose profile keep each writer's last sample for late subscribers
-// (transient-local, as the DDS profile's writer keep-last 1). Accounting uses the UDP wire model unless told otherwise.
+// AgentPose and NodeReady profiles keep each writer's last sample for late
+// subscribers (transient-local, as the DDS profiles' writer keep-last 1). Accounting uses the UDP wire model unless told otherwise.
 
 #include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,9 @@ class InProcessHub {
   std::size_t readers_on(const std::string& topic) const;
   std::vector<std::string> reader_nodes_on(const std::string& topic) const;
   std::size_t writers_on(const std::string& topic) const;
-  void count_writer(const std::string& topic, int delta);
+  std::vector<std::string> writer_nodes_on(const std::string& topic) const;
+  void add_writer(const std::string& topic, const std::string& node);
+  void remove_writer(const std::string& topic, const std::string& node);
 
  private:
   struct Reader {
@@ -51,7 +54,7 @@ class InProcessHub {
     TopicQos qos;
     std::map<std::string, std::shared_ptr<void>> last_by_key;  // transient-local history
     std::map<std::string, std::string> source_by_key;
-    std::size_t writers = 0;
+    std::multiset<std::string> writer_nodes;
   };
 
   mutable std::mutex mutex_;
