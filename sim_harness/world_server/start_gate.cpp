@@ -1,6 +1,7 @@
 #include "sim_harness/world_server/start_gate.h"
 
 #include <algorithm>
+#include <thread>
 
 namespace actformer::sim {
 namespace {
@@ -73,6 +74,17 @@ void StartGate::gaps_of_report(const msg::NodeReady& report, const WorldEnds& wo
       gaps.push_back(path_name(report.node(), path) + ": not matched at world");
     }
   }
+}
+
+std::vector<std::string> StartGate::wait(const std::function<WorldEnds()>& world_ends, std::chrono::duration<double> timeout,
+                                         const std::function<bool()>& stop) const {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(timeout);
+  std::vector<std::string> left = gaps(world_ends());
+  while (!left.empty() && !stop() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    left = gaps(world_ends());
+  }
+  return left;
 }
 
 uint64_t StartGate::refused() const {

@@ -16,6 +16,8 @@
 // bounded by the expected set.
 // Thread-safe: reports arrive on the transport's thread.
 
+#include <chrono>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
@@ -42,6 +44,10 @@ class StartGate {
   // What is not matched yet, one line a path ("AgentPose agent_2 -> ego_0:
   // not matched at ego_0"); empty when frame 0 may go.
   std::vector<std::string> gaps(const WorldEnds& world) const;
+  // Checks gaps(world_ends()) every 20 ms until there are none, `stop`
+  // says so, or `timeout` has passed; returns the gaps left.
+  std::vector<std::string> wait(const std::function<WorldEnds()>& world_ends, std::chrono::duration<double> timeout,
+                                const std::function<bool()>& stop) const;
   uint64_t refused() const;
 
  private:

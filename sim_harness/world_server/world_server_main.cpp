@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <condition_variable>
-#include <functional>
 #include <mutex>
 #include <random>
 #include <thread>
@@ -66,24 +65,6 @@ class DoneTracker {
   std::optional<uint64_t> done_;
   uint64_t stale_ = 0;
 };
-
-// Waits until every path of the expected nodes is matched (start_gate.h),
-// the stop or the deadline; logs what was still missing at the deadline.
-void wait_for_frame_paths(const sim::StartGate& gate, const std::function<sim::WorldEnds()>& world_ends, double timeout_s) {
-  const auto start = Clock::now();
-  const auto deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-  std::vector<std::string> gaps = gate.gaps(world_ends());
-  while (!pubsub::stop_requested() && !gaps.empty() && Clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    gaps = gate.gaps(world_ends());
-  }
-  const double waited_s = std::chrono::duration<double>(Clock::now() - start).count();
-  if (gaps.empty()) {
-    spdlog::info("every frame path matched after {:.2f} s", waited_s);
-  } else if (!pubsub::stop_requested()) {
-    spdlog::warn("starting after {} s with {} frame paths not matched: {}", timeout_s, gaps.size(), fmt::join(gaps, "; "));
-  }
-}
 
 }  // namespace
 
@@ -152,7 +133,13 @@ int main(int argc, char** argv) {
     return sim::WorldEnds{{pubsub::topics::kWorldState.name, publisher->matched_reader_nodes()},
                           {pubsub::topics::kFrameDone.name, done_sub->matched_writer_nodes()}};
   };
-  wait_for_frame_paths(gate, world_ends, start_timeout);
+  const auto gate_opens = Clock::now();
+  const std::vector<std::string> gaps = gate.wait(world_ends, std::chrono::duration<double>(start_timeout), pubsub::stop_requested);
+  if (gaps.empty()) {
+    spdlog::info("every frame path matched after {:.2f} s", std::chrono::duration<double>(Clock::now() - gate_opens).count());
+  } else if (!pubsub::stop_requested()) {
+    spdlog::warn("starting after {} s with {} frame paths not matched: {}", start_timeout, gaps.size(), fmt::join(gaps, "; "));
+  }
   spdlog::info("scenario '{}': {} frames at {} Hz, {} actors, {}", scenario->name(), scenario->frames(),
                scenario->rate_hz(), world->actors().size(), lockstep ? "lockstep" : "real time");
 

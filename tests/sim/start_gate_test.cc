@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "sim_harness/world_server/start_gate.h"
 
 namespace actformer::sim {
@@ -54,6 +56,20 @@ TEST(StartGate, RefusesForgedAndOversizedReportsAndIgnoresStrangers) {
   EXPECT_EQ(gate.gaps(kWorldMatchedAll), (std::vector<std::string>{"ego_0: no NodeReady report yet"}));
   ASSERT_TRUE(gate.accept(report_of("ego_0", {path("Unknown", "world", true, true)}), "ego_0").is_ok());
   EXPECT_EQ(gate.gaps(kWorldMatchedAll), (std::vector<std::string>{"Unknown ego_0 -> world: the world has no endpoint on Unknown"}));
+}
+
+TEST(StartGate, WaitReturnsOnceOpenOrTheGapsLeftAtTheTimeout) {
+  StartGate gate({"ego_0"});
+  const auto never = [] { return false; };
+  const auto world = [] { return kWorldMatchedAll; };
+  EXPECT_EQ(gate.wait(world, std::chrono::milliseconds(50), never), (std::vector<std::string>{"ego_0: no NodeReady report yet"}));
+  EXPECT_EQ(gate.wait(world, std::chrono::seconds(60), [] { return true; }).size(), 1u);  // a stop ends the wait
+  std::thread reporter([&gate] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    (void)gate.accept(report_of("ego_0", {path("FrameDone", "world", true, true)}), "ego_0");
+  });
+  EXPECT_TRUE(gate.wait(world, std::chrono::seconds(60), never).empty());
+  reporter.join();
 }
 
 }  // namespace

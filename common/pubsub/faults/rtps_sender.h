@@ -8,8 +8,10 @@
 // the right participant).
 //
 // Never reads outside [data, data + size); a malformed or truncated
-// datagram yields nothing. Under DDS-Security's RTPS protection the
-// datagram is encrypted and names nobody.
+// datagram yields nothing. DDS-Security's RTPS protection encrypts what
+// follows the RTPS header, and the SPDP announcements carry the identity
+// tokens in the clear, so both readings should hold in a secure domain;
+// the tests check plain domains only.
 
 #include <array>
 #include <cstddef>
