@@ -2,20 +2,12 @@
 
 #include <cstring>
 
+#include "common/pubsub/faults/rtps_wire.h"
+
 namespace actformer::pubsub {
 namespace {
 
-constexpr std::size_t kHeaderBytes = 20;  // "RTPS", version, vendor, GUID prefix
-constexpr uint8_t kData = 0x15, kDataFrag = 0x16;
-constexpr uint8_t kFlagLittleEndian = 0x01, kFlagInlineQos = 0x02;
-constexpr uint16_t kPidSentinel = 0x0001;
-// Where octetsToInlineQos counts from: after extraFlags and itself.
-constexpr std::size_t kInlineQosBase = 4;
-constexpr std::size_t kWriterIdAt = 8;  // extraFlags(2) octetsToInlineQos(2) readerId(4)
-
-uint16_t read_u16(const uint8_t* p, bool little) {
-  return little ? static_cast<uint16_t>(p[0] | (p[1] << 8)) : static_cast<uint16_t>((p[0] << 8) | p[1]);
-}
+using namespace rtps_wire;
 
 bool user_writer(const uint8_t* writer_id) {
   const uint8_t kind = writer_id[3];
@@ -27,13 +19,7 @@ ByteRange payload_of(const uint8_t* data, std::size_t body, std::size_t end, uin
   const bool little = flags & kFlagLittleEndian;
   if (end - body < kWriterIdAt + 4 || !user_writer(data + body + kWriterIdAt)) return {};
   std::size_t at = body + kInlineQosBase + read_u16(data + body + 2, little);
-  if (flags & kFlagInlineQos) {
-    while (at + 4 <= end) {
-      const uint16_t pid = read_u16(data + at, little), length = read_u16(data + at + 2, little);
-      at += 4 + length;
-      if (pid == kPidSentinel) break;
-    }
-  }
+  if (flags & kFlagInlineQos) at = skip_parameters(data, at, end, little);
   return at < end ? ByteRange{at, end} : ByteRange{};
 }
 

@@ -2,36 +2,15 @@
 
 #include <cstring>
 
+#include "common/pubsub/faults/rtps_wire.h"
+
 namespace actformer::pubsub {
 namespace {
 
-constexpr std::size_t kHeaderBytes = 20;  // "RTPS", version, vendor, GUID prefix
-constexpr std::size_t kPrefixAt = 8;
-constexpr uint8_t kData = 0x15;
-constexpr uint8_t kFlagLittleEndian = 0x01, kFlagInlineQos = 0x02, kFlagData = 0x04;
+using namespace rtps_wire;
+
 constexpr uint8_t kSpdpWriter[4] = {0x00, 0x01, 0x00, 0xc2};
-constexpr std::size_t kWriterIdAt = 8;       // extraFlags(2) octetsToInlineQos(2) readerId(4)
-constexpr std::size_t kInlineQosBase = 4;    // octetsToInlineQos counts from after itself
-constexpr uint16_t kPidSentinel = 0x0001, kPidParticipantGuid = 0x0050, kPidEntityName = 0x0062;
-constexpr std::size_t kMaxName = 256;
-
-uint16_t read_u16(const uint8_t* p, bool little) {
-  return little ? static_cast<uint16_t>(p[0] | (p[1] << 8)) : static_cast<uint16_t>((p[0] << 8) | p[1]);
-}
-uint32_t read_u32(const uint8_t* p, bool little) {
-  return little ? p[0] | p[1] << 8 | p[2] << 16 | static_cast<uint32_t>(p[3]) << 24
-                : p[3] | p[2] << 8 | p[1] << 16 | static_cast<uint32_t>(p[0]) << 24;
-}
-
-// Skips an inline QoS parameter list starting at `at`; end on damage.
-std::size_t skip_parameters(const uint8_t* data, std::size_t at, std::size_t end, bool little) {
-  while (at + 4 <= end) {
-    const uint16_t pid = read_u16(data + at, little), length = read_u16(data + at + 2, little);
-    at += 4 + length;
-    if (pid == kPidSentinel) return at;
-  }
-  return end;
-}
+constexpr std::size_t kMaxParticipantName = 256;
 
 // The GUID and name in a PL_CDR parameter list [at, end).
 std::optional<AnnouncedParticipant> participant_of(const uint8_t* data, std::size_t at, std::size_t end) {
@@ -49,7 +28,7 @@ std::optional<AnnouncedParticipant> participant_of(const uint8_t* data, std::siz
       std::memcpy(prefix->data(), data + value, 12);
     } else if (pid == kPidEntityName && length >= 4) {
       const uint32_t chars = read_u32(data + value, little);  // with its NUL
-      if (chars >= 1 && chars <= kMaxName && 4 + chars <= length) name.emplace(reinterpret_cast<const char*>(data + value + 4), chars - 1);
+      if (chars >= 1 && chars <= kMaxParticipantName && 4 + chars <= length) name.emplace(reinterpret_cast<const char*>(data + value + 4), chars - 1);
     }
     at = value + length;
   }
