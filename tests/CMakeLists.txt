@@ -51,7 +51,7 @@ actformer_test(actformer_sim_tests
 # The agent: codecs, request serving over the in-process bus, backbones, and
 # the agent process over real Fast DDS.
 actformer_test(actformer_agent_tests
-  SOURCES agent/codec_test.cc agent/projected_codec_test.cc agent/request_server_test.cc agent/agent_process_test.cc
+  SOURCES agent/codec_test.cc agent/projected_codec_test.cc agent/request_server_test.cc agent/agent_process_test.cc agent/frame_ring_test.cc
   LIBS actformer_agent actformer_sim
   DEFINES ACTFORMER_AGENT="$<TARGET_FILE:actformer_agent_bin>" ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
   DEPENDS actformer_agent_bin actformer_world)
@@ -59,7 +59,7 @@ actformer_test(actformer_agent_tests
 # The ego: selection, fusion, and the protocol over the in-process bus with
 # fake sensors (no simulator linked).
 actformer_test(actformer_ego_tests
-  SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/projected_exchange_test.cc ego/frame_paths_test.cc
+  SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/projected_exchange_test.cc ego/frame_paths_test.cc ego/pose_table_test.cc
   LIBS actformer_ego actformer_agent)
 
 # End to end: the launcher over real Fast DDS, alone on the machine.
