@@ -102,7 +102,7 @@ Status EgoNode::open() {
 void EgoNode::declare_paths(pubsub::FramePathReport& report) const {
   const pubsub::Subscription& poses = subscriptions_.at(0);
   const pubsub::Subscription& responses = subscriptions_.at(1);
-  for (uint32_t agent : options_.partners) {
+  for (uint32_t agent : options_.mode == Mode::kSingle ? std::vector<uint32_t>{} : options_.partners) {
     const std::string peer = pubsub::agent_node_name(agent);
     report.reads(pubsub::topics::kAgentPose.name, peer, pubsub::writers_of(poses));
     report.reads(pubsub::topics::feature_response_for(options_.ego_id).name, peer, pubsub::writers_of(responses));

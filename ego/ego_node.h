@@ -118,7 +118,8 @@ class EgoNode {
   // Waits until the last FrameDone written was acknowledged by its readers.
   Status flush(std::chrono::milliseconds timeout);
   // Declares the paths every frame uses: from each partner its poses and
-  // responses, to it its requests, and FrameDone to the world.
+  // responses, to it its requests (none in single mode, which asks
+  // nobody), and FrameDone to the world.
   void declare_paths(pubsub::FramePathReport& report) const;
 
  private:

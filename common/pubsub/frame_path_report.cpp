@@ -46,29 +46,33 @@ msg::NodeReady FramePathReport::current() const {
   return report;
 }
 
-bool FramePathReport::publish_if_changed() {
+bool FramePathReport::publish_if_changed(bool always) {
   std::lock_guard lock(mutex_);
   const msg::NodeReady report = current();
   std::vector<bool> matched;
   for (const msg::FramePath& p : report.paths()) matched.push_back(p.matched());
-  if (published_once_ && matched == published_) return false;
+  if (!always && published_once_ && matched == published_) return false;
   if (Status s = writer_.write(report); !s.is_ok()) {
     spdlog::warn("{}: cannot publish NodeReady: {}", bus_.node_name(), s.to_string());
     return false;
   }
-  const auto unmatched = std::count(matched.begin(), matched.end(), false);
-  spdlog::info("{}: frame paths {} of {} matched", bus_.node_name(), matched.size() - unmatched, matched.size());
+  if (!published_once_ || matched != published_) {
+    const auto unmatched = std::count(matched.begin(), matched.end(), false);
+    spdlog::info("{}: frame paths {} of {} matched", bus_.node_name(), matched.size() - unmatched, matched.size());
+  }
   published_ = std::move(matched);
   published_once_ = true;
   return true;
 }
 
-void FramePathReport::start(std::chrono::milliseconds period) {
-  thread_ = std::thread([this, period] {
+void FramePathReport::start(std::chrono::milliseconds period, std::chrono::milliseconds refresh) {
+  thread_ = std::thread([this, period, refresh] {
+    auto last = std::chrono::steady_clock::now();
     std::unique_lock lock(mutex_);
     while (!stopping_) {
       lock.unlock();
-      publish_if_changed();
+      const auto now = std::chrono::steady_clock::now();
+      if (publish_if_changed(now - last >= refresh)) last = now;
       lock.lock();
       wake_.wait_for(lock, period, [this] { return stopping_; });
     }

@@ -5,8 +5,11 @@
 // (declare_paths() on EgoNode, AgentNode and WorldFeed); main() starts the
 // report, which checks every path each `period` on a thread of its own and
 // publishes a NodeReady whenever one is matched or lost (and once at the
-// start). The world waits for every expected node's report to show all its
-// paths matched before frame 0 (sim_harness/world_server/start_gate.h).
+// start), and again every `refresh` even unchanged, so a report lost on the
+// way (a corrupted sample is dropped after RTPS acknowledged it) is
+// replaced within `refresh`. The world waits for every expected node's
+// report to show all its paths matched before frame 0
+// (sim_harness/world_server/start_gate.h).
 //
 // Declare every path before start(). The probes run on the report's
 // thread: what they read must outlive the report (destroy it first).
@@ -40,9 +43,11 @@ class FramePathReport {
 
   // The paths as they are now.
   msg::NodeReady current() const;
-  // Publishes current() if it differs from what was last published; true if it did.
-  bool publish_if_changed();
-  void start(std::chrono::milliseconds period = std::chrono::milliseconds(50));
+  // Publishes current() if it differs from what was last published, or if
+  // `always`; true if it did.
+  bool publish_if_changed(bool always = false);
+  void start(std::chrono::milliseconds period = std::chrono::milliseconds(50),
+             std::chrono::milliseconds refresh = std::chrono::seconds(1));
 
  private:
   struct Path {

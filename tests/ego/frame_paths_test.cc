@@ -37,7 +37,7 @@ TEST_F(EgoProtocol, TheEgoReportsEveryPathToEachPartnerAndTheWorld) {
   EXPECT_TRUE(unmatched((*report)->current()).empty());
 }
 
-TEST_F(EgoProtocol, TheAgentReportsItsPathsToItsEgosAndPublishesOnlyChanges) {
+TEST_F(EgoProtocol, TheAgentReportsItsPathsToItsEgosOnEveryChangeAndOnRefresh) {
   auto a1 = make_agent(agent1_bus_, 1);
   auto report = pubsub::FramePathReport::create(agent1_bus_);
   ASSERT_TRUE(report.is_ok());
@@ -48,6 +48,10 @@ TEST_F(EgoProtocol, TheAgentReportsItsPathsToItsEgosAndPublishesOnlyChanges) {
   ASSERT_TRUE(reader.is_ok());
   EXPECT_TRUE((*report)->publish_if_changed());   // the first report always goes
   EXPECT_FALSE((*report)->publish_if_changed());  // nothing changed
+  EXPECT_TRUE((*report)->publish_if_changed(/*always=*/true));  // the periodic refresh
+  hub_->drain();
+  ASSERT_EQ(heard.size(), 2u);
+  heard.erase(heard.begin());
   hub_->drain();
   ASSERT_EQ(heard.size(), 1u);
   EXPECT_TRUE(unmatched(heard[0]).empty());  // the fixture's ego is on the hub
@@ -56,6 +60,20 @@ TEST_F(EgoProtocol, TheAgentReportsItsPathsToItsEgosAndPublishesOnlyChanges) {
   hub_->drain();
   ASSERT_EQ(heard.size(), 2u);
   EXPECT_EQ(unmatched(heard[1]), (std::vector<std::string>{"AgentPose to ego_0", "QueryRequest_agent_1 from ego_0", "FeatureResponse_ego_0 to ego_0"}));
+}
+
+TEST_F(EgoProtocol, ASingleModeEgoReportsNoPathToPartnersItNeverAsks) {
+  EgoOptions options = base_options();
+  options.mode = Mode::kSingle;
+  pubsub::InProcessBus single_bus{"ego_0", hub_};
+  ego_.reset();
+  ego_ = make_ego(single_bus, options);
+  auto report = pubsub::FramePathReport::create(single_bus);
+  ASSERT_TRUE(report.is_ok());
+  ego_->declare_paths(**report);
+  const msg::NodeReady paths = (*report)->current();
+  ASSERT_EQ(paths.paths().size(), 1u);  // agents do not run in single mode: the world must not wait for them
+  EXPECT_EQ(paths.paths()[0].topic(), "FrameDone");
 }
 
 }  // namespace
