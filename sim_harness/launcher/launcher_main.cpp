@@ -1,7 +1,7 @@
 // actformer_launch: the main job. Runs the world, the ego and N - 1 agents on
 // localhost for each mode, shows progress, and prints AP and bytes per frame
 // against the baselines. With no arguments: the default intersection, 5 cars,
-// the four modes, 25 lockstep frames each.
+// the four modes, 20 lockstep frames each.
 //
 //   actformer_launch
 //   actformer_launch --modes active,all_hit --cars 3 --frames 50 --out runs/x

@@ -60,7 +60,13 @@ std::vector<std::string> StartGate::gaps(const WorldEnds& world) const {
     }
     gaps_of_report(report->second, world, gaps);
   }
-  return gaps;
+  // A node's WorldState path at the world's end is named twice: by the
+  // world's own check and by the node's report.
+  std::vector<std::string> once;
+  for (std::string& gap : gaps) {
+    if (!contains(once, gap)) once.push_back(std::move(gap));
+  }
+  return once;
 }
 
 void StartGate::gaps_of_report(const msg::NodeReady& report, const WorldEnds& world, std::vector<std::string>& gaps) const {

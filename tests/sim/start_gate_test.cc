@@ -58,6 +58,12 @@ TEST(StartGate, RefusesForgedAndOversizedReportsAndIgnoresStrangers) {
   EXPECT_EQ(gate.gaps(kWorldMatchedAll), (std::vector<std::string>{"Unknown ego_0 -> world: the world has no endpoint on Unknown"}));
 }
 
+TEST(StartGate, NamesAPathMissingAtTheWorldOnce) {
+  StartGate gate({"agent_1"});
+  ASSERT_TRUE(gate.accept(report_of("agent_1", {path("WorldState", "world", false, true)}), "agent_1").is_ok());
+  EXPECT_EQ(gate.gaps({{"WorldState", {}}, {"FrameDone", {}}}), (std::vector<std::string>{"WorldState world -> agent_1: not matched at world"}));
+}
+
 TEST(StartGate, WaitReturnsOnceOpenOrTheGapsLeftAtTheTimeout) {
   StartGate gate({"ego_0"});
   const auto never = [] { return false; };
