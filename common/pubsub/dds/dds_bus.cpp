@@ -117,6 +117,32 @@ class DdsParticipant : public dds::DomainParticipantListener {
 
 namespace {
 
+// The remote endpoints one of ours has matched, by GUID, named by their
+// participants (listeners add and remove them; any thread reads).
+class MatchedEndpoints {
+ public:
+  void update(const eprosima::fastrtps::rtps::InstanceHandle_t& handle, int32_t count_change) {
+    eprosima::fastrtps::rtps::GUID_t guid;
+    eprosima::fastrtps::rtps::iHandle2GUID(guid, handle);
+    std::lock_guard lock(mutex_);
+    if (count_change > 0) {
+      guids_.insert(guid);
+    } else if (count_change < 0) {
+      guids_.erase(guid);
+    }
+  }
+  std::vector<std::string> nodes(DdsParticipant& owner) const {
+    std::lock_guard lock(mutex_);
+    std::vector<std::string> names;
+    for (const auto& guid : guids_) names.push_back(owner.peer_name(guid.guidPrefix));
+    return names;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::set<eprosima::fastrtps::rtps::GUID_t> guids_;
+};
+
 class DdsWriter final : public RawWriter, public dds::DataWriterListener {
  public:
   explicit DdsWriter(std::shared_ptr<DdsParticipant> owner) : owner_(std::move(owner)) {}
@@ -128,21 +154,9 @@ class DdsWriter final : public RawWriter, public dds::DataWriterListener {
   void attach(dds::DataWriter* writer) { writer_ = writer; }
 
   void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& info) override {
-    eprosima::fastrtps::rtps::GUID_t guid;
-    eprosima::fastrtps::rtps::iHandle2GUID(guid, info.last_subscription_handle);
-    std::lock_guard lock(readers_mutex_);
-    if (info.current_count_change > 0) {
-      readers_.insert(guid);
-    } else if (info.current_count_change < 0) {
-      readers_.erase(guid);
-    }
+    readers_.update(info.last_subscription_handle, info.current_count_change);
   }
-  std::vector<std::string> matched_reader_nodes() const override {
-    std::lock_guard lock(readers_mutex_);
-    std::vector<std::string> nodes;
-    for (const auto& guid : readers_) nodes.push_back(owner_->peer_name(guid.guidPrefix));
-    return nodes;
-  }
+  std::vector<std::string> matched_reader_nodes() const override { return readers_.nodes(*owner_); }
 
   Status write(const void* sample) override {
     if (writer_->write(const_cast<void*>(sample))) return Status::ok();
@@ -164,8 +178,7 @@ class DdsWriter final : public RawWriter, public dds::DataWriterListener {
  private:
   std::shared_ptr<DdsParticipant> owner_;
   dds::DataWriter* writer_ = nullptr;
-  mutable std::mutex readers_mutex_;
-  std::set<eprosima::fastrtps::rtps::GUID_t> readers_;
+  MatchedEndpoints readers_;
 };
 
 class DdsReader final : public RawReader, public dds::DataReaderListener {
@@ -191,21 +204,9 @@ class DdsReader final : public RawReader, public dds::DataReaderListener {
   }
 
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& info) override {
-    eprosima::fastrtps::rtps::GUID_t guid;
-    eprosima::fastrtps::rtps::iHandle2GUID(guid, info.last_publication_handle);
-    std::lock_guard lock(writers_mutex_);
-    if (info.current_count_change > 0) {
-      writers_.insert(guid);
-    } else if (info.current_count_change < 0) {
-      writers_.erase(guid);
-    }
+    writers_.update(info.last_publication_handle, info.current_count_change);
   }
-  std::vector<std::string> matched_writer_nodes() const override {
-    std::lock_guard lock(writers_mutex_);
-    std::vector<std::string> nodes;
-    for (const auto& guid : writers_) nodes.push_back(owner_->peer_name(guid.guidPrefix));
-    return nodes;
-  }
+  std::vector<std::string> matched_writer_nodes() const override { return writers_.nodes(*owner_); }
 
   std::size_t matched_writers() const override {
     dds::SubscriptionMatchedStatus status;
@@ -220,8 +221,7 @@ class DdsReader final : public RawReader, public dds::DataReaderListener {
   RawCallback callback_;
   dds::DataReader* reader_ = nullptr;
   std::mutex take_mutex_;
-  mutable std::mutex writers_mutex_;
-  std::set<eprosima::fastrtps::rtps::GUID_t> writers_;
+  MatchedEndpoints writers_;
 };
 
 }  // namespace
