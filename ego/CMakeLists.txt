@@ -13,7 +13,8 @@ add_library(actformer_ego STATIC
   camera_sampling.cpp
   frame_outputs.cpp
   frame_recorder.cpp
-  ego_node.cpp)
+  ego_node.cpp
+  mode.cpp)
 target_compile_options(actformer_ego PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(actformer_ego PUBLIC actformer_vehicle actformer_config ${OpenCV_LIBS})
 

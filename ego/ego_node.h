@@ -46,13 +46,11 @@
 #include "ego/frame_observer.h"
 #include "ego/byte_budget.h"
 #include "ego/frame_state.h"
+#include "ego/mode.h"
 #include "ego/pose_table.h"
 
 namespace actformer::ego {
 
-enum class Mode { kSingle, kAllHit, kActive, kFeatureMap };
-const char* mode_name(Mode mode);
-Result<Mode> parse_mode(const std::string& name);
 
 struct EgoOptions {
   uint32_t ego_id = 0;

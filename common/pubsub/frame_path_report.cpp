@@ -51,17 +51,17 @@ bool FramePathReport::publish_if_changed(bool always) {
   const msg::NodeReady report = current();
   std::vector<bool> matched;
   for (const msg::FramePath& p : report.paths()) matched.push_back(p.matched());
-  if (!always && published_once_ && matched == published_) return false;
+  const bool changed = published_ != matched;
+  if (!always && !changed) return false;
   if (Status s = writer_.write(report); !s.is_ok()) {
     spdlog::warn("{}: cannot publish NodeReady: {}", bus_.node_name(), s.to_string());
     return false;
   }
-  if (!published_once_ || matched != published_) {
+  if (changed) {
     const auto unmatched = std::count(matched.begin(), matched.end(), false);
     spdlog::info("{}: frame paths {} of {} matched", bus_.node_name(), matched.size() - unmatched, matched.size());
   }
   published_ = std::move(matched);
-  published_once_ = true;
   return true;
 }
 

@@ -18,6 +18,7 @@
 #include <condition_variable>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -60,8 +61,7 @@ class FramePathReport {
   Bus& bus_;
   Publisher<msg::NodeReady> writer_;
   std::vector<Path> paths_;
-  std::vector<bool> published_;  // the matched flags last published
-  bool published_once_ = false;
+  std::optional<std::vector<bool>> published_;  // the matched flags last published
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stopping_ = false;
