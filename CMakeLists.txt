@@ -33,19 +33,22 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 # Warnings apply to project code only (generated code is compiled without them).
 set(ACTFORMER_WARNINGS -Wall -Wextra)
 
+# libtorch, for the selection head's trainer (optional: without it the
+# trainer and its tests are not built).
+find_package(Torch QUIET)
+
 # Layers, bottom up: common/ (incl. vehicle/), the nodes (agent/, ego/), and
-# sim_harness/ on top, wiring the simulator into the nodes.
+# sim_harness/ on top, wiring the simulator into the nodes. Every library is
+# declared with actformer_layer (cmake/layers.cmake).
+include(cmake/layers.cmake)
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(agent)
 add_subdirectory(ego)
 add_subdirectory(sim_harness)
-# libtorch, for the selection head's trainer (optional: without it the
-# trainer and its tests are not built). Found here so its imported targets
-# are seen by training/ and tests/ alike.
-find_package(Torch QUIET)
 add_subdirectory(training)
 add_subdirectory(interop)
+actformer_write_layers()
 
 if(ACTFORMER_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -1,12 +1,9 @@
-# The partner: request serving and the node logic (no simulator); main() wires
-# the simulator in.
-add_library(actformer_agent STATIC
-  request_server.cpp
-  agent_node.cpp)
-target_compile_options(actformer_agent PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(actformer_agent PUBLIC actformer_vehicle actformer_config)
+# The partner: request serving and the node logic, on the neutral Bus (no
+# simulator, no Fast DDS); main() wires the simulator and DDS in.
+actformer_layer(actformer_agent OWNS agent
+  SOURCES request_server.cpp agent_node.cpp
+  USES actformer_vehicle actformer_pubsub actformer_protocol actformer_codec actformer_sampling)
 
-add_executable(actformer_agent_bin agent_main.cpp)
-set_target_properties(actformer_agent_bin PROPERTIES OUTPUT_NAME actformer_agent)
-target_compile_options(actformer_agent_bin PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(actformer_agent_bin PRIVATE actformer_agent actformer_sim CLI11::CLI11)
+actformer_program(actformer_agent_bin OUTPUT_NAME actformer_agent OWNS agent/agent_main.cpp
+  SOURCES agent_main.cpp
+  USES actformer_agent actformer_sim_sensors actformer_scenarios actformer_pubsub_dds EXTERNAL CLI11)

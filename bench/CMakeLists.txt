@@ -3,19 +3,19 @@
 add_executable(bench_hit_set hit_set_bench.cc)
 target_include_directories(bench_hit_set PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(bench_hit_set PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(bench_hit_set PRIVATE actformer_common benchmark::benchmark)
+target_link_libraries(bench_hit_set PRIVATE actformer_geometry benchmark::benchmark)
 
 add_executable(bench_render render_bench.cc)
 target_compile_options(bench_render PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(bench_render PRIVATE actformer_sim benchmark::benchmark)
+target_link_libraries(bench_render PRIVATE actformer_sim_sensors actformer_scenarios benchmark::benchmark)
 
 add_executable(bench_request_serving request_serving_bench.cc)
 target_compile_options(bench_request_serving PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(bench_request_serving PRIVATE actformer_agent benchmark::benchmark)
+target_link_libraries(bench_request_serving PRIVATE actformer_agent actformer_features benchmark::benchmark)
 
 add_executable(bench_selection selection_bench.cc)
 target_compile_options(bench_selection PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(bench_selection PRIVATE actformer_ego actformer_sim benchmark::benchmark)
+target_link_libraries(bench_selection PRIVATE actformer_ego actformer_sim_sensors actformer_scenarios benchmark::benchmark)
 
 # Not Google Benchmark: a driver that runs the system under each fault and
 # prints one table row per fault (faults.md).

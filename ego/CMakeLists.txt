@@ -1,28 +1,18 @@
 # The ego: selection, protocol, PSA fusion, detection head, records and
-# pictures (no simulator, no ground truth); main() wires the simulator and
-# the grader in.
-add_library(actformer_ego STATIC
-  bev_box.cpp
-  selection.cpp
-  byte_budget.cpp
-  psa_fusion.cpp
-  detection_head.cpp
-  pictures.cpp
-  pose_table.cpp
-  response_decoder.cpp
-  camera_sampling.cpp
-  frame_outputs.cpp
-  frame_recorder.cpp
-  ego_node.cpp
-  mode.cpp)
-target_compile_options(actformer_ego PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(actformer_ego PUBLIC actformer_vehicle actformer_config ${OpenCV_LIBS})
+# pictures, on the neutral Bus (no simulator, no ground truth, no Fast DDS);
+# main() wires the simulator, the grader and DDS in.
+actformer_layer(actformer_ego OWNS ego
+  SOURCES bev_box.cpp selection.cpp byte_budget.cpp psa_fusion.cpp detection_head.cpp pictures.cpp pose_table.cpp
+          response_decoder.cpp camera_sampling.cpp frame_outputs.cpp frame_recorder.cpp ego_node.cpp mode.cpp
+  USES actformer_vehicle actformer_pubsub actformer_protocol actformer_codec actformer_sampling actformer_selection
+       actformer_features actformer_config
+  EXTERNAL OpenCV nlohmann_json)
 
-add_executable(actformer_ego_bin ego_main.cpp)
-set_target_properties(actformer_ego_bin PROPERTIES OUTPUT_NAME actformer_ego)
-target_compile_options(actformer_ego_bin PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(actformer_ego_bin PRIVATE actformer_ego actformer_grading CLI11::CLI11)
+actformer_program(actformer_ego_bin OUTPUT_NAME actformer_ego OWNS ego/ego_main.cpp
+  SOURCES ego_main.cpp
+  USES actformer_ego actformer_grading actformer_sim_sensors actformer_scenarios actformer_pubsub_dds
+  EXTERNAL CLI11)
 
-add_executable(actformer_records records_main.cpp)
-target_compile_options(actformer_records PRIVATE ${ACTFORMER_WARNINGS})
-target_link_libraries(actformer_records PRIVATE actformer_config CLI11::CLI11)
+actformer_program(actformer_records OWNS ego/records_main.cpp
+  SOURCES records_main.cpp
+  USES actformer_config EXTERNAL CLI11)

@@ -3,7 +3,8 @@
 set(ACTFORMER_IDLS common_types world_state agent_pose query detections link_stats node_ready)
 set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated/actformer/msg)
 
-set(GEN_SOURCES "")
+set(TYPE_SOURCES "")
+set(DDS_SOURCES "")
 set(ALL_IDL_FILES "")
 foreach(idl ${ACTFORMER_IDLS})
   list(APPEND ALL_IDL_FILES ${CMAKE_CURRENT_SOURCE_DIR}/${idl}.idl)
@@ -20,13 +21,19 @@ foreach(idl ${ACTFORMER_IDLS})
     DEPENDS ${ALL_IDL_FILES}
     COMMENT "fastddsgen ${idl}.idl"
     VERBATIM)
-  list(APPEND GEN_SOURCES ${GEN_DIR}/${idl}.cxx ${GEN_DIR}/${idl}PubSubTypes.cxx)
+  list(APPEND TYPE_SOURCES ${GEN_DIR}/${idl}.cxx)
+  list(APPEND DDS_SOURCES ${GEN_DIR}/${idl}PubSubTypes.cxx)
 endforeach()
 
-add_library(actformer_msgs STATIC ${GEN_SOURCES})
-# Consumers include "actformer/msg/query.h"; the generated files include each
-# other by bare name, hence both directories.
-target_include_directories(actformer_msgs SYSTEM PUBLIC
-  ${CMAKE_CURRENT_BINARY_DIR}/generated ${GEN_DIR})
-target_link_libraries(actformer_msgs PUBLIC fastcdr fastrtps)
-set_target_properties(actformer_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Two layers: the message types (Fast CDR only, what nodes use) and their
+# Fast DDS type support (only the DDS backend uses it).
+actformer_layer(actformer_msgs OWNS "actformer/msg/*" SOURCES ${TYPE_SOURCES} EXTERNAL fastcdr)
+actformer_layer(actformer_msgs_dds OWNS "actformer/msg/*PubSubTypes.h" SOURCES ${DDS_SOURCES}
+  USES actformer_msgs EXTERNAL fastrtps)
+foreach(target actformer_msgs actformer_msgs_dds)
+  # Consumers include "actformer/msg/query.h"; the generated files include
+  # each other by bare name, hence both directories.
+  target_include_directories(${target} SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated ${GEN_DIR})
+  target_compile_options(${target} PRIVATE -w)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endforeach()

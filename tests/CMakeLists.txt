@@ -8,7 +8,7 @@ function(actformer_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${ACTFORMER_WARNINGS})
   target_compile_definitions(${name} PRIVATE ACTFORMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${T_DEFINES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main fastrtps)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   if(T_DEPENDS)
     add_dependencies(${name} ${T_DEPENDS})
   endif()
@@ -25,18 +25,22 @@ function(actformer_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${T_TIMEOUT} RUN_SERIAL ${serial} LABELS ${T_LABEL})
 endfunction()
 
-# Unit tests: geometry and sampling against OpenCV oracles, accounting, the
-# in-process bus.
-actformer_test(actformer_unit_tests
-  SOURCES unit/projection_test.cc unit/hit_set_test.cc unit/bilinear_sampler_test.cc unit/geometry_validation_test.cc
-          unit/bandwidth_meter_test.cc unit/inproc_bus_test.cc unit/onnx_backbone_test.cc
-          unit/hostile_input_test.cc unit/faults_test.cc unit/faulty_sensor_source_test.cc
-  LIBS actformer_vehicle actformer_config ${OpenCV_LIBS})
+# The shared layers (common/): geometry and sampling against OpenCV
+# oracles, codecs, accounting, the in-process bus, the vehicle seam. No
+# Fast DDS is linked.
+actformer_test(actformer_common_tests
+  SOURCES common/projection_test.cc common/hit_set_test.cc common/bilinear_sampler_test.cc
+          common/geometry_validation_test.cc common/bandwidth_meter_test.cc common/inproc_bus_test.cc
+          common/onnx_backbone_test.cc common/hostile_input_test.cc common/faulty_sensor_source_test.cc
+          common/codec_test.cc common/frame_ring_test.cc
+  LIBS actformer_vehicle actformer_pubsub_inproc actformer_codec actformer_config ${OpenCV_LIBS})
 
-# Integration tests over real Fast DDS (several processes where it matters).
+# The Fast DDS backend: the type objects against the generated ones, the
+# bus and security over real Fast DDS (several processes where it
+# matters), and the transport fault injector.
 actformer_test(actformer_dds_tests
-  SOURCES integration/dds_exchange_test.cc integration/dds_bus_test.cc integration/dds_security_test.cc
-  LIBS actformer_link_check_lib
+  SOURCES dds/dds_types_test.cc dds/dds_exchange_test.cc dds/dds_bus_test.cc dds/dds_security_test.cc dds/faults_test.cc
+  LIBS actformer_link_check_lib actformer_pubsub_dds
   DEFINES ACTFORMER_LINK_CHECK="$<TARGET_FILE:actformer_link_check>"
   DEPENDS actformer_link_check)
 
@@ -44,23 +48,27 @@ actformer_test(actformer_dds_tests
 actformer_test(actformer_sim_tests
   SOURCES sim/scenario_config_test.cc sim/world_test.cc sim/render_test.cc sim/world_server_test.cc sim/evaluation_test.cc
           sim/fault_schedule_test.cc sim/run_folder_test.cc sim/stage_breakdown_test.cc sim/fit_projection_test.cc sim/start_gate_test.cc
-  LIBS actformer_grading actformer_launcher
+  LIBS actformer_grading actformer_launcher actformer_world_server
   DEFINES ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>" ACTFORMER_FIT_PROJECTION="$<TARGET_FILE:actformer_fit_projection>"
   DEPENDS actformer_world actformer_fit_projection)
 
-# The agent: codecs, request serving over the in-process bus, backbones, and
-# the agent process over real Fast DDS.
+# The agent node: request serving and the projected codec over the
+# in-process bus (no Fast DDS linked)...
 actformer_test(actformer_agent_tests
-  SOURCES agent/codec_test.cc agent/projected_codec_test.cc agent/request_server_test.cc agent/agent_process_test.cc agent/frame_ring_test.cc
-  LIBS actformer_agent actformer_sim
+  SOURCES agent/projected_codec_test.cc agent/request_server_test.cc
+  LIBS actformer_agent actformer_pubsub_inproc actformer_sim_sensors actformer_scenarios)
+# ...and the agent process over real Fast DDS.
+actformer_test(actformer_agent_process_tests
+  SOURCES agent/agent_process_test.cc
+  LIBS actformer_pubsub_dds actformer_process actformer_protocol actformer_sampling actformer_scenarios actformer_sim_world
   DEFINES ACTFORMER_AGENT="$<TARGET_FILE:actformer_agent_bin>" ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
   DEPENDS actformer_agent_bin actformer_world)
 
 # The ego: selection, fusion, and the protocol over the in-process bus with
-# fake sensors (no simulator linked).
+# fake sensors (no simulator, no Fast DDS linked).
 actformer_test(actformer_ego_tests
   SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/projected_exchange_test.cc ego/frame_paths_test.cc ego/pose_table_test.cc
-  LIBS actformer_ego actformer_agent)
+  LIBS actformer_ego actformer_agent actformer_pubsub_inproc)
 
 # End to end: the launcher over real Fast DDS, alone on the machine.
 actformer_test(actformer_e2e_tests
@@ -74,7 +82,7 @@ actformer_test(actformer_e2e_tests
 if(ACTFORMER_CYCLONE_FOUND)
   actformer_test(actformer_interop_tests
     SOURCES interop/cyclone_interop_test.cc
-    LIBS actformer_common
+    LIBS actformer_pubsub_dds actformer_process actformer_protocol actformer_sampling
     DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>" ACTFORMER_CYCLONE_PEER="$<TARGET_FILE:actformer_cyclone_peer>"
     DEPENDS actformer_launch actformer_cyclone_peer
     TIMEOUT 300 SERIAL)
@@ -84,7 +92,7 @@ endif()
 # restart in the middle of a run.
 actformer_test(actformer_hostile_tests
   SOURCES hostile/hostile_peer_test.cc hostile/hostile_messages.cc
-  LIBS actformer_config
+  LIBS actformer_config actformer_pubsub_dds actformer_process actformer_protocol
   DEFINES ACTFORMER_AGENT="$<TARGET_FILE:actformer_agent_bin>" ACTFORMER_EGO="$<TARGET_FILE:actformer_ego_bin>"
           ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
   DEPENDS actformer_agent_bin actformer_ego_bin actformer_world
@@ -120,7 +128,7 @@ if(Torch_FOUND)
     LIBS actformer_selector_training)
   actformer_test(actformer_learned_selection_tests
     SOURCES training/learned_selection_test.cc
-    LIBS actformer_common
+    LIBS actformer_process actformer_config
     DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>" ACTFORMER_TRAIN_SELECTOR="$<TARGET_FILE:actformer_train_selector>"
     DEPENDS actformer_launch actformer_train_selector
     TIMEOUT 400 SERIAL)
@@ -128,3 +136,13 @@ if(Torch_FOUND)
     COMMAND ${PROJECT_SOURCE_DIR}/tests/training/reproduce_weights.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(ShippedWeights.AreReproducedByTheDocumentedCommand PROPERTIES LABELS train TIMEOUT 3600 RUN_SERIAL TRUE)
 endif()
+
+# The layering (docs/ARCHITECTURE.md, "Layers"): every #include against the
+# layers the build declares, the check against planted violations, and the
+# node tests linked without Fast DDS.
+add_test(NAME Layers.IncludesFollowTheTable COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers ${PROJECT_BINARY_DIR})
+add_test(NAME Layers.CheckCatchesPlantedViolations
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/layers/planted_violation_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+add_test(NAME Layers.NodeTestsLinkWithoutFastDds COMMAND ${PROJECT_SOURCE_DIR}/tests/layers/no_fast_dds_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(Layers.IncludesFollowTheTable Layers.CheckCatchesPlantedViolations Layers.NodeTestsLinkWithoutFastDds
+  PROPERTIES LABELS default TIMEOUT 60)

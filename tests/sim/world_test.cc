@@ -2,9 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
-#include "actformer/msg/world_statePubSubTypes.h"
+#include "common/pubsub/messages.h"
 #include "common/config/scenario_loader.h"
 #include "sim_harness/render/scene_renderer.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
@@ -12,11 +10,8 @@
 namespace actformer::sim {
 namespace {
 
-std::vector<uint8_t> serialize(msg::WorldState state) {
-  msg::WorldStatePubSubType type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&state)());
-  EXPECT_TRUE(type.serialize(&state, &payload));
-  return {payload.data, payload.data + payload.length};
+std::vector<uint8_t> serialize(const msg::WorldState& state) {
+  return pubsub::type_support<msg::WorldState>().serialize(&state);
 }
 
 bool same_image(const cv::Mat& a, const cv::Mat& b) {

@@ -20,6 +20,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/pubsub/dds/dds_profiles.h"
+#include "common/pubsub/dds/dds_types.h"
 #include "common/pubsub/dds/peer_identity.h"
 
 namespace actformer::pubsub {
@@ -60,7 +61,9 @@ class DdsParticipant : public dds::DomainParticipantListener {
     std::lock_guard lock(mutex_);
     const std::string& type_name = spec.type->type_name();
     if (participant_->find_type(type_name).empty()) {
-      dds::TypeSupport type(spec.type->new_dds_type());
+      dds::TopicDataType* data_type = new_topic_data_type(*spec.type);
+      if (data_type == nullptr) return Status::invalid_argument("no DDS type for " + type_name);
+      dds::TypeSupport type(data_type);
       if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
         return Status::transport("cannot register type " + type_name);
       }

@@ -3,9 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
-#include "actformer/msg/queryPubSubTypes.h"
 #include "common/pubsub/inproc/inproc_bus.h"
 #include "common/pubsub/link_stats_publisher.h"
 #include "common/pubsub/messages.h"
@@ -13,13 +10,14 @@
 namespace actformer::pubsub {
 namespace {
 
-// The type's serialized size by actually serializing it (independent of
-// the accounting path, which asks the size provider).
+// The type's serialized size by actually serializing it into a roomy
+// buffer (independent of the accounting path, which asks the size; the
+// DDS tests check these bytes against the generated DDS type support).
 std::size_t serialized_length(const msg::QueryRequest& request) {
-  msg::QueryRequestPubSubType type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(const_cast<msg::QueryRequest*>(&request))());
-  EXPECT_TRUE(type.serialize(const_cast<msg::QueryRequest*>(&request), &payload));
-  return payload.length;
+  std::vector<uint8_t> buffer(1 << 20);
+  const std::size_t length = type_support<msg::QueryRequest>().serialize_to(&request, buffer.data(), buffer.size());
+  EXPECT_GT(length, 0u);
+  return length;
 }
 
 msg::QueryRequest request_to(uint32_t agent, uint64_t frame, std::size_t mask_bytes) {
