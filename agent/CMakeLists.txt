@@ -1,8 +1,8 @@
 # The partner: request serving and the node logic, on the neutral Bus (no
 # simulator, no Fast DDS); main() wires the simulator and DDS in.
 actformer_layer(actformer_agent OWNS agent
-  SOURCES request_server.cpp agent_node.cpp
-  USES actformer_vehicle actformer_pubsub actformer_protocol actformer_codec actformer_sampling)
+  SOURCES request_server.cpp agent_node.cpp agent_flags.cpp agent_run.cpp
+  USES actformer_vehicle actformer_pubsub actformer_protocol actformer_codec actformer_sampling EXTERNAL CLI11)
 
 actformer_program(actformer_agent_bin OUTPUT_NAME actformer_agent OWNS agent/agent_main.cpp
   SOURCES agent_main.cpp

@@ -19,6 +19,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/config/record_io.h"
+#include "common/config/vocabulary.h"
 #include "sim_harness/launcher/fault_report.h"
 #include "sim_harness/launcher/launcher.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
@@ -50,7 +51,7 @@ class Bench {
     auto records = config::read_records(spec.out_dir + "/records.pb");
     return {*summary, records.is_ok() ? *records : std::vector<config::FrameRecord>{}};
   }
-  launcher::RunSpec spec(const std::string& mode) const {
+  launcher::RunSpec spec(config::RunMode mode) const {
     launcher::RunSpec s = base_;
     s.mode = mode;
     return s;
@@ -96,7 +97,7 @@ struct BasicRow {
 };
 
 void basic_section(Bench& bench, int cars, std::ostream& md, json& out) {
-  const Measured clean = bench.run("fault_free", bench.spec("active"));
+  const Measured clean = bench.run("fault_free", bench.spec(config::MODE_ACTIVE));
   const std::vector<BasicRow> rows = {
       {"fault-free", "", "", ""},
       {"one car fewer (reference)", "", "", "", 1},
@@ -115,7 +116,7 @@ void basic_section(Bench& bench, int cars, std::ostream& md, json& out) {
         "AP@0.5 (pts vs fault-free) | AP@0.7 | bytes/frame | detections identical to fault-free |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BasicRow& row : rows) {
-    launcher::RunSpec spec = bench.spec("active");
+    launcher::RunSpec spec = bench.spec(config::MODE_ACTIVE);
     if (row.cars_less > 0) spec.scenario = launcher::with_cars(spec.scenario, cars - row.cars_less);
     if (!row.faults.empty()) spec.transport.faults = *pubsub::FaultSpec::parse(row.faults);
     if (!row.schedule.empty()) spec.process_faults = *launcher::parse_fault_schedule(row.schedule);
@@ -149,12 +150,12 @@ void basic_section(Bench& bench, int cars, std::ostream& md, json& out) {
 // AP per mode for each level of one application fault; single once (no partner is asked).
 void level_section(Bench& bench, const std::string& title, const std::vector<std::pair<std::string, std::vector<std::string>>>& levels,
                    launcher::RunSpec (*adjust)(launcher::RunSpec), std::ostream& md, json& out) {
-  const Measured single = bench.run(title + "_single", adjust(bench.spec("single")));
+  const Measured single = bench.run(title + "_single", adjust(bench.spec(config::MODE_SINGLE)));
   md << "\n| " << title << " | single AP@0.5 / AP@0.7 | all_hit AP@0.5 / AP@0.7 | active AP@0.5 / AP@0.7 |\n|---|---|---|---|\n";
   for (const auto& [level, args] : levels) {
     std::map<std::string, json> by_mode;
     for (const char* mode : {"all_hit", "active"}) {
-      launcher::RunSpec spec = adjust(bench.spec(mode));
+      launcher::RunSpec spec = adjust(bench.spec(*config::parse_run_mode(mode)));
       spec.agent_args = args;
       by_mode[mode] = bench.run(title + "_" + level + "_" + mode, spec).summary;
     }

@@ -11,7 +11,7 @@ actformer_layer(actformer_sampling OWNS common/sampling
   SOURCES sampling/bilinear_sampler.cpp sampling/pillar_samples.cpp
   USES actformer_geometry)
 actformer_layer(actformer_codec OWNS common/codec
-  SOURCES codec/mask_codec.cpp codec/feature_codec.cpp codec/projection.cpp
+  SOURCES codec/mask_codec.cpp codec/feature_codec.cpp codec/projection.cpp codec/codec_names.cpp
   USES actformer_core actformer_msgs EXTERNAL Eigen)
 actformer_layer(actformer_protocol OWNS common/protocol
   SOURCES protocol/messages_io.cpp
@@ -35,7 +35,7 @@ actformer_layer(actformer_faults OWNS common/pubsub/faults
 # Fast DDS: the one place every transport, QoS and security setting lives.
 actformer_layer(actformer_pubsub_dds OWNS common/pubsub/dds
   SOURCES pubsub/dds/dds_types.cpp pubsub/dds/transport_config.cpp pubsub/dds/dds_profiles.cpp pubsub/dds/dds_bus.cpp
-          pubsub/dds/peer_identity.cpp pubsub/dds/transport_cli.cpp
+          pubsub/dds/peer_identity.cpp pubsub/dds/transport_cli.cpp pubsub/dds/dds_node.cpp
   USES actformer_pubsub actformer_faults actformer_msgs_dds EXTERNAL fastrtps CLI11 PRIVATE_EXTERNAL openssl)
 actformer_layer(actformer_process OWNS common/process
   SOURCES process/child_process.cpp
@@ -58,7 +58,7 @@ endforeach()
 # Generated protobuf sources define the same file-local names: never one unity unit.
 set_source_files_properties(${PROTO_SOURCES} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS -w)
 actformer_layer(actformer_config OWNS common/config "actformer/config/*"
-  SOURCES ${PROTO_SOURCES} config/scenario_loader.cpp config/config_file.cpp config/record_io.cpp
+  SOURCES ${PROTO_SOURCES} config/scenario_loader.cpp config/config_file.cpp config/record_io.cpp config/vocabulary.cpp
   USES actformer_core actformer_geometry EXTERNAL protobuf)
 target_include_directories(actformer_config SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 

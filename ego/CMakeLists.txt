@@ -3,10 +3,10 @@
 # main() wires the simulator, the grader and DDS in.
 actformer_layer(actformer_ego OWNS ego
   SOURCES bev_box.cpp selection.cpp byte_budget.cpp psa_fusion.cpp detection_head.cpp pictures.cpp pose_table.cpp
-          response_decoder.cpp camera_sampling.cpp frame_outputs.cpp frame_recorder.cpp ego_node.cpp mode.cpp
+          response_decoder.cpp camera_sampling.cpp frame_outputs.cpp frame_recorder.cpp ego_node.cpp selector_choice.cpp ego_flags.cpp ego_run.cpp
   USES actformer_vehicle actformer_pubsub actformer_protocol actformer_codec actformer_sampling actformer_selection
        actformer_features actformer_config
-  EXTERNAL OpenCV nlohmann_json)
+  EXTERNAL OpenCV nlohmann_json CLI11)
 
 actformer_program(actformer_ego_bin OUTPUT_NAME actformer_ego OWNS ego/ego_main.cpp
   SOURCES ego_main.cpp

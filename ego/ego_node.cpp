@@ -24,22 +24,22 @@ double ms_between(int64_t a, int64_t b) { return (b - a) / 1e6; }
 
 }  // namespace
 
-EgoNode::EgoNode(pubsub::Bus& bus, EgoOptions options, std::shared_ptr<vehicle::SensorSource> sensors)
+EgoNode::EgoNode(pubsub::Bus& bus, EgoOptions options, SelectorChoice selector, std::shared_ptr<vehicle::SensorSource> sensors)
     : bus_(bus),
       options_(std::move(options)),
+      selector_(std::move(selector)),
       sensors_(std::move(sensors)),
       poses_(options_.pose_window_frames),
       budget_(options_.budget, options_.frame_deadline_ms) {
   if (!options_.now_ns) options_.now_ns = steady_now;
   if (!options_.dispatch) options_.dispatch = [](std::function<void()> f) { f(); };
-  if (options_.mlp) query_terms_.emplace(*options_.mlp, options_.grid, *options_.model.embedding);
+  if (selector_.head) query_terms_.emplace(*selector_.head, options_.grid, *options_.model.embedding);
 }
 
 EgoNode::~EgoNode() = default;
 
 Result<std::unique_ptr<EgoNode>> EgoNode::create(pubsub::Bus& bus, EgoOptions options,
                                                  std::shared_ptr<vehicle::SensorSource> sensors) {
-  if (!(options.eps > 0 && options.eps < 1)) return Status::invalid_argument("eps must be in (0, 1)");
   if (std::find(options.partners.begin(), options.partners.end(), options.ego_id) != options.partners.end()) {
     return Status::invalid_argument("the ego cannot be its own partner");
   }
@@ -49,10 +49,9 @@ Result<std::unique_ptr<EgoNode>> EgoNode::create(pubsub::Bus& bus, EgoOptions op
   if (options.codec == msg::CODEC_PROJECTED && !options.model.projection) {
     return Status::invalid_argument("codec projected: the feature model '" + options.model.name() + "' has no projection (actformer_fit_projection makes one)");
   }
-  if (options.mlp && options.mlp->query_dim() != options.model.channels()) {
-    return Status::invalid_argument("selector weights: query_dim must equal the feature model's channels");
-  }
-  std::unique_ptr<EgoNode> node(new EgoNode(bus, std::move(options), std::move(sensors)));
+  auto selector = choose_selector(options.selector, options.model.channels());
+  if (!selector.is_ok()) return selector.status();
+  std::unique_ptr<EgoNode> node(new EgoNode(bus, std::move(options), std::move(selector).value(), std::move(sensors)));
   if (Status s = node->open(); !s.is_ok()) return s;
   return node;
 }
@@ -85,7 +84,7 @@ Status EgoNode::open() {
 void EgoNode::declare_paths(pubsub::FramePathReport& report) const {
   const pubsub::Subscription& poses = subscriptions_.at(0);
   const pubsub::Subscription& responses = subscriptions_.at(1);
-  for (uint32_t agent : options_.mode == Mode::kSingle ? std::vector<uint32_t>{} : options_.partners) {
+  for (uint32_t agent : options_.mode == config::MODE_SINGLE ? std::vector<uint32_t>{} : options_.partners) {
     const std::string peer = pubsub::agent_node_name(agent);
     report.reads(pubsub::topics::kAgentPose.name, peer, pubsub::writers_of(poses));
     report.reads(pubsub::topics::feature_response_for(options_.ego_id).name, peer, pubsub::writers_of(responses));
@@ -166,7 +165,7 @@ void EgoNode::on_pose(const msg::AgentPose& pose) {
     if (pose.agent_id() == options_.ego_id) return;
     const features::FeatureModel* model = model_of(pose);
     if (model == nullptr) {
-      ++counters_.partner_outcomes["feature_model_mismatch"];
+      ++counters_.pose_rejections[config::name_of(config::POSE_FEATURE_MODEL_MISMATCH)];
       if (warned_models_.size() < 256 && warned_models_.insert({pose.agent_id(), pose.feature_model_digest()}).second) {
         spdlog::warn("ego: poses of agent {} refused: they advertise feature model '{}' ({:016x}), which this ego cannot decode",
                      pose.agent_id(), pose.feature_model().substr(0, features::kMaxModelName), pose.feature_model_digest());
@@ -176,12 +175,12 @@ void EgoNode::on_pose(const msg::AgentPose& pose) {
     Status s = validate_pose(pose, *model);
     auto added = s.is_ok() ? poses_.add(pose) : Result<PoseTable::Added>(s);
     if (!added.is_ok()) {
-      ++counters_.partner_outcomes["bad_pose"];
+      ++counters_.pose_rejections[config::name_of(config::POSE_BAD)];
       spdlog::warn("ego: pose of agent {} for frame {} rejected: {}", pose.agent_id(), pose.frame_id(), added.status().message());
       return;
     }
     if (*added == PoseTable::Added::kHeldAside) {
-      ++counters_.partner_outcomes["pose_out_of_window"];
+      ++counters_.pose_rejections[config::name_of(config::POSE_OUT_OF_WINDOW)];
       spdlog::warn("ego: pose of agent {} for frame {} is far from the ego's frame {}; held aside", pose.agent_id(), pose.frame_id(),
                    poses_.current().value_or(0));
       return;
@@ -200,7 +199,7 @@ void EgoNode::advance() {
   FrameState& f = *frame_;
   if (f.stage == FrameState::Stage::kWaitPoses) {
     std::size_t missing_present = 0, missing_absent = 0;
-    if (options_.mode != Mode::kSingle) {
+    if (options_.mode != config::MODE_SINGLE) {
       for (uint32_t agent : options_.partners) {
         if (poses_.find(agent, f.tick.frame_id) != nullptr) continue;
         ++(frames_without_pose_[agent] >= options_.absent_after_frames ? missing_absent : missing_present);
@@ -219,11 +218,11 @@ void EgoNode::advance() {
 }
 
 std::unique_ptr<Selector> EgoNode::make_selector(FrameState& f) const {
-  if (options_.mode != Mode::kActive) return nullptr;
-  if (options_.mlp) {
+  if (options_.mode != config::MODE_ACTIVE) return nullptr;
+  if (selector_.head) {
     PsaFusion own(options_.grid, options_.fusion);
     for (const CameraSamples& s : f.own_samples) own.add(s);
-    return std::make_unique<MlpSelector>(*options_.mlp, options_.eps, query_terms_->terms(own.fuse()));
+    return std::make_unique<MlpSelector>(*selector_.head, selector_.eps, query_terms_->terms(own.fuse()));
   }
   return std::make_unique<GeometricPrior>(options_.grid, ego_sees_well(options_.grid, f.own, options_.reliable_range_m, kPriorOcclusionMarginM));
 }
@@ -245,17 +244,17 @@ void EgoNode::select_and_request() {
   // Score every camera of every partner that sent its pose.
   int car = 1;
   for (uint32_t agent : options_.partners) {
-    if (options_.mode == Mode::kSingle) break;
+    if (options_.mode == config::MODE_SINGLE) break;
     const msg::AgentPose* pose = poses_.find(agent, f.tick.frame_id);
     if (pose == nullptr) {
-      f.outcome[agent] = "no_pose";
+      f.outcome[agent] = {config::OUTCOME_NO_POSE};
       ++frames_without_pose_[agent];
       continue;
     }
     frames_without_pose_[agent] = 0;
     const double age_ms = (static_cast<double>(f.tick.stamp_ns) - static_cast<double>(pose->capture_stamp_ns())) * 1e-6;
     if (std::abs(age_ms) > options_.max_partner_age_ms) {
-      f.outcome[agent] = age_ms > 0 ? "stale_pose" : "future_pose";
+      f.outcome[agent] = {age_ms > 0 ? config::OUTCOME_STALE_POSE : config::OUTCOME_FUTURE_POSE};
       continue;
     }
     f.poses[agent] = *pose;
@@ -265,8 +264,8 @@ void EgoNode::select_and_request() {
     }
     ++car;
   }
-  if (selector) keep_best_per_cell(f.selections, options_.max_partner_cameras_per_cell, grid.num_cells());
-  for (CameraSelection& sel : f.selections) apply_threshold(sel, selector ? options_.eps : 0);
+  if (selector) keep_best_per_cell(f.selections, selector_.max_partner_cameras_per_cell, grid.num_cells());
+  for (CameraSelection& sel : f.selections) apply_threshold(sel, selector ? selector_.eps : 0);
   if (selector) apply_budgets(f);
   for (const auto& [agent, pose] : f.poses) send_request(agent, f);
   f.stage = FrameState::Stage::kWaitResponses;
@@ -286,8 +285,8 @@ void EgoNode::apply_budgets(FrameState& f) {
 
 void EgoNode::send_request(uint32_t agent, FrameState& f) {
   PendingRequest pending;
-  pending.whole_maps = options_.mode == Mode::kFeatureMap;
-  pending.full_weight = pending.whole_maps || options_.mlp.has_value();
+  pending.whole_maps = options_.mode == config::MODE_FEATURE_MAP;
+  pending.full_weight = pending.whole_maps || selector_.head.has_value();
   std::map<uint32_t, std::vector<uint32_t>> cells;
   for (std::size_t i = 0; i < f.selections.size(); ++i) {
     const CameraSelection& sel = f.selections[i];
@@ -296,7 +295,7 @@ void EgoNode::send_request(uint32_t agent, FrameState& f) {
     pending.selection_of_camera[sel.camera.camera_id] = i;
   }
   if (cells.empty()) {
-    f.outcome[agent] = "not_asked";
+    f.outcome[agent] = {config::OUTCOME_NOT_ASKED};
     return;
   }
   protocol::RequestHeader h;
@@ -311,7 +310,7 @@ void EgoNode::send_request(uint32_t agent, FrameState& f) {
   const msg::QueryRequest request = protocol::make_query_request(h, options_.grid, pending.whole_maps ? decltype(cells){} : cells);
   pending.sent_ns = now();
   f.pending[agent] = std::move(pending);
-  if (Status s = request_writer(agent)->write(request); !s.is_ok()) f.outcome[agent] = "send_failed";
+  if (Status s = request_writer(agent)->write(request); !s.is_ok()) f.outcome[agent] = {config::OUTCOME_SEND_FAILED};
 }
 
 void EgoNode::on_response(const msg::FeatureResponse& response) {
@@ -335,17 +334,17 @@ void EgoNode::accept_response(const msg::FeatureResponse& response) {
   if (plausible_timing(response.timing())) f.agent_timing[agent] = response.timing();
   else ++counters_.bad_agent_timing;
   if (response.status() != msg::RESPONSE_OK) {
-    f.outcome[agent] = std::string("error:") + protocol::response_status_name(response.status());
+    f.outcome[agent] = {config::OUTCOME_ERROR, protocol::response_status_name(response.status())};
   } else if (auto samples = decode_response(response, f, pending->second, f.poses.at(agent), options_.grid, *model_of(f.poses.at(agent)),
                                             options_.ego_id);
              !samples.is_ok()) {
     const std::string& why = samples.status().message();  // "reason" or "reason: detail"
-    f.outcome[agent] = "rejected:" + why.substr(0, why.find(':'));
+    f.outcome[agent] = {config::OUTCOME_REJECTED, why.substr(0, why.find(':'))};
     spdlog::warn("ego: response {} of agent {} for frame {} (response says frame {}) rejected: {}", response.request_id(), agent,
                  f.tick.frame_id, response.frame_id(), samples.status().message());
   } else {
     for (CameraSamples& s : *samples) f.samples.push_back(std::move(s));
-    f.outcome[agent] = "ok";
+    f.outcome[agent] = {config::OUTCOME_OK};
     const auto timing = f.agent_timing.find(agent);
     const double agent_ms = timing == f.agent_timing.end() ? 0.0 : timing->second.queue_ms() + timing->second.serve_ms();
     budget_.on_response(agent, response_feature_bytes(response), f.latency_ms[agent] - agent_ms);
@@ -359,7 +358,7 @@ void EgoNode::finish() {
   if (f.stage == FrameState::Stage::kWaitPoses) select_and_request();
   for (const auto& [agent, pending] : f.pending) {
     if (f.outcome.count(agent)) continue;
-    f.outcome[agent] = "timeout";
+    f.outcome[agent] = {config::OUTCOME_TIMEOUT};
     budget_.on_timeout(agent);
   }
   const int64_t t_fuse = now();
@@ -373,11 +372,11 @@ void EgoNode::finish() {
   const msg::Detections detections = detections_message(options_.ego_id, f.tick.frame_id, boxes);
   (void)detections_writer_->write(detections);
 
-  RecordInputs in{mode_name(options_.mode), &options_.partners, options_.mode != Mode::kSingle, &boxes,
+  RecordInputs in{options_.mode, selector_.kind, &options_.partners, options_.mode != config::MODE_SINGLE, &boxes,
                   bus_.meter().frame_counts(f.tick.frame_id), ms_between(t_fuse, t_fused), ms_between(t_fused, t_head),
                   ms_between(f.selection_started_ns, t_fused), ms_between(f.started_ns, t_head)};
   config::FrameRecord record = build_record(f, in);
-  for (const config::PartnerOutcome& p : record.partners()) ++counters_.partner_outcomes[p.outcome()];
+  for (const config::PartnerOutcome& p : record.partners()) ++counters_.frame_outcomes[config::outcome_label(p)];
   const FrameResult result{options_.grid, detections, fused, f.selections};
   for (const auto& observer : options_.observers) observer->on_frame(result, record);
   last_record_ = std::move(record);

@@ -48,6 +48,7 @@
 #include "ego/frame_state.h"
 #include "ego/mode.h"
 #include "ego/pose_table.h"
+#include "ego/selector_choice.h"
 
 namespace actformer::ego {
 
@@ -60,14 +61,12 @@ struct EgoOptions {
   // Further models partners may advertise (AgentPose feature_model_digest);
   // a partner advertising none of these is refused ("feature_model_mismatch").
   std::vector<features::FeatureModel> partner_models;
-  Mode mode = Mode::kActive;
-  double eps = 0.01;
+  Mode mode = config::MODE_ACTIVE;
+  SelectorOptions selector;  // active mode: which selector, eps, cameras per cell (selector_choice.h)
   msg::FeatureCodec codec = msg::CODEC_FP16;
   double pose_deadline_ms = 150;
   double frame_deadline_ms = 150;
-  std::optional<selection::ActiveMlp> mlp;  // trained weights; the geometric prior otherwise
   double reliable_range_m = kDefaultReliableRangeM;  // the geometric prior's (selection.h)
-  int max_partner_cameras_per_cell = 2;  // active mode: ask at most this many partner cameras per cell
   // Active mode: the bytes each partner's response may cost (byte_budget.h).
   LinkBudgetOptions budget;
   FusionOptions fusion;  // how cars' evidence combines (psa_fusion.h)
@@ -86,7 +85,11 @@ struct EgoCounters {
   uint64_t frames = 0;
   uint64_t capture_failures = 0;
   uint64_t world_restarts = 0;
-  std::map<std::string, uint64_t> partner_outcomes;  // "ok", "timeout", "no_pose", "rejected:...", "error:..."
+  // Per frame and partner, by outcome label (config::outcome_label): "ok",
+  // "timeout", "no_pose", "rejected:...", "error:...".
+  std::map<std::string, uint64_t> frame_outcomes;
+  // Per pose refused, by config::PoseRejection name.
+  std::map<std::string, uint64_t> pose_rejections;
   uint64_t stray_responses = 0;  // unknown request id or late
   // Responses whose AgentTiming was not finite times in [0, 1e6] ms: their
   // features are used, the times are left out of the record.
@@ -121,7 +124,7 @@ class EgoNode {
   void declare_paths(pubsub::FramePathReport& report) const;
 
  private:
-  EgoNode(pubsub::Bus& bus, EgoOptions options, std::shared_ptr<vehicle::SensorSource> sensors);
+  EgoNode(pubsub::Bus& bus, EgoOptions options, SelectorChoice selector, std::shared_ptr<vehicle::SensorSource> sensors);
   Status open();
   int64_t now() const { return options_.now_ns(); }
   void start_frame(const vehicle::FrameTick& tick);
@@ -141,6 +144,7 @@ class EgoNode {
 
   pubsub::Bus& bus_;
   EgoOptions options_;
+  SelectorChoice selector_;
   std::shared_ptr<vehicle::SensorSource> sensors_;
   PoseTable poses_;
   LinkBudget budget_;

@@ -84,7 +84,9 @@ void add_partners(const FrameState& f, const RecordInputs& in, config::FrameReco
     if (!in.asks_partners) break;
     config::PartnerOutcome* p = record.add_partners();
     p->set_agent_id(agent);
-    p->set_outcome(f.outcome.count(agent) ? f.outcome.at(agent) : "not_asked");
+    const auto outcome = f.outcome.find(agent);
+    if (outcome == f.outcome.end()) config::set_outcome(*p, config::OUTCOME_NOT_ASKED);
+    else config::set_outcome(*p, outcome->second.kind, outcome->second.detail);
     p->set_request_to_response_ms(f.latency_ms.count(agent) ? f.latency_ms.at(agent) : -1.0);
     add_stage_times(f, agent, *p);
     uint64_t a_ori = 0, a_act = 0;
@@ -110,7 +112,9 @@ void add_partners(const FrameState& f, const RecordInputs& in, config::FrameReco
 
 config::FrameRecord build_record(const FrameState& f, const RecordInputs& in) {
   config::FrameRecord record;
-  record.set_mode(in.mode);
+  record.set_mode(config::name_of(in.mode));
+  record.set_run_mode(in.mode);
+  if (in.mode == config::MODE_ACTIVE) record.set_selector(in.selector);
   record.set_n_cars(static_cast<uint32_t>(in.partners->size() + 1));  // the cars of the run, whatever the mode uses
   record.set_frame_id(f.tick.frame_id);
   record.set_wall_time_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());

@@ -30,7 +30,8 @@ std::vector<BevBox> boxes_of(const msg::Detections& detections);
 config::Box to_record(const BevBox& box, bool visible);
 
 struct RecordInputs {
-  std::string mode;
+  Mode mode = config::MODE_ACTIVE;
+  config::SelectorKind selector = config::SELECTOR_LEARNED;  // recorded in active mode
   const std::vector<uint32_t>* partners = nullptr;
   bool asks_partners = true;  // false in single mode: no partner entries
   const std::vector<BevBox>* boxes = nullptr;

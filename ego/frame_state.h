@@ -11,6 +11,7 @@
 #include "common/pubsub/messages.h"
 #include "common/vehicle/camera_features.h"
 #include "common/vehicle/sensor_source.h"
+#include "ego/mode.h"
 #include "ego/psa_fusion.h"
 #include "ego/selection.h"
 
@@ -42,7 +43,11 @@ struct FrameState {
   std::map<uint32_t, msg::AgentPose> poses;          // the partners' poses used, by agent
   std::vector<CameraSelection> own_selections, selections;
   std::map<uint32_t, PendingRequest> pending;        // by agent
-  std::map<uint32_t, std::string> outcome;           // by agent: "ok", "timeout", ...
+  struct Outcome {
+    config::OutcomeKind kind = config::OUTCOME_UNSPECIFIED;
+    std::string detail;  // error: the agent's status; rejected: the failed check
+  };
+  std::map<uint32_t, Outcome> outcome;               // by agent
   std::map<uint32_t, double> latency_ms;             // request -> response, by agent
   std::map<uint32_t, double> decode_ms;              // by agent
   std::map<uint32_t, msg::AgentTiming> agent_timing; // as the response reported it, by agent

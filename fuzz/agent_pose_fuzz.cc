@@ -29,7 +29,7 @@ struct Ego {
     options.partners = {1, 2};
     options.grid = fuzz::grid();
     options.model = context.model;
-    options.mode = ego::Mode::kAllHit;
+    options.mode = config::MODE_ALL_HIT;
     options.now_ns = [this] { return now_ns; };
     node = std::move(ego::EgoNode::create(bus, options, std::make_shared<testing::FakeSensors>(0, fuzz::ego_pose(), context.model)).value());
   }

@@ -26,19 +26,19 @@ actformer_layer(actformer_render OWNS sim_harness/render
 # simulated backbone (it reads ground truth, so it lives here).
 actformer_layer(actformer_sim_sensors OWNS sim_harness/sensors
   SOURCES sensors/world_history.cpp sensors/world_feed.cpp sensors/simulated_backbone.cpp
-          sensors/simulated_sensors.cpp sensors/vehicle_sensors.cpp
-  USES actformer_render actformer_vehicle actformer_features actformer_pubsub)
+          sensors/simulated_sensors.cpp sensors/vehicle_sensors.cpp sensors/simulated_vehicle.cpp
+  USES actformer_render actformer_vehicle actformer_features actformer_pubsub actformer_scenarios EXTERNAL CLI11)
 # Grading the ego against ground truth (AP, visibility), wired into the ego process.
 actformer_layer(actformer_grading OWNS sim_harness/grading
   SOURCES grading/evaluation.cpp grading/grader.cpp
-  USES actformer_sim_sensors actformer_ego)
+  USES actformer_sim_sensors actformer_ego EXTERNAL nlohmann_json)
 
 actformer_layer(actformer_world_server OWNS sim_harness/world_server
-  SOURCES world_server/start_gate.cpp
-  USES actformer_pubsub)
+  SOURCES world_server/start_gate.cpp world_server/done_tracker.cpp world_server/world_loop.cpp
+  USES actformer_pubsub actformer_sim_world)
 actformer_program(actformer_world OWNS sim_harness/world_server/world_server_main.cpp
   SOURCES world_server/world_server_main.cpp
-  USES actformer_world_server actformer_sim_world actformer_scenarios actformer_pubsub_dds EXTERNAL CLI11)
+  USES actformer_world_server actformer_scenarios actformer_pubsub_dds EXTERNAL CLI11)
 
 # link_check: two processes exchange a FeatureResponse of a chosen size over
 # Fast DDS and report what the accounting layer counted on each side.
@@ -60,8 +60,9 @@ actformer_program(actformer_fit_projection OWNS sim_harness/tools/fit_projection
 actformer_layer(actformer_launcher OWNS sim_harness/launcher
   SOURCES launcher/launcher.cpp launcher/attached_run.cpp launcher/child_commands.cpp launcher/progress_watch.cpp
           launcher/child_set.cpp launcher/fault_schedule.cpp launcher/fault_runner.cpp launcher/fault_report.cpp
-          launcher/run_summary.cpp launcher/sweep_report.cpp launcher/stage_breakdown.cpp
-  USES actformer_scenarios actformer_process actformer_pubsub_dds actformer_config EXTERNAL nlohmann_json)
+          launcher/run_summary.cpp launcher/sweep_report.cpp launcher/stage_breakdown.cpp launcher/run_folder.cpp
+          launcher/launch_plan.cpp launcher/plan_runner.cpp
+  USES actformer_scenarios actformer_process actformer_pubsub_dds actformer_config actformer_codec EXTERNAL nlohmann_json CLI11)
 actformer_program(actformer_launch OWNS sim_harness/launcher/launcher_main.cpp
   SOURCES launcher/launcher_main.cpp
   USES actformer_launcher EXTERNAL CLI11)

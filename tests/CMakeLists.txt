@@ -32,7 +32,7 @@ actformer_test(actformer_common_tests
   SOURCES common/projection_test.cc common/hit_set_test.cc common/bilinear_sampler_test.cc
           common/geometry_validation_test.cc common/bandwidth_meter_test.cc common/inproc_bus_test.cc
           common/onnx_backbone_test.cc common/hostile_input_test.cc common/faulty_sensor_source_test.cc
-          common/codec_test.cc common/frame_ring_test.cc
+          common/codec_test.cc common/frame_ring_test.cc common/vocabulary_test.cc
   LIBS actformer_vehicle actformer_pubsub_inproc actformer_codec actformer_config ${OpenCV_LIBS})
 
 # The Fast DDS backend: the type objects against the generated ones, the
@@ -67,7 +67,7 @@ actformer_test(actformer_agent_process_tests
 # The ego: selection, fusion, and the protocol over the in-process bus with
 # fake sensors (no simulator, no Fast DDS linked).
 actformer_test(actformer_ego_tests
-  SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/projected_exchange_test.cc ego/frame_paths_test.cc ego/pose_table_test.cc
+  SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/projected_exchange_test.cc ego/frame_paths_test.cc ego/pose_table_test.cc ego/ego_flags_test.cc
   LIBS actformer_ego actformer_agent actformer_pubsub_inproc)
 
 # End to end: the launcher over real Fast DDS, alone on the machine.

@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "common/codec/codec_names.h"
+
 namespace actformer::codec {
 
 std::size_t bytes_per_value(msg::FeatureCodec codec) {
@@ -17,16 +19,6 @@ std::size_t bytes_per_value(msg::FeatureCodec codec) {
     case msg::CODEC_PROJECTED: return 2;
   }
   return 4;
-}
-
-const char* codec_name(msg::FeatureCodec codec) {
-  switch (codec) {
-    case msg::CODEC_FP32: return "fp32";
-    case msg::CODEC_FP16: return "fp16";
-    case msg::CODEC_INT8: return "int8";
-    case msg::CODEC_PROJECTED: return "projected";
-  }
-  return "unknown";
 }
 
 EncodedFeatures encode_features(msg::FeatureCodec codec, const float* values, std::size_t n, int channels) {

@@ -27,6 +27,5 @@ EncodedFeatures encode_features(msg::FeatureCodec codec, const float* values, st
 Result<std::vector<float>> decode_features(msg::FeatureCodec codec, const std::vector<uint8_t>& payload,
                                            const std::vector<float>& scales, std::size_t n, int channels);
 std::size_t bytes_per_value(msg::FeatureCodec codec);
-const char* codec_name(msg::FeatureCodec codec);
 
 }  // namespace actformer::codec

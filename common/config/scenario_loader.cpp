@@ -214,4 +214,12 @@ std::vector<std::string> camera_names_of(const Scenario& scenario) {
   return names;
 }
 
+std::vector<uint32_t> partners_of(const Scenario& scenario, uint32_t ego_id) {
+  std::vector<uint32_t> partners;
+  for (int k = 0; k < scenario.connected().count(); ++k) {
+    if (static_cast<uint32_t>(k) != ego_id) partners.push_back(static_cast<uint32_t>(k));
+  }
+  return partners;
+}
+
 }  // namespace actformer::config

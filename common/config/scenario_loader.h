@@ -6,6 +6,7 @@
 //   "town.pbtxt: town.blocks_x: must be in [1, 20], got 0"
 
 #include <string>
+#include <vector>
 
 #include "actformer/config/scenario.pb.h"
 #include "common/core/status.h"
@@ -28,6 +29,8 @@ uint64_t scenario_digest(const Scenario& scenario);
 
 // The scenario's BEV grid and camera rig as geometry types.
 geometry::BevGridSpec bev_grid_of(const Scenario& scenario);
+// The connected vehicles other than `ego_id`: the partners of that ego.
+std::vector<uint32_t> partners_of(const Scenario& scenario, uint32_t ego_id);
 std::vector<geometry::PinholeCamera> camera_rig_of(const Scenario& scenario);
 // The rig's camera names, in rig order.
 std::vector<std::string> camera_names_of(const Scenario& scenario);

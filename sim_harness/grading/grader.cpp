@@ -88,4 +88,16 @@ void Grader::on_frame(const ego::FrameResult& result, config::FrameRecord& recor
   for (const GroundTruthBox& g : truth) *record.add_ground_truth() = ego::to_record(g.box, g.visible);
 }
 
+nlohmann::json grader_stats(const Grader& grader) {
+  const ApEvaluator& eval = grader.evaluator();
+  return {{"ap50", eval.average_precision(0, Category::kVehicle, false)},
+          {"ap70", eval.average_precision(1, Category::kVehicle, false)},
+          {"ap50_visible", eval.average_precision(0, Category::kVehicle, true)},
+          {"ap70_visible", eval.average_precision(1, Category::kVehicle, true)},
+          {"ap50_pedestrian", eval.average_precision(0, Category::kPedestrian, false)},
+          {"gt_vehicles", eval.ground_truth_count(Category::kVehicle, false)},
+          {"gt_vehicles_visible", eval.ground_truth_count(Category::kVehicle, true)},
+          {"ungraded_frames", grader.ungraded_frames()}};
+}
+
 }  // namespace actformer::grading

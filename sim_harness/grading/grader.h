@@ -12,6 +12,8 @@
 #include <memory>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "actformer/config/scenario.pb.h"
 #include "ego/frame_observer.h"
 #include "sim_harness/grading/evaluation.h"
@@ -48,5 +50,10 @@ class Grader final : public ego::FrameObserver {
   ApEvaluator evaluator_;
   uint64_t ungraded_ = 0;
 };
+
+// The grader's results as the ego's stats JSON keys: ap50, ap70,
+// ap50_visible, ap70_visible, ap50_pedestrian, gt_vehicles,
+// gt_vehicles_visible, ungraded_frames.
+nlohmann::json grader_stats(const Grader& grader);
 
 }  // namespace actformer::grading

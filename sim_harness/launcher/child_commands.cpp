@@ -11,6 +11,8 @@
 
 #include <google/protobuf/text_format.h>
 
+#include "common/codec/codec_names.h"
+#include "common/config/vocabulary.h"
 #include "common/core/whole_file.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/launcher/child_set.h"
@@ -79,7 +81,7 @@ void place_in_netns(const RunSpec& spec, Command& c, int agents) {
 }
 
 int agent_count(const RunSpec& spec) {
-  return spec.mode == "single" ? 0 : spec.scenario.connected().count() - 1;  // single: the partners drive but nobody asks them
+  return spec.mode == config::MODE_SINGLE ? 0 : spec.scenario.connected().count() - 1;  // single: the partners drive but nobody asks them
 }
 
 }  // namespace
@@ -107,7 +109,7 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
     args.insert(args.end(), spec.agent_args.begin(), spec.agent_args.end());
     commands.push_back({"agent_" + std::to_string(k), args});
   }
-  std::vector<std::string> ego = {find_binary(spec.bin_dir, "actformer_ego"), "--mode", spec.mode, "--codec", spec.codec, "--pose-deadline-ms", pose_deadline, "--frame-deadline-ms", frame_deadline,
+  std::vector<std::string> ego = {find_binary(spec.bin_dir, "actformer_ego"), "--mode", config::name_of(spec.mode), "--codec", codec::codec_name(spec.codec), "--pose-deadline-ms", pose_deadline, "--frame-deadline-ms", frame_deadline,
                                   "--records", spec.out_dir + "/records.pb", "--pictures", spec.out_dir + "/png",
                                   "--picture-every", std::to_string(spec.picture_every), "--stats", spec.out_dir + "/ego_stats.json",
                                   "--idle-exit", "60"};

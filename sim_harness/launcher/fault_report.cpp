@@ -5,12 +5,14 @@
 
 #include <cmath>
 
+#include "common/config/vocabulary.h"
+
 namespace actformer::launcher {
 namespace {
 
 bool contributed(const config::FrameRecord& record, uint32_t agent_id) {
   for (const config::PartnerOutcome& p : record.partners()) {
-    if (p.agent_id() == agent_id) return p.outcome() == "ok";
+    if (p.agent_id() == agent_id) return config::outcome_kind(p) == config::OUTCOME_OK;
   }
   return false;
 }
@@ -33,7 +35,8 @@ bool same_box(const config::Box& a, const config::Box& b) {
 
 bool frame_complete(const config::FrameRecord& record) {
   return std::all_of(record.partners().begin(), record.partners().end(), [](const config::PartnerOutcome& p) {
-    return p.outcome() == "ok" || p.outcome() == "not_asked";
+    const config::OutcomeKind kind = config::outcome_kind(p);
+    return kind == config::OUTCOME_OK || kind == config::OUTCOME_NOT_ASKED;
   });
 }
 

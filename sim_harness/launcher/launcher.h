@@ -15,7 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "actformer/config/record.pb.h"
 #include "actformer/config/scenario.pb.h"
+#include "actformer/msg/common_types.h"
 #include "common/core/status.h"
 #include "common/pubsub/dds/transport_config.h"
 #include "sim_harness/launcher/fault_schedule.h"
@@ -24,13 +26,13 @@ namespace actformer::launcher {
 
 struct RunSpec {
   config::Scenario scenario;  // connected().count() = number of cars, ego included
-  std::string mode = "active";
+  config::RunMode mode = config::MODE_ACTIVE;
   std::string out_dir;
   std::string bin_dir;  // where actformer_world, actformer_agent, actformer_ego are
   pubsub::TransportConfig transport;
   bool lockstep = true;
   double eps = 0;  // the ego's --eps; 0: its selector's own (trained with the weights, or 0.01)
-  std::string codec = "fp16";
+  msg::FeatureCodec codec = msg::CODEC_FP16;
   double pose_deadline_ms = 0;   // 0: 2000 in lockstep, 100 in real time
   double frame_deadline_ms = 0;  // 0: 2000 in lockstep, 80 in real time
   int picture_every = 10;

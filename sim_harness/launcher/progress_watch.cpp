@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "common/config/record_io.h"
+#include "common/config/vocabulary.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/launcher/run_summary.h"
 
@@ -51,7 +52,7 @@ void ProgressWatch::show(double elapsed_s) {
   if (done == shown_ || !(tty_ || done % 10 == 0 || done == frames)) return;
   shown_ = done;
   const double fps = done / std::max(elapsed_s, 1e-3);
-  std::fprintf(stderr, "%s[%-11s %2d cars] frame %4llu/%llu  %5.1f fps  ETA %5.0f s%s", tty_ ? "\r" : "", spec_.mode.c_str(),
+  std::fprintf(stderr, "%s[%-11s %2d cars] frame %4llu/%llu  %5.1f fps  ETA %5.0f s%s", tty_ ? "\r" : "", config::name_of(spec_.mode),
                spec_.scenario.connected().count(), static_cast<unsigned long long>(done), static_cast<unsigned long long>(frames), fps,
                fps > 0 && done < frames ? (frames - done) / fps : 0.0, tty_ ? " " : "\n");
 }

@@ -1,5 +1,6 @@
 #include "sim_harness/launcher/run_summary.h"
 
+#include "common/config/vocabulary.h"
 #include "sim_harness/launcher/fault_report.h"
 #include "sim_harness/launcher/stage_breakdown.h"
 
@@ -28,7 +29,7 @@ nlohmann::json summarize(const std::vector<config::FrameRecord>& records, const 
       if (b.topic().rfind("QueryRequest", 0) == 0 && b.outgoing()) request += bytes;
       if (b.topic().rfind("FeatureResponse", 0) == 0 && !b.outgoing()) response += bytes;
     }
-    for (const config::PartnerOutcome& p : r.partners()) ++outcomes[p.outcome()];
+    for (const config::PartnerOutcome& p : r.partners()) ++outcomes[config::outcome_label(p)];
     complete += frame_complete(r);
     n_ori += static_cast<double>(r.n_ori());
     n_act += static_cast<double>(r.n_act());
@@ -36,7 +37,7 @@ nlohmann::json summarize(const std::vector<config::FrameRecord>& records, const 
   }
   const double n = std::max<std::size_t>(1, records.size());
   nlohmann::json s;
-  s["mode"] = ego_stats.value("mode", records.empty() ? "" : records.front().mode());
+  s["mode"] = ego_stats.value("mode", records.empty() ? "" : config::name_of(config::run_mode_of(records.front())));
   s["n_cars"] = records.empty() ? 0 : records.front().n_cars();
   s["frames"] = planned_frames;
   s["frames_recorded"] = records.size();
@@ -49,7 +50,8 @@ nlohmann::json summarize(const std::vector<config::FrameRecord>& records, const 
   s["bytes_per_frame"] = {{"pose", pose / n}, {"request", request / n}, {"response", response / n},
                           {"total", (pose + request + response) / n}};
   s["latency_ms"] = {{"p50", quantile(latency, 0.5)}, {"p99", quantile(latency, 0.99)}};
-  s["partner_outcomes"] = outcomes;
+  s["partner_outcomes"] = outcomes;  // per frame and partner
+  s["pose_rejections"] = ego_stats.value("pose_rejections", nlohmann::json::object());  // per pose
   s["stages_ms"] = stage_times(records);
   return s;
 }

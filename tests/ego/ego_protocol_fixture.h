@@ -38,7 +38,7 @@ class EgoProtocol : public ::testing::Test {
     options.partners = {1, 2};
     options.grid = testing::grid_50();
     options.model = model_;
-    options.mode = Mode::kAllHit;
+    options.mode = config::MODE_ALL_HIT;
     options.pose_deadline_ms = 100;
     options.frame_deadline_ms = 80;
     options.now_ns = [this] { return now_ns_; };

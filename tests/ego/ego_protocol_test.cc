@@ -11,9 +11,9 @@ namespace {
 
 TEST_F(EgoProtocol, MlpSelectorDrivesActiveRequests) {
   EgoOptions options = base_options();
-  options.mode = Mode::kActive;
-  options.eps = 0.5;
-  options.mlp = selection::ActiveMlp::random(model_.channels(), 64, 32, true, 21);
+  options.mode = config::MODE_ACTIVE;
+  options.selector.eps = 0.5;
+  options.selector.head = selection::ActiveMlp::random(model_.channels(), 64, 32, true, 21);
   pubsub::InProcessBus mlp_ego_bus{"ego_0", hub_};
   ego_.reset();  // one ego on the hub
   ego_ = make_ego(mlp_ego_bus, options);
@@ -28,7 +28,7 @@ TEST_F(EgoProtocol, MlpSelectorDrivesActiveRequests) {
   EXPECT_LT(r.n_act_partners(), r.n_ori_partners()) << "random weights at eps 0.5 should drop some pairs";
   for (const auto& p : r.partners()) EXPECT_TRUE(p.outcome() == "ok" || p.outcome() == "not_asked") << p.outcome();
 
-  options.mlp = selection::ActiveMlp::random(100, 64, 32, true, 21);  // query_dim must equal the model's channels
+  options.selector.head = selection::ActiveMlp::random(100, 64, 32, true, 21);  // query_dim must equal the model's channels
   EXPECT_FALSE(EgoNode::create(mlp_ego_bus, options, ego_sensors_).is_ok());
   ego_.reset();  // before mlp_ego_bus goes
 }
@@ -81,8 +81,8 @@ TEST_F(EgoProtocol, SilentPartnerCostsAtMostTheDeadline) {
   const double dead_ms = run_frame();
   EXPECT_EQ(outcome_of(2), "no_pose");
   EXPECT_LE(dead_ms, 100.0 + 1.0);
-  EXPECT_EQ(ego_->counters().partner_outcomes.at("timeout"), 1u);
-  EXPECT_EQ(ego_->counters().partner_outcomes.at("no_pose"), 1u);
+  EXPECT_EQ(ego_->counters().frame_outcomes.at("timeout"), 1u);
+  EXPECT_EQ(ego_->counters().frame_outcomes.at("no_pose"), 1u);
 }
 
 // A partner without a pose for absent_after_frames frames in a row is
@@ -191,7 +191,7 @@ TEST_F(EgoProtocol, ForgedFarFuturePosesDoNotSilenceAPartner) {
     ASSERT_TRUE(poses.write(forged).is_ok());
   }
   hub_->drain();
-  EXPECT_EQ(ego_->counters().partner_outcomes.at("pose_out_of_window"), 8u);
+  EXPECT_EQ(ego_->counters().pose_rejections.at("pose_out_of_window"), 8u);
   for (int f = 0; f < 5; ++f) {
     run_frame();
     EXPECT_EQ(outcome_of(1), "ok") << "frame " << f << " after the forgery";
@@ -220,7 +220,7 @@ TEST_F(EgoProtocol, PartnersContributeAgainRightAfterAWorldRestart) {
 TEST_F(EgoProtocol, AnEmptyWholeMapResponseIsNotOk) {
   // Once: an OK feature_map response with zero cameras counted as "ok".
   EgoOptions options = base_options();
-  options.mode = Mode::kFeatureMap;
+  options.mode = config::MODE_FEATURE_MAP;
   pubsub::InProcessBus ego_bus{"ego_0", hub_};
   ego_.reset();
   ego_ = make_ego(ego_bus, options);

@@ -64,7 +64,7 @@ TEST_F(EgoProtocol, TheAgentReportsItsPathsToItsEgosOnEveryChangeAndOnRefresh) {
 
 TEST_F(EgoProtocol, ASingleModeEgoReportsNoPathToPartnersItNeverAsks) {
   EgoOptions options = base_options();
-  options.mode = Mode::kSingle;
+  options.mode = config::MODE_SINGLE;
   pubsub::InProcessBus single_bus{"ego_0", hub_};
   ego_.reset();
   ego_ = make_ego(single_bus, options);

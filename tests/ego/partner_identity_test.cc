@@ -29,7 +29,7 @@ TEST_F(EgoProtocol, APartnerIsDecodedWithTheModelItAdvertises) {
   run_frame();
   EXPECT_EQ(outcome_of(1), "ok");
   EXPECT_EQ(outcome_of(2), "ok") << "agent 2's 32-channel features were not decoded with its model";
-  EXPECT_EQ(ego_->counters().partner_outcomes.count("feature_model_mismatch"), 0u);
+  EXPECT_EQ(ego_->counters().pose_rejections.count("feature_model_mismatch"), 0u);
   ego_.reset();  // before ego_bus goes
 }
 
@@ -46,7 +46,7 @@ TEST_F(EgoProtocol, APartnerWhoseModelTheEgoLacksIsRefusedByReason) {
   run_frame();
   EXPECT_EQ(outcome_of(1), "ok");
   EXPECT_EQ(outcome_of(2), "no_pose") << "features of another embedding were decoded with the ego's";
-  EXPECT_GE(ego_->counters().partner_outcomes.at("feature_model_mismatch"), 1u);
+  EXPECT_GE(ego_->counters().pose_rejections.at("feature_model_mismatch"), 1u);
 }
 
 TEST_F(EgoProtocol, SingleModeAsksNobodyWhilePartnersArePresent) {
@@ -59,7 +59,7 @@ TEST_F(EgoProtocol, SingleModeAsksNobodyWhilePartnersArePresent) {
   const uint64_t asked = a1->counters().requests + a2->counters().requests;
   ASSERT_GT(asked, 0u);
   EgoOptions options = base_options();
-  options.mode = Mode::kSingle;
+  options.mode = config::MODE_SINGLE;
   pubsub::InProcessBus single_bus{"ego_0", hub_};
   ego_.reset();
   ego_ = make_ego(single_bus, options);
@@ -93,7 +93,7 @@ TEST_F(EgoProtocol, PosesAndResponsesWrittenUnderAnotherAgentsIdAreDropped) {
   run_frame();
   EXPECT_EQ(outcome_of(2), "ok") << "a response written by agent_1 was taken for agent 2's";
   EXPECT_EQ(outcome_of(1), "ok");
-  EXPECT_EQ(ego_->counters().partner_outcomes.count("bad_pose"), 0u) << "a pose written by agent_1 was read as agent 2's";
+  EXPECT_EQ(ego_->counters().pose_rejections.count("bad_pose"), 0u) << "a pose written by agent_1 was read as agent 2's";
   EXPECT_EQ(ego_->counters().forged_samples, 2u);
 }
 

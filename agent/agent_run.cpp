@@ -1,0 +1,43 @@
+#include "agent/agent_run.h"
+
+#include <chrono>
+#include <thread>
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include "common/pubsub/messages.h"
+
+namespace actformer::agent {
+
+int serve_until_done(const AgentNode& node, const std::string& name, const ServeLimits& limits) {
+  using Clock = std::chrono::steady_clock;
+  auto last_frame_at = Clock::time_point::max();
+  auto last_progress = Clock::now();
+  uint64_t frames_seen = 0;
+  while (!(limits.stop_requested && limits.stop_requested())) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (const uint64_t accepted = limits.frames_seen(); accepted != frames_seen) {
+      frames_seen = accepted;
+      last_progress = Clock::now();
+    } else if (limits.no_world_exit_s > 0 && Clock::now() - last_progress > std::chrono::duration<double>(limits.no_world_exit_s)) {
+      spdlog::error("{}: no frame from the world for {} s; exiting", name, limits.no_world_exit_s);
+      return 3;
+    }
+    if (node.saw_last_frame() && last_frame_at == Clock::time_point::max()) last_frame_at = Clock::now();
+    if (Clock::now() - last_frame_at > std::chrono::duration<double>(limits.linger_s)) break;
+  }
+  return 0;
+}
+
+std::string agent_summary(const AgentNode& node, uint64_t bad_world_states, uint64_t callback_exceptions) {
+  const AgentCounters& c = node.counters();
+  return fmt::format(
+      "{} frames, {} skipped, {} bad world states, {} requests ({} ok), {} handler exceptions, {} callback exceptions, "
+      "{} malformed samples, {} corrupt samples, {} requests from egos over the limit, {} stale requests dropped",
+      c.frames.load(), c.frames_skipped.load(), bad_world_states, c.requests.load(), node.server().count(msg::RESPONSE_OK),
+      c.handler_exceptions.load(), callback_exceptions, pubsub::malformed_samples_total(), pubsub::corrupt_samples_total(),
+      c.dropped_unknown_ego.load(), c.stale_requests.load());
+}
+
+}  // namespace actformer::agent

@@ -1,0 +1,126 @@
+#include "ego/ego_flags.h"
+
+#include "common/codec/codec_names.h"
+#include "common/config/vocabulary.h"
+#include "common/selection/selector_weights.h"
+
+namespace actformer::ego {
+namespace {
+
+// A CLI11 check that a name parses with `parse`.
+template <class Parse>
+CLI::Validator name_check(Parse parse) {
+  return CLI::Validator(
+      [parse](std::string& value) {
+        auto parsed = parse(value);
+        return parsed.is_ok() ? std::string() : parsed.status().message();
+      },
+      "NAME");
+}
+
+Result<std::size_t> parse_byte_count(const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const long long n = std::stoll(text, &used);
+    if (used == text.size() && n > 0) return static_cast<std::size_t>(n);
+  } catch (const std::exception&) {
+  }
+  return Status::invalid_argument("must be a positive byte count or 'auto', got '" + text + "'");
+}
+
+Result<LinkBudgetOptions> resolve_budget(const std::string& text, LinkBudgetOptions budget) {
+  if (text.empty()) return budget;
+  if (text == "auto") {
+    budget.automatic = true;
+    return budget;
+  }
+  auto bytes = parse_byte_count(text);
+  if (!bytes.is_ok()) return bytes.status();
+  budget.fixed_bytes = *bytes;
+  return budget;
+}
+
+Result<SelectorOptions> resolve_selector(const EgoFlags& flags) {
+  SelectorOptions selector;
+  auto kind = config::parse_selector_kind(flags.selector);
+  if (!kind.is_ok()) return kind.status();
+  selector.kind = *kind;
+  if (!flags.weights_path.empty()) {
+    auto weights = selection::read_selector_weights(flags.weights_path);
+    if (!weights.is_ok()) return Status::invalid_argument("--selector-weights: " + weights.status().message());
+    selector.weights = std::move(weights).value();
+  }
+  selector.eps = flags.eps;
+  selector.max_partner_cameras_per_cell = flags.max_cameras_per_cell;
+  return selector;
+}
+
+Status load_models(const EgoFlags& flags, EgoOptions& options) {
+  auto model = features::load_feature_model(flags.model_path);
+  if (!model.is_ok()) return Status::invalid_argument("--model: " + model.status().message());
+  options.model = std::move(model).value();
+  for (const std::string& path : flags.partner_model_paths) {
+    auto partner = features::load_feature_model(path);
+    if (!partner.is_ok()) return Status::invalid_argument("--partner-model: " + partner.status().message());
+    options.partner_models.push_back(std::move(partner).value());
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+void add_ego_flags(CLI::App& app, EgoFlags& flags) {
+  EgoOptions& o = flags.options;
+  app.add_option("--model", flags.model_path, "feature model of the ego's own features (default: built-in model)");
+  app.add_option("--partner-model", flags.partner_model_paths, "a further feature model partners may advertise (repeatable)");
+  app.add_option("--mode", flags.mode, config::run_mode_names())->check(name_check(config::parse_run_mode));
+  app.add_option("--eps", flags.eps, "selection threshold on I (default: the selector's own)")->check(CLI::Range(1e-6, 0.999999));
+  app.add_option("--codec", flags.codec, codec::codec_names() + " (projected: the feature model's k-channel projection)")
+      ->check(name_check(codec::parse_codec));
+  app.add_option("--reliable-range-m", o.reliable_range_m, "geometric prior: the ego trusts its own view up to this range");
+  app.add_option("--max-cameras-per-cell", flags.max_cameras_per_cell,
+                 "active: ask at most this many partner cameras per cell (default: 3 learned, 2 prior)")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--fusion", flags.fusion, "how cars combine: sum (evidence adds up) or evidence_mean (beliefs weighted by confidence)")
+      ->check(CLI::IsMember({"sum", "evidence_mean"}));
+  app.add_option("--fusion-prior", o.fusion.prior_weight, "evidence_mean: weight of the 'nothing seen' prior")->check(CLI::Range(0.0, 100.0));
+  app.add_option("--fusion-range-m", o.fusion.confident_range_m, "evidence_mean: range at which a sample counts half (<= 0: off)");
+  app.add_option("--byte-budget", flags.byte_budget,
+                 "active: bytes each partner's response may cost per frame, or 'auto' to derive it from the link and the frame deadline")
+      ->check(name_check([](const std::string& v) { return v == "auto" ? Result<std::size_t>(0) : parse_byte_count(v); }));
+  app.add_option("--selector", flags.selector, "active: learned (the selection head) or prior (the geometric prior)")
+      ->check(name_check(config::parse_selector_kind));
+  app.add_option("--selector-weights", flags.weights_path, "learned: SelectorWeights (binary Protobuf) instead of the shipped ones");
+  app.add_option("--pose-deadline-ms", o.pose_deadline_ms, "wait this long for partners' poses");
+  app.add_option("--max-partner-age-ms", o.max_partner_age_ms,
+                 "do not ask a partner whose capture is this much older or newer than the ego's (needs synchronized clocks)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--frame-deadline-ms", o.frame_deadline_ms, "wait this long for responses after the requests");
+}
+
+Result<EgoOptions> resolve_ego_options(const EgoFlags& flags) {
+  EgoOptions options = flags.options;
+  auto mode = config::parse_run_mode(flags.mode);
+  auto codec = codec::parse_codec(flags.codec);
+  auto budget = resolve_budget(flags.byte_budget, options.budget);
+  auto selector = resolve_selector(flags);
+  for (const Status* s : {&mode.status(), &codec.status(), &budget.status(), &selector.status()}) {
+    if (!s->is_ok()) return *s;
+  }
+  options.mode = *mode;
+  options.codec = *codec;
+  options.budget = *budget;
+  options.selector = std::move(selector).value();
+  options.fusion.rule = flags.fusion == "sum" ? FusionRule::kSum : FusionRule::kEvidenceMean;
+  if (Status s = load_models(flags, options); !s.is_ok()) return s;
+  // The selector's settings follow from the weights and the model: checked
+  // here, so a bad combination fails before the process joins the domain.
+  auto choice = choose_selector(options.selector, options.model.channels());
+  if (!choice.is_ok()) return choice.status();
+  options.selector.head = choice->head;
+  options.selector.eps = choice->eps;
+  options.selector.max_partner_cameras_per_cell = choice->max_partner_cameras_per_cell;
+  return options;
+}
+
+}  // namespace actformer::ego

@@ -1,0 +1,55 @@
+#include "ego/ego_run.h"
+
+#include <atomic>
+#include <chrono>
+#include <future>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+namespace actformer::ego {
+
+void run_until_done(EgoNode& ego, Worker& worker, const RunLimits& limits) {
+  std::atomic<bool> finished{false};
+  std::atomic<uint64_t> frames_done{0};  // written on the worker, read here
+  uint64_t last_frames = 0;
+  auto last_progress = std::chrono::steady_clock::now();
+  while (!(limits.stop_requested && limits.stop_requested()) && !finished) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    worker.post([&ego, &finished, &frames_done] {
+      ego.tick();
+      frames_done = ego.counters().frames;
+      if (ego.saw_last_frame() && ego.idle()) finished = true;
+    });
+    const uint64_t frames = frames_done;
+    if (frames != last_frames) {
+      last_frames = frames;
+      last_progress = std::chrono::steady_clock::now();
+    } else if (limits.idle_exit_s > 0 &&
+               std::chrono::steady_clock::now() - last_progress > std::chrono::duration<double>(limits.idle_exit_s)) {
+      spdlog::warn("ego: no frame for {} s, exiting", limits.idle_exit_s);
+      break;
+    }
+  }
+  std::promise<void> drained;
+  worker.post([&drained] { drained.set_value(); });
+  drained.get_future().wait();
+  // The world advances (and ends) on FrameDone: make sure the last one arrived.
+  if (Status s = ego.flush(std::chrono::seconds(5)); !s.is_ok()) spdlog::warn("ego: {}", s.message());
+}
+
+nlohmann::json ego_stats(const EgoNode& ego) {
+  const EgoCounters& c = ego.counters();
+  std::map<std::string, uint64_t> both = c.frame_outcomes;
+  for (const auto& [name, count] : c.pose_rejections) both[name] += count;
+  return {{"frames", c.frames},
+          {"frame_outcomes", c.frame_outcomes},
+          {"pose_rejections", c.pose_rejections},
+          {"partner_outcomes", both},
+          {"stray_responses", c.stray_responses},
+          {"bad_agent_timing", c.bad_agent_timing},
+          {"forged_samples", c.forged_samples.load()},
+          {"handler_exceptions", c.handler_exceptions.load()}};
+}
+
+}  // namespace actformer::ego

@@ -1,0 +1,54 @@
+#include "sim_harness/sensors/simulated_vehicle.h"
+
+#include "sim_harness/scenarios/builtin_scenarios.h"
+#include "sim_harness/sensors/vehicle_sensors.h"
+
+namespace actformer::sim {
+
+void add_vehicle_flags(CLI::App& app, VehicleFlags& flags, bool with_model) {
+  flags.scenario = kDefaultScenario;
+  app.add_option("--scenario", flags.scenario, "built-in name or .pbtxt path");
+  if (with_model) app.add_option("--model", flags.model_path, "feature model file (default: built-in model)");
+  app.add_option("--backbone", flags.backbone, "sim or onnx")->check(CLI::IsMember({"sim", "onnx"}));
+  app.add_option("--onnx", flags.onnx_path, "ONNX network for --backbone onnx (its features follow the feature model)");
+}
+
+Result<SimulatedVehicle> simulated_vehicle(const VehicleFlags& flags, uint32_t vehicle_id, const features::FeatureModel* model) {
+  SimulatedVehicle vehicle;
+  auto scenario = load_scenario(flags.scenario.empty() ? kDefaultScenario : flags.scenario);
+  if (!scenario.is_ok()) return scenario.status();
+  vehicle.scenario = std::move(scenario).value();
+  if (vehicle_id >= static_cast<uint32_t>(vehicle.scenario.connected().count())) {
+    return Status::invalid_argument("--id " + std::to_string(vehicle_id) + ": the scenario has connected vehicles 0.." +
+                                    std::to_string(vehicle.scenario.connected().count() - 1));
+  }
+  if (model != nullptr) {
+    vehicle.model = *model;
+  } else {
+    auto loaded = features::load_feature_model(flags.model_path);
+    if (!loaded.is_ok()) return loaded.status();
+    vehicle.model = std::move(loaded).value();
+  }
+  vehicle.history = std::make_shared<WorldHistory>();
+  auto sensors = make_vehicle_sensors(flags.backbone, flags.onnx_path, vehicle.scenario, vehicle_id, vehicle.history, vehicle.model);
+  if (!sensors.is_ok()) return sensors.status();
+  vehicle.sensors = std::move(sensors).value();
+  return vehicle;
+}
+
+Result<FeedWiring> wire_world_feed(pubsub::Bus& bus, const SimulatedVehicle& vehicle, uint32_t vehicle_id, WorldFeed::Sink sink,
+                                   const std::function<void(pubsub::FramePathReport&)>& declare_node_paths) {
+  FeedWiring wiring;
+  auto feed = WorldFeed::create(bus, vehicle.scenario, vehicle_id, vehicle.history, std::move(sink));
+  if (!feed.is_ok()) return feed.status();
+  wiring.feed = std::move(feed).value();
+  auto paths = pubsub::FramePathReport::create(bus);
+  if (!paths.is_ok()) return paths.status();
+  wiring.paths = std::move(paths).value();
+  declare_node_paths(*wiring.paths);
+  wiring.feed->declare_paths(*wiring.paths);
+  wiring.paths->start();
+  return wiring;
+}
+
+}  // namespace actformer::sim

@@ -1,0 +1,48 @@
+#include "sim_harness/world_server/world_loop.h"
+
+#include <chrono>
+#include <thread>
+
+#include <spdlog/fmt/ranges.h>
+#include <spdlog/spdlog.h>
+
+namespace actformer::sim {
+
+void wait_at_gate(StartGate& gate, const std::function<WorldEnds()>& world_ends, double timeout_s,
+                  const std::function<bool()>& stop) {
+  const auto opened = std::chrono::steady_clock::now();
+  const std::vector<std::string> gaps = gate.wait(world_ends, std::chrono::duration<double>(timeout_s), stop);
+  if (gaps.empty()) {
+    spdlog::info("every frame path matched after {:.2f} s", std::chrono::duration<double>(std::chrono::steady_clock::now() - opened).count());
+  } else if (!(stop && stop())) {
+    spdlog::warn("starting after {} s with {} frame paths not matched: {}", timeout_s, gaps.size(), fmt::join(gaps, "; "));
+  }
+}
+
+int publish_frames(World& world, const config::Scenario& scenario, pubsub::Publisher<msg::WorldState>& publisher,
+                   DoneTracker& done, const WorldLoopOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto stopped = [&options] { return options.stop && options.stop(); };
+  const auto period = std::chrono::duration<double>(1.0 / scenario.rate_hz());
+  auto next = Clock::now();
+  int missed = 0;
+  for (int f = 0; f < scenario.frames() && !stopped(); ++f) {
+    msg::WorldState state = world.to_message();
+    state.run_id(options.run_id);
+    if (Status s = publisher.write(state); !s.is_ok()) spdlog::warn("{}", s.to_string());
+    if (options.lockstep) {
+      if (!done.wait(world.frame_id(), options.lockstep_timeout_s, options.stop) && !stopped()) {
+        ++missed;
+        spdlog::warn("frame {}: no FrameDone within {} s, moving on", world.frame_id(), options.lockstep_timeout_s);
+      }
+    } else {
+      next += std::chrono::duration_cast<Clock::duration>(period);
+      std::this_thread::sleep_until(next);
+    }
+    if ((f + 1) % 10 == 0) spdlog::info("frame {}/{}", f + 1, scenario.frames());
+    world.step();
+  }
+  return missed;
+}
+
+}  // namespace actformer::sim

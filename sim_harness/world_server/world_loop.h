@@ -1,0 +1,34 @@
+#pragma once
+// The world server's frames: publish WorldState of every frame of the
+// scenario, at its rate, or in lockstep (the next frame only once the ego
+// reported this one done, or after lockstep_timeout_s, which is logged and
+// counted). Every frame carries the run id FrameDones are matched against.
+
+#include <cstdint>
+#include <functional>
+
+#include "common/pubsub/bus.h"
+#include "common/pubsub/messages.h"
+#include "sim_harness/world/world.h"
+#include "sim_harness/world_server/done_tracker.h"
+#include "sim_harness/world_server/start_gate.h"
+
+namespace actformer::sim {
+
+struct WorldLoopOptions {
+  bool lockstep = false;
+  double lockstep_timeout_s = 10;
+  uint64_t run_id = 0;
+  std::function<bool()> stop;
+};
+
+// Waits at `gate` until every frame path matched (logged with the time it
+// took) or timeout_s passed (logged, naming every path still missing).
+void wait_at_gate(StartGate& gate, const std::function<WorldEnds()>& world_ends, double timeout_s,
+                  const std::function<bool()>& stop);
+
+// Publishes the frames; the number of lockstep timeouts.
+int publish_frames(World& world, const config::Scenario& scenario, pubsub::Publisher<msg::WorldState>& publisher,
+                   DoneTracker& done, const WorldLoopOptions& options);
+
+}  // namespace actformer::sim
