@@ -18,6 +18,8 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts", "lib"))
+import runs  # noqa: E402
 import matplotlib
 
 matplotlib.use("Agg")
@@ -52,7 +54,7 @@ def run_arm(build, out, codec, k, budget, cars, frames):
         args.append(f"--ego-arg=--byte-budget={budget}")
     with open(folder + ".log", "w") as log:
         subprocess.run(args, check=True, stdout=log, stderr=subprocess.STDOUT)
-    s = json.load(open(os.path.join(folder, f"{cars}cars_active", "summary.json")))
+    s = runs.summary(folder, cars)
     return {"arm": name, "codec": codec, "k": k, "budget": budget, "ap50": s["ap50"], "ap70": s["ap70"],
             "n_act": s["n_act_per_frame"], "bytes": s["bytes_per_frame"]["total"],
             "complete": f"{s['frames_complete']}/{s['frames_recorded']}"}

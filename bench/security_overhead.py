@@ -26,6 +26,9 @@ import sys
 
 import dds_capture
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts", "lib"))
+import runs  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -52,8 +55,7 @@ def one_run(a, arm, index, certs):
         dds_capture.stop(capture)
     if os.waitstatus_to_exitcode(status) != 0:
         sys.exit("%s run %d failed; see %s.log" % (arm, index, out))
-    with open(os.path.join(out, "%dcars_active" % a.cars, "summary.json")) as f:
-        summary = json.load(f)
+    summary = runs.summary(out, a.cars)
     frames = summary["frames"]
     return {
         "arm": arm, "ap50": summary["ap50"], "ap70": summary["ap70"], "frames": frames,

@@ -47,7 +47,7 @@ actformer_test(actformer_dds_tests
 # The simulated world: scenarios, kinematics, renderer, world server.
 actformer_test(actformer_sim_tests
   SOURCES sim/scenario_config_test.cc sim/world_test.cc sim/render_test.cc sim/world_server_test.cc sim/evaluation_test.cc
-          sim/fault_schedule_test.cc sim/run_folder_test.cc sim/stage_breakdown_test.cc sim/fit_projection_test.cc sim/start_gate_test.cc
+          sim/fault_schedule_test.cc sim/run_folder_test.cc sim/launch_plan_test.cc sim/stage_breakdown_test.cc sim/fit_projection_test.cc sim/start_gate_test.cc
   LIBS actformer_grading actformer_launcher actformer_world_server
   DEFINES ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>" ACTFORMER_FIT_PROJECTION="$<TARGET_FILE:actformer_fit_projection>"
   DEPENDS actformer_world actformer_fit_projection)
@@ -146,3 +146,9 @@ add_test(NAME Layers.CheckCatchesPlantedViolations
 add_test(NAME Layers.NodeTestsLinkWithoutFastDds COMMAND ${PROJECT_SOURCE_DIR}/tests/layers/no_fast_dds_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(Layers.IncludesFollowTheTable Layers.CheckCatchesPlantedViolations Layers.NodeTestsLinkWithoutFastDds
   PROPERTIES LABELS default TIMEOUT 60)
+
+# The docs' tables name only programs and flags that exist.
+add_test(NAME Readme.TablesNameWhatExists COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-readme ${PROJECT_BINARY_DIR})
+add_test(NAME Readme.CheckCatchesPlantedErrors
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/layers/readme_planted_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(Readme.TablesNameWhatExists Readme.CheckCatchesPlantedErrors PROPERTIES LABELS default TIMEOUT 120)

@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
     auto summary = launcher::observe(spec, g_stop);
     if (g_stop) return 130;
     if (!summary.is_ok()) return fail(summary.status().message(), 1);
+    if (Status s = launcher::add_to_run_index(plan->out, plan->runs.front().folder); !s.is_ok()) return fail(s.message(), 1);
     std::printf("%s", launcher::summary_table({*summary}).c_str());
     return 0;
   }

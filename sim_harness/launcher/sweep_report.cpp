@@ -1,13 +1,15 @@
 #include "sim_harness/launcher/sweep_report.h"
 
-#include "sim_harness/launcher/stage_breakdown.h"
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
+
+#include "common/config/vocabulary.h"
+#include "sim_harness/launcher/run_folder.h"
+#include "sim_harness/launcher/stage_breakdown.h"
 
 namespace actformer::launcher {
 namespace {
@@ -24,25 +26,54 @@ std::string human_bytes(double bytes) {
   return format("%.0f B", bytes);
 }
 
+// The modes in their enum's order (single, all_hit, active, feature_map); unknown ones last.
 int mode_rank(const std::string& mode) {
-  static const std::vector<std::string> order = {"single", "all_hit", "active", "feature_map"};
-  return static_cast<int>(std::find(order.begin(), order.end(), mode) - order.begin());
+  auto parsed = config::parse_run_mode(mode);
+  return parsed.is_ok() ? static_cast<int>(*parsed) : 1000;
+}
+
+}  // namespace
+
+namespace {
+
+Result<nlohmann::json> read_summary(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  nlohmann::json run = nlohmann::json::parse(in, nullptr, false);
+  if (run.is_discarded() || !run.contains("mode") || !run.contains("n_cars")) return Status::io(path.string() + ": not a run summary");
+  return run;
+}
+
+// The folders holding a summary: those runs.json lists, or (folders written
+// before the index) every sub-folder with a summary.json.
+Result<std::vector<std::filesystem::path>> run_folders(const std::string& dir) {
+  std::vector<std::filesystem::path> folders;
+  if (std::filesystem::exists(dir + "/runs.json")) {
+    auto index = read_run_index(dir);
+    if (!index.is_ok()) return index.status();
+    for (const RunFolder& run : *index) {
+      if (!run.eps) folders.push_back(std::filesystem::path(dir) / run_folder_name(run));
+    }
+    return folders;
+  }
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    if (entry.is_directory() && std::filesystem::exists(entry.path() / "summary.json")) folders.push_back(entry.path());
+  }
+  if (error) return Status::io(dir + ": " + error.message());
+  return folders;
 }
 
 }  // namespace
 
 Result<std::vector<nlohmann::json>> read_run_summaries(const std::string& dir) {
-  std::error_code error;
+  auto folders = run_folders(dir);
+  if (!folders.is_ok()) return folders.status();
   std::vector<nlohmann::json> runs;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
-    const std::filesystem::path path = entry.path() / "summary.json";
-    if (!entry.is_directory() || !std::filesystem::exists(path)) continue;
-    std::ifstream in(path);
-    nlohmann::json run = nlohmann::json::parse(in, nullptr, false);
-    if (run.is_discarded() || !run.contains("mode") || !run.contains("n_cars")) return Status::io(path.string() + ": not a run summary");
-    runs.push_back(std::move(run));
+  for (const std::filesystem::path& folder : *folders) {
+    auto run = read_summary(folder / "summary.json");
+    if (!run.is_ok()) return run.status();
+    runs.push_back(std::move(run).value());
   }
-  if (error) return Status::io(dir + ": " + error.message());
   std::sort(runs.begin(), runs.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
     return std::make_pair(a["n_cars"].get<int>(), mode_rank(a["mode"].get<std::string>())) <
            std::make_pair(b["n_cars"].get<int>(), mode_rank(b["mode"].get<std::string>()));
@@ -72,7 +103,7 @@ void write_reports(const std::string& out_dir, const std::vector<nlohmann::json>
   std::filesystem::create_directories(out_dir);
   nlohmann::json top = nlohmann::json::object();
   for (const nlohmann::json& r : runs) {
-    if (r["mode"] == "active") top = r;
+    if (r["mode"] == config::name_of(config::MODE_ACTIVE)) top = r;
   }
   if (top.empty() && !runs.empty()) top = runs.back();
   top["runs"] = runs;
@@ -118,7 +149,7 @@ void write_reports(const std::string& out_dir, const std::vector<nlohmann::json>
     return format("%.3f", r["ap50"].get<double>()) + " / " + format("%.3f", r["ap70"].get<double>());
   });
   md << "\n## Query-camera pairs per frame (cf. the paper's Table 5)\n\n| N_car | N_ori | N_act | P = N_act / N_ori |\n|---|---|---|---|\n";
-  if (const auto active = by_mode.find("active"); active != by_mode.end()) {
+  if (const auto active = by_mode.find(config::name_of(config::MODE_ACTIVE)); active != by_mode.end()) {
     for (const auto& [n, r] : active->second) {
       const double ori = (*r)["n_ori_per_frame"], act = (*r)["n_act_per_frame"];
       md << "| " << n << " | " << format("%.0f", ori) << " | " << format("%.0f", act) << " | "
