@@ -1,7 +1,7 @@
 # The layers every process shares, bottom up (cmake/layers.cmake; the table
 # in docs/ARCHITECTURE.md is this file).
 actformer_layer(actformer_core OWNS common/core
-  SOURCES core/status.cpp core/whole_file.cpp
+  SOURCES core/status.cpp core/whole_file.cpp core/comma_list.cpp
   EXTERNAL spdlog threads)
 actformer_layer(actformer_geometry OWNS common/geometry
   SOURCES geometry/rigid_transform.cpp geometry/pinhole_camera.cpp geometry/bev_grid.cpp geometry/projection.cpp
@@ -59,7 +59,7 @@ endforeach()
 set_source_files_properties(${PROTO_SOURCES} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS -w)
 actformer_layer(actformer_config OWNS common/config "actformer/config/*"
   SOURCES ${PROTO_SOURCES} config/scenario_loader.cpp config/config_file.cpp config/record_io.cpp config/vocabulary.cpp
-  USES actformer_core actformer_geometry EXTERNAL protobuf)
+  USES actformer_core actformer_geometry EXTERNAL protobuf CLI11)
 target_include_directories(actformer_config SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 actformer_layer(actformer_features OWNS common/features

@@ -1,22 +1,12 @@
 #include "ego/ego_flags.h"
 
 #include "common/codec/codec_names.h"
+#include "common/config/name_check.h"
 #include "common/config/vocabulary.h"
 #include "common/selection/selector_weights.h"
 
 namespace actformer::ego {
 namespace {
-
-// A CLI11 check that a name parses with `parse`.
-template <class Parse>
-CLI::Validator name_check(Parse parse) {
-  return CLI::Validator(
-      [parse](std::string& value) {
-        auto parsed = parse(value);
-        return parsed.is_ok() ? std::string() : parsed.status().message();
-      },
-      "NAME");
-}
 
 Result<std::size_t> parse_byte_count(const std::string& text) {
   try {
@@ -73,10 +63,10 @@ void add_ego_flags(CLI::App& app, EgoFlags& flags) {
   EgoOptions& o = flags.options;
   app.add_option("--model", flags.model_path, "feature model of the ego's own features (default: built-in model)");
   app.add_option("--partner-model", flags.partner_model_paths, "a further feature model partners may advertise (repeatable)");
-  app.add_option("--mode", flags.mode, config::run_mode_names())->check(name_check(config::parse_run_mode));
+  app.add_option("--mode", flags.mode, config::run_mode_names())->check(config::name_check(config::parse_run_mode));
   app.add_option("--eps", flags.eps, "selection threshold on I (default: the selector's own)")->check(CLI::Range(1e-6, 0.999999));
   app.add_option("--codec", flags.codec, codec::codec_names() + " (projected: the feature model's k-channel projection)")
-      ->check(name_check(codec::parse_codec));
+      ->check(config::name_check(codec::parse_codec));
   app.add_option("--reliable-range-m", o.reliable_range_m, "geometric prior: the ego trusts its own view up to this range");
   app.add_option("--max-cameras-per-cell", flags.max_cameras_per_cell,
                  "active: ask at most this many partner cameras per cell (default: 3 learned, 2 prior)")
@@ -87,9 +77,9 @@ void add_ego_flags(CLI::App& app, EgoFlags& flags) {
   app.add_option("--fusion-range-m", o.fusion.confident_range_m, "evidence_mean: range at which a sample counts half (<= 0: off)");
   app.add_option("--byte-budget", flags.byte_budget,
                  "active: bytes each partner's response may cost per frame, or 'auto' to derive it from the link and the frame deadline")
-      ->check(name_check([](const std::string& v) { return v == "auto" ? Result<std::size_t>(0) : parse_byte_count(v); }));
+      ->check(config::name_check([](const std::string& v) { return v == "auto" ? Result<std::size_t>(0) : parse_byte_count(v); }));
   app.add_option("--selector", flags.selector, "active: learned (the selection head) or prior (the geometric prior)")
-      ->check(name_check(config::parse_selector_kind));
+      ->check(config::name_check(config::parse_selector_kind));
   app.add_option("--selector-weights", flags.weights_path, "learned: SelectorWeights (binary Protobuf) instead of the shipped ones");
   app.add_option("--pose-deadline-ms", o.pose_deadline_ms, "wait this long for partners' poses");
   app.add_option("--max-partner-age-ms", o.max_partner_age_ms,

@@ -9,24 +9,17 @@
 #include <sstream>
 
 #include "common/codec/codec_names.h"
+#include "common/config/name_check.h"
+#include "common/core/comma_list.h"
 #include "common/config/vocabulary.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 
 namespace actformer::launcher {
 namespace {
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream stream(text);
-  for (std::string part; std::getline(stream, part, ',');) {
-    if (!part.empty()) parts.push_back(part);
-  }
-  return parts;
-}
-
 Result<std::vector<config::RunMode>> parse_modes(const std::string& text) {
   std::vector<config::RunMode> modes;
-  for (const std::string& name : split(text)) {
+  for (const std::string& name : split_comma_list(text)) {
     auto mode = config::parse_run_mode(name);
     if (!mode.is_ok()) return mode.status();
     modes.push_back(*mode);
@@ -39,7 +32,7 @@ Result<std::vector<config::RunMode>> parse_modes(const std::string& text) {
 template <class T>
 Result<std::vector<T>> parse_numbers(const std::string& text, bool (*valid)(T), const char* what) {
   std::vector<T> values;
-  for (const std::string& item : split(text)) {
+  for (const std::string& item : split_comma_list(text)) {
     std::istringstream in(item);
     T value{};
     if (!(in >> value) || !in.eof() || !valid(value)) return Status::invalid_argument(std::string(what) + ", got '" + item + "'");
@@ -49,17 +42,6 @@ Result<std::vector<T>> parse_numbers(const std::string& text, bool (*valid)(T), 
 }
 bool valid_cars(int n) { return n >= 1 && n <= 64; }
 bool valid_eps(double e) { return e > 0 && e < 1; }
-
-// A CLI11 check that `parse` accepts the value.
-template <class Parse>
-CLI::Validator check_with(Parse parse) {
-  return CLI::Validator(
-      [parse](std::string& value) {
-        auto parsed = parse(value);
-        return parsed.is_ok() ? std::string() : parsed.status().message();
-      },
-      "LIST");
-}
 
 std::string timestamp() {
   char buffer[32];
@@ -146,7 +128,7 @@ void add_launch_flags(CLI::App& app, LaunchFlags& f) {
   f.scenario = sim::kDefaultScenario;
   app.add_option("--scenario", f.scenario, "built-in name or .pbtxt path")->envname("ACTFORMER_SCENARIO");
   app.add_option("--modes", f.modes, "comma-separated: " + config::run_mode_names())
-      ->check(check_with(parse_modes))->envname("ACTFORMER_MODES");
+      ->check(config::name_check(parse_modes))->envname("ACTFORMER_MODES");
   app.add_option("--cars", f.cars, "connected vehicles, ego included (default: the scenario's)")->check(CLI::Range(1, 64))->envname("ACTFORMER_CARS");
   app.add_option("--frames", f.frames, "frames per run")->check(CLI::Range(1, 1000000))->envname("ACTFORMER_FRAMES");
   app.add_option("--out", f.out, "run folder (default: runs/<timestamp>)")->envname("ACTFORMER_OUT");
@@ -161,7 +143,7 @@ void add_launch_flags(CLI::App& app, LaunchFlags& f) {
   app.add_option("--eps", f.eps, "selection threshold (default: the selector's own: trained with the weights, or 0.01)")->check(CLI::Range(0.0, 0.999999));
   app.add_option("--seed", f.seed, "the world's seed (default: the scenario's)")->envname("ACTFORMER_SEED");
   app.add_option("--codec", f.codec, codec::codec_names() + " (projected needs a feature model with a projection: --child-arg/--ego-arg --model)")
-      ->check(check_with(codec::parse_codec));
+      ->check(config::name_check(codec::parse_codec));
   app.add_option("--ego-arg", f.ego_args, "an extra argument for actformer_ego (repeatable), e.g. --ego-arg=--reliable-range-m=20");
   app.add_option("--agent-arg", f.agent_args, "an extra argument for every actformer_agent (repeatable), e.g. --agent-arg=--pose-noise-m=0.4");
   app.add_option("--child-arg", f.child_args, "NAME=ARG: an extra argument for one child, e.g. --child-arg agent_2=--answer-delay-frames=2");
@@ -175,9 +157,9 @@ void add_launch_flags(CLI::App& app, LaunchFlags& f) {
   app.add_option("--security", f.security_dir,
                  "DDS-Security for every process with this folder of scripts/make-certs (default: $ACTFORMER_SECURITY; implies udp)");
   app.add_option("--sweep-cars", f.sweep_cars, "run every mode for each of these car counts, write sweep.csv and tables.md")
-      ->check(check_with([](const std::string& v) { return parse_numbers<int>(v, valid_cars, "car counts must be 1..64"); }));
+      ->check(config::name_check([](const std::string& v) { return parse_numbers<int>(v, valid_cars, "car counts must be 1..64"); }));
   app.add_option("--sweep-eps", f.sweep_eps, "also run active mode for each of these eps (at --cars), write eps_sweep.csv")
-      ->check(check_with([](const std::string& v) { return parse_numbers<double>(v, valid_eps, "eps must be in (0, 1)"); }));
+      ->check(config::name_check([](const std::string& v) { return parse_numbers<double>(v, valid_eps, "eps must be in (0, 1)"); }));
   app.add_option("--sweep-scenario", f.sweep_scenario, "scenario for sweep points above the main scenario's spawns (default: scale)");
 }
 

@@ -14,6 +14,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "common/pubsub/dds/peer_identity.h"
 #include "tests/support/make_certs.h"
 
@@ -60,15 +62,22 @@ GuidPrefixBytes full_prefix(const std::array<uint8_t, 6>& head) {
   return prefix;
 }
 
+// A security folder of this test process's own (ctest runs the cases in
+// parallel processes), made once per process.
 class PeerIdentityTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = ::testing::TempDir() + "/peer_identity_certs";
-    ASSERT_TRUE(testing::make_certs(dir_, "--agents 2")) << "see " << dir_ << ".log";
+  void SetUp() override {
+    if (dir_.empty()) {
+      dir_ = ::testing::TempDir() + "/peer_identity_certs_" + std::to_string(getpid());
+      made_ = testing::make_certs(dir_, "--agents 2");
+    }
+    ASSERT_TRUE(made_) << "scripts/make-certs failed: see " << dir_ << ".log";
   }
   static std::string dir_;
+  static bool made_;
 };
 std::string PeerIdentityTest::dir_;
+bool PeerIdentityTest::made_ = false;
 
 TEST_F(PeerIdentityTest, PrefixesEqualTheHashOfEachRealCertificatesSubject) {
   auto identity = PeerIdentity::from_certificate(dir_ + "/agent_1.pem");

@@ -70,6 +70,21 @@ TEST(EndToEnd, ThreeCarsAllModesOverDds) {
 }
 
 // SIGINT on the launcher stops every child it started: none is left running.
+// A bad name is refused when the command line is parsed: before the
+// active run would start (it used to run whole, then the ego refused 'bogus').
+TEST(EndToEnd, ABadModeIsRefusedBeforeAnyProcessStarts) {
+  const std::string out = ::testing::TempDir() + "/e2e_bogus";
+  std::filesystem::remove_all(out);
+  const std::string log = ::testing::TempDir() + "/e2e_bogus.log";
+  auto launch = process::ChildProcess::spawn({ACTFORMER_LAUNCH, "--modes", "active,bogus", "--out", out}, log);
+  ASSERT_TRUE(launch.is_ok());
+  EXPECT_NE(launch->wait_for(std::chrono::seconds(30)), 0);
+  EXPECT_FALSE(std::filesystem::exists(out)) << "a run started";
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("got 'bogus'"), std::string::npos) << text;
+}
+
 TEST(EndToEnd, InterruptStopsEveryChild) {
   const std::string out = ::testing::TempDir() + "/e2e_interrupt";
   std::filesystem::remove_all(out);

@@ -4,6 +4,7 @@
 // most the pose deadline plus that; garbage is rejected by reason and the
 // frame still completes.
 
+#include "ego/ego_run.h"
 #include "tests/ego/ego_protocol_fixture.h"
 
 namespace actformer::ego {
@@ -192,6 +193,13 @@ TEST_F(EgoProtocol, ForgedFarFuturePosesDoNotSilenceAPartner) {
   }
   hub_->drain();
   EXPECT_EQ(ego_->counters().pose_rejections.at("pose_out_of_window"), 8u);
+  // The stats keep per-pose rejections apart from per-frame outcomes, and
+  // (for one release) the old merged key.
+  const nlohmann::json stats = ego_stats(*ego_);
+  EXPECT_EQ(stats["pose_rejections"]["pose_out_of_window"], 8u);
+  EXPECT_FALSE(stats["frame_outcomes"].contains("pose_out_of_window"));
+  EXPECT_EQ(stats["partner_outcomes"]["pose_out_of_window"], 8u);
+  for (const auto& [label, count] : stats["frame_outcomes"].items()) EXPECT_EQ(stats["partner_outcomes"][label], count) << label;
   for (int f = 0; f < 5; ++f) {
     run_frame();
     EXPECT_EQ(outcome_of(1), "ok") << "frame " << f << " after the forgery";

@@ -157,15 +157,15 @@ TEST(HostilePeer, AgentAndEgoSurviveEveryMalformedKindAndHonestFramesComplete) {
   EXPECT_GT(frames, 20);
   // Every partner of every honest frame answered, unless the selection kept
   // no pair worth asking it ("not_asked": the learned head may ask nothing).
-  const int answered = stats["partner_outcomes"].value("ok", 0), not_asked = stats["partner_outcomes"].value("not_asked", 0);
+  const int answered = stats["frame_outcomes"].value("ok", 0), not_asked = stats["frame_outcomes"].value("not_asked", 0);
   EXPECT_EQ(answered + not_asked, 2 * frames) << stats.dump();
   EXPECT_GE(answered, frames) << stats.dump();
   EXPECT_EQ(stats["handler_exceptions"], 0);
   EXPECT_EQ(stats["callback_exceptions"], 0);
   // The ego recorded why it refused what it refused.
   // (AgentPose is keep-last 1 per agent: a burst for one agent may arrive as its last sample only.)
-  EXPECT_GE(stats["partner_outcomes"].value("pose_out_of_window", 0), 3) << stats.dump();
-  EXPECT_GE(stats["partner_outcomes"].value("bad_pose", 0), 3) << stats.dump();
+  EXPECT_GE(stats["pose_rejections"].value("pose_out_of_window", 0), 3) << stats.dump();
+  EXPECT_GE(stats["pose_rejections"].value("bad_pose", 0), 3) << stats.dump();
   EXPECT_GE(stats["bad_world_states"].get<int>(), 3) << stats.dump();
   EXPECT_GE(stats["stray_responses"].get<int>() + stats["forged_samples"].get<int>(), 1);
   EXPECT_GE(stats["forged_samples"].get<int>(), 3) << "poses of agents other than 1 were not dropped as forged";

@@ -1,5 +1,7 @@
 #include "common/pubsub/dds/transport_config.h"
 
+#include "common/core/comma_list.h"
+
 #include <arpa/inet.h>
 #include <unistd.h>
 
@@ -9,15 +11,6 @@
 
 namespace actformer::pubsub {
 namespace {
-
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream stream(text);
-  for (std::string part; std::getline(stream, part, ',');) {
-    if (!part.empty()) parts.push_back(part);
-  }
-  return parts;
-}
 
 bool is_ipv4(const std::string& text) {
   in_addr addr{};
@@ -109,8 +102,8 @@ Result<TransportConfig> TransportConfig::from_env() {
     config.shm_segment_bytes = *parsed << 20;
     config.shm_max_message_bytes = std::min(config.shm_max_message_bytes, config.shm_segment_bytes / 4);
   }
-  if (const char* peers = std::getenv("ACTFORMER_PEERS")) config.initial_peers = split_commas(peers);
-  if (const char* interfaces = std::getenv("ACTFORMER_INTERFACES")) config.interfaces = split_commas(interfaces);
+  if (const char* peers = std::getenv("ACTFORMER_PEERS")) config.initial_peers = split_comma_list(peers);
+  if (const char* interfaces = std::getenv("ACTFORMER_INTERFACES")) config.interfaces = split_comma_list(interfaces);
   if (const char* server = std::getenv("ACTFORMER_DISCOVERY_SERVER")) config.discovery_server = server;
   if (const char* security = std::getenv("ACTFORMER_SECURITY")) config.security_dir = security;
   if (const char* rate = std::getenv("ACTFORMER_RATE_LIMIT_MBPS")) {

@@ -1,0 +1,12 @@
+#pragma once
+// "a,b,,c" as {"a", "b", "c"}: the comma-separated lists of command lines
+// and the environment (empty items dropped).
+
+#include <string>
+#include <vector>
+
+namespace actformer {
+
+std::vector<std::string> split_comma_list(const std::string& text);
+
+}  // namespace actformer
