@@ -23,7 +23,7 @@ actformer_fuzzer(support_pixels LIBS actformer_sampling)
 actformer_fuzzer(query_request LIBS actformer_agent actformer_ego actformer_pubsub_inproc)
 actformer_fuzzer(feature_response LIBS actformer_ego)
 actformer_fuzzer(agent_pose LIBS actformer_ego actformer_pubsub_inproc)
-actformer_fuzzer(world_state LIBS actformer_sim_sensors actformer_scenarios actformer_ego)
+actformer_fuzzer(world_state LIBS actformer_sim_sensors actformer_scenarios actformer_ego actformer_pubsub_inproc)
 actformer_fuzzer(node_ready LIBS actformer_world_server)
 actformer_fuzzer(scenario_text LIBS actformer_config)
 
