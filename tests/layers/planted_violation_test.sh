@@ -10,11 +10,9 @@ cp -r "$root/common" "$root/agent" "$root/ego" "$root/sim_harness" "$root/traini
 echo '#include "common/pubsub/dds/dds_bus.h"' >>"$work/ego/pose_table.cpp"
 echo '#include <fastdds/dds/core/Entity.hpp>' >>"$work/agent/request_server.h"
 sed -i 's/^| `actformer_sampling` | `common\/sampling` | `geometry` |/| `actformer_sampling` | `common\/sampling` | `core` |/' "$work/docs/ARCHITECTURE.md"
-if output="$("$root/scripts/check-layers" "$build" "$work")"; then
-  echo "the check passed on planted violations:"; echo "$output"; exit 1
-fi
-echo "$output"
-grep -q '^ego/pose_table.cpp:[0-9]*: includes common/pubsub/dds/dds_bus.h (actformer_pubsub_dds), which actformer_ego may not use$' <<<"$output"
-grep -q '^agent/request_server.h:[0-9]*: includes <fastdds/dds/core/Entity.hpp> (fastrtps), which actformer_agent may not use$' <<<"$output"
-grep -q '^docs/ARCHITECTURE.md: actformer_sampling may use geometry in the build, core in the table$' <<<"$output"
-[[ "$(grep -c 'may not use\|in the table' <<<"$output")" == 3 ]]
+source "$root/tests/layers/expect_problems.sh"
+expect_problems \
+  'ego/pose_table.cpp:[0-9]*: includes common/pubsub/dds/dds_bus.h (actformer_pubsub_dds), which actformer_ego may not use' \
+  'agent/request_server.h:[0-9]*: includes <fastdds/dds/core/Entity.hpp> (fastrtps), which actformer_agent may not use' \
+  'docs/ARCHITECTURE.md: actformer_sampling may use geometry in the build, core in the table' \
+  -- "$root/scripts/check-layers" "$build" "$work"

@@ -15,11 +15,9 @@ cat >>"$work/README.md" <<'MD'
 | `build/sim_harness/actformer_teleport` | beams cars |
 | run | `actformer_launch --ego-arg=--fusion-rangez=3` |
 MD
-if output="$("$root/scripts/check-readme" "$build" "$work")"; then
-  echo "the check passed on planted errors:"; echo "$output"; exit 1
-fi
-echo "$output"
-grep -q 'README.md:[0-9]*: --sweep-carz is not a flag of actformer_launch$' <<<"$output"
-grep -q 'README.md:[0-9]*: names actformer_teleport, which the build does not make$' <<<"$output"
-grep -q 'README.md:[0-9]*: --fusion-rangez is not a flag of actformer_ego$' <<<"$output"
-[[ "$(grep -c ': ' <<<"$output")" == 3 ]]
+source "$root/tests/layers/expect_problems.sh"
+expect_problems \
+  'README.md:[0-9]*: --sweep-carz is not a flag of actformer_launch' \
+  'README.md:[0-9]*: names actformer_teleport, which the build does not make' \
+  'README.md:[0-9]*: --fusion-rangez is not a flag of actformer_ego' \
+  -- "$root/scripts/check-readme" "$build" "$work"
