@@ -36,6 +36,9 @@ set(ACTFORMER_WARNINGS -Wall -Wextra)
 # libtorch, for the selection head's trainer (optional: without it the
 # trainer and its tests are not built).
 find_package(Torch QUIET)
+# ONNX's protobuf classes, for writing the trained image backbone as ONNX
+# from C++ (training/onnx_export.h; optional like libtorch).
+find_package(ONNX QUIET)
 
 # Layers, bottom up: common/ (incl. vehicle/), the nodes (agent/, ego/), and
 # sim_harness/ on top, wiring the simulator into the nodes. Every library is

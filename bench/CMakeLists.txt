@@ -9,6 +9,11 @@ add_executable(bench_render render_bench.cc)
 target_compile_options(bench_render PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(bench_render PRIVATE actformer_sim_sensors actformer_scenarios benchmark::benchmark)
 
+# The shipped ONNX backbone (OpenCV dnn) against the simulated one, per camera, one core.
+add_executable(bench_backbone backbone_bench.cc)
+target_compile_options(bench_backbone PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(bench_backbone PRIVATE actformer_vehicle actformer_sim_sensors actformer_scenarios benchmark::benchmark)
+
 add_executable(bench_request_serving request_serving_bench.cc)
 target_compile_options(bench_request_serving PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(bench_request_serving PRIVATE actformer_agent actformer_features benchmark::benchmark)

@@ -1,15 +1,16 @@
 #!/usr/bin/python3
 """AP against bytes per frame at 5 cars (active, lockstep): codecs (fp16,
-int8, the projected codec at k = 4, 8, 16) and per-partner byte budgets.
+int8, the projected codec at k = 4, 8, 16, 32) and per-partner byte budgets.
 Fits the projections with actformer_fit_projection first (seeded: the same
 scenario and flags give the same model). Writes curve.csv, curve.md and
 curve.png into OUT. Uses Debian's python3-matplotlib.
 
   /usr/bin/python3 bench/bandwidth_curve.py build runs/bandwidth-curve [--cars 5] [--frames 20]
 
-The simulated features are rank 16 by construction (a fixed 256 x 16
-embedding of semantic channels), so the projected codec at k = 16 is
-lossless for them; k = 4 and 8 are not, and show what a lower rank costs.
+The features are the shipped network's (32 channels; the default
+backbone): k = 32 keeps all of them (a rotation), lower k is a real
+trade-off. (The simulated backbone's features are rank 16 by construction,
+so for them k = 16 was lossless.)
 """
 import argparse
 import csv
@@ -26,11 +27,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 UNLIMITED = 0
-ARMS = [("fp16", 0, b) for b in (UNLIMITED, 400_000, 200_000, 100_000, 50_000)] + \
-       [("int8", 0, b) for b in (UNLIMITED, 200_000, 100_000)] + \
-       [("projected", 16, b) for b in (UNLIMITED, 100_000, 50_000, 25_000)] + \
+ARMS = [("fp16", 0, b) for b in (UNLIMITED, 100_000, 50_000)] + \
+       [("int8", 0, b) for b in (UNLIMITED,)] + \
+       [("projected", 32, UNLIMITED)] + \
+       [("projected", 16, UNLIMITED)] + \
        [("projected", 8, b) for b in (UNLIMITED, 25_000)] + \
-       [("projected", 4, b) for b in (UNLIMITED, 25_000)]
+       [("projected", 4, UNLIMITED)]
 
 
 def fit(build, out, k):

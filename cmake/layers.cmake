@@ -26,6 +26,8 @@ set(ACTFORMER_EXTERNAL_threads Threads::Threads)
 set(ACTFORMER_EXTERNAL_zlib ZLIB::ZLIB)
 set(ACTFORMER_EXTERNAL_openssl OpenSSL::Crypto)
 set(ACTFORMER_EXTERNAL_torch "${TORCH_LIBRARIES}")
+# ONNX's protobuf classes (libonnx-dev; the target brings ONNX_ML and ONNX_NAMESPACE=onnx).
+set(ACTFORMER_EXTERNAL_onnx onnx_proto)
 
 function(_actformer_externals out)
   set(libs "")

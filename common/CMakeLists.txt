@@ -63,27 +63,38 @@ actformer_layer(actformer_config OWNS common/config "actformer/config/*"
 target_include_directories(actformer_config SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 actformer_layer(actformer_features OWNS common/features
-  SOURCES features/feature_model.cpp
+  SOURCES features/feature_model.cpp features/projection_fit.cpp
   USES actformer_config actformer_core EXTERNAL Eigen)
 
-# The shipped selection-head weights (models/selector.pb), embedded.
-set(SHIPPED_WEIGHTS ${PROJECT_SOURCE_DIR}/models/selector.pb)
-set(SHIPPED_WEIGHTS_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/shipped_selector_data.cpp)
-add_custom_command(
-  OUTPUT ${SHIPPED_WEIGHTS_CPP}
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${SHIPPED_WEIGHTS} -DOUTPUT=${SHIPPED_WEIGHTS_CPP}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/selection/embed_weights.cmake
-  DEPENDS ${SHIPPED_WEIGHTS} ${CMAKE_CURRENT_SOURCE_DIR}/selection/embed_weights.cmake
-  COMMENT "embedding the shipped selector weights"
-  VERBATIM)
-set_source_files_properties(${SHIPPED_WEIGHTS_CPP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# Shipped files (models/), embedded: embed_bytes(OUT_VAR INPUT NAMESPACE FUNCTION)
+# defines `const std::string& NAMESPACE::FUNCTION()` in a generated source.
+function(embed_bytes out_var input namespace function)
+  set(cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/${function}.cpp)
+  add_custom_command(
+    OUTPUT ${cpp}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${input} -DOUTPUT=${cpp} -DNAMESPACE=${namespace} -DFUNCTION=${function}
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed_bytes.cmake
+    DEPENDS ${input} ${PROJECT_SOURCE_DIR}/cmake/embed_bytes.cmake
+    COMMENT "embedding ${input}"
+    VERBATIM)
+  set_source_files_properties(${cpp} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  set(${out_var} ${cpp} PARENT_SCOPE)
+endfunction()
+
+# The shipped selection-head weights (models/selector.pb).
+embed_bytes(SHIPPED_WEIGHTS_CPP ${PROJECT_SOURCE_DIR}/models/selector.pb actformer::selection shipped_selector_bytes)
 actformer_layer(actformer_selection OWNS common/selection
   SOURCES selection/active_mlp.cpp selection/selector_weights.cpp ${SHIPPED_WEIGHTS_CPP}
   USES actformer_config actformer_core EXTERNAL Eigen)
 
 # The vehicle seam both nodes use: feature frames, the frame ring, sensor
 # sources, backbones on camera images (ONNX through OpenCV's dnn).
+# The shipped image backbone (models/backbone.onnx and its feature model
+# models/backbone.pbtxt, from scripts/train-backbone).
+embed_bytes(SHIPPED_NETWORK_CPP ${PROJECT_SOURCE_DIR}/models/backbone.onnx actformer::vehicle shipped_network_onnx)
+embed_bytes(SHIPPED_NETWORK_MODEL_CPP ${PROJECT_SOURCE_DIR}/models/backbone.pbtxt actformer::vehicle shipped_network_model)
 actformer_layer(actformer_vehicle OWNS common/vehicle
   SOURCES vehicle/camera_features.cpp vehicle/frame_ring.cpp vehicle/backbone_sensor_source.cpp
-          vehicle/faulty_sensor_source.cpp vehicle/onnx_backbone.cpp
-  USES actformer_core actformer_geometry actformer_sampling EXTERNAL OpenCV)
+          vehicle/faulty_sensor_source.cpp vehicle/onnx_backbone.cpp vehicle/shipped_network.cpp vehicle/backbone_choice.cpp
+          ${SHIPPED_NETWORK_CPP} ${SHIPPED_NETWORK_MODEL_CPP}
+  USES actformer_core actformer_geometry actformer_sampling actformer_features actformer_config EXTERNAL OpenCV)

@@ -28,7 +28,7 @@ std::optional<CameraSamples> sample_camera(const geometry::BevGridSpec& grid, co
     sampler->sample(points.points[p].x(), points.points[p].y(), semantic ? out_point : point.data());
     if (!semantic) {
       Eigen::Map<Eigen::VectorXf>(out_point, features::kSemanticChannels) =
-          model.embedding->transpose() * Eigen::Map<const Eigen::VectorXf>(point.data(), cam.map.channels);
+          model.basis->transpose() * Eigen::Map<const Eigen::VectorXf>(point.data(), cam.map.channels);
     }
   }
   return samples;

@@ -4,6 +4,7 @@
 #include "common/config/name_check.h"
 #include "common/config/vocabulary.h"
 #include "common/selection/selector_weights.h"
+#include "common/vehicle/backbone_choice.h"
 
 namespace actformer::ego {
 namespace {
@@ -45,10 +46,11 @@ Result<SelectorOptions> resolve_selector(const EgoFlags& flags) {
   return selector;
 }
 
-Status load_models(const EgoFlags& flags, EgoOptions& options) {
-  auto model = features::load_feature_model(flags.model_path);
-  if (!model.is_ok()) return Status::invalid_argument("--model: " + model.status().message());
+Status load_models(const EgoFlags& flags, config::BackboneKind own_backbone, EgoOptions& options) {
+  auto model = vehicle::feature_model_for(own_backbone, flags.model_path);
+  if (!model.is_ok()) return model.status();
   options.model = std::move(model).value();
+  options.partner_models = vehicle::built_in_models();
   for (const std::string& path : flags.partner_model_paths) {
     auto partner = features::load_feature_model(path);
     if (!partner.is_ok()) return Status::invalid_argument("--partner-model: " + partner.status().message());
@@ -61,8 +63,8 @@ Status load_models(const EgoFlags& flags, EgoOptions& options) {
 
 void add_ego_flags(CLI::App& app, EgoFlags& flags) {
   EgoOptions& o = flags.options;
-  app.add_option("--model", flags.model_path, "feature model of the ego's own features (default: built-in model)");
-  app.add_option("--partner-model", flags.partner_model_paths, "a further feature model partners may advertise (repeatable)");
+  app.add_option("--model", flags.model_path, "feature model of the ego's own features (default: its backbone's)");
+  app.add_option("--partner-model", flags.partner_model_paths, "a further feature model partners may advertise (repeatable; the shipped network's and the simulated one are known)");
   app.add_option("--mode", flags.mode, config::run_mode_names())->check(config::name_check(config::parse_run_mode));
   app.add_option("--eps", flags.eps, "selection threshold on I (default: the selector's own)")->check(CLI::Range(1e-6, 0.999999));
   app.add_option("--codec", flags.codec, codec::codec_names() + " (projected: the feature model's k-channel projection)")
@@ -88,7 +90,7 @@ void add_ego_flags(CLI::App& app, EgoFlags& flags) {
   app.add_option("--frame-deadline-ms", o.frame_deadline_ms, "wait this long for responses after the requests");
 }
 
-Result<EgoOptions> resolve_ego_options(const EgoFlags& flags) {
+Result<EgoOptions> resolve_ego_options(const EgoFlags& flags, config::BackboneKind own_backbone) {
   EgoOptions options = flags.options;
   auto mode = config::parse_run_mode(flags.mode);
   auto codec = codec::parse_codec(flags.codec);
@@ -102,10 +104,10 @@ Result<EgoOptions> resolve_ego_options(const EgoFlags& flags) {
   options.budget = *budget;
   options.selector = std::move(selector).value();
   options.fusion.rule = flags.fusion == "sum" ? FusionRule::kSum : FusionRule::kEvidenceMean;
-  if (Status s = load_models(flags, options); !s.is_ok()) return s;
+  if (Status s = load_models(flags, own_backbone, options); !s.is_ok()) return s;
   // The selector's settings follow from the weights and the model: checked
   // here, so a bad combination fails before the process joins the domain.
-  auto choice = choose_selector(options.selector, options.model.channels());
+  auto choice = choose_selector(options.selector, static_cast<int>(query_embedding().rows()));
   if (!choice.is_ok()) return choice.status();
   options.selector.head = choice->head;
   options.selector.eps = choice->eps;

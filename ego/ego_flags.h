@@ -12,12 +12,13 @@
 #include <CLI/CLI.hpp>
 
 #include "common/core/status.h"
+#include "common/config/vocabulary.h"
 #include "ego/ego_node.h"
 
 namespace actformer::ego {
 
 struct EgoFlags {
-  std::string model_path;                       // the ego's own feature model (default: built-in)
+  std::string model_path;                       // the ego's own feature model (default: its backbone's)
   std::vector<std::string> partner_model_paths; // further models partners may advertise
   std::string mode = "active";
   std::string codec = "fp16";
@@ -36,6 +37,7 @@ void add_ego_flags(CLI::App& app, EgoFlags& flags);
 // The node's options: names to values, models and weights loaded, the
 // selector resolved (its eps and cameras per cell, checked against the
 // model). Errors name the flag.
-Result<EgoOptions> resolve_ego_options(const EgoFlags& flags);
+// `own_backbone` chooses the default of --model (vehicle::feature_model_for).
+Result<EgoOptions> resolve_ego_options(const EgoFlags& flags, config::BackboneKind own_backbone = config::kDefaultBackbone);
 
 }  // namespace actformer::ego

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/config/vocabulary.h"
 #include "common/core/whole_file.h"
 #include "common/pubsub/dds/dds_node.h"
 #include "common/pubsub/messages.h"
@@ -47,7 +48,9 @@ int main(int argc, char** argv) {
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
 
-  auto options = ego::resolve_ego_options(flags);
+  auto backbone = config::parse_backbone_kind(vehicle_flags.backbone);
+  if (!backbone.is_ok()) return refuse(backbone.status());
+  auto options = ego::resolve_ego_options(flags, *backbone);
   if (!options.is_ok()) return refuse(options.status());
   auto vehicle = sim::simulated_vehicle(vehicle_flags, options->ego_id, &options->model);
   if (!vehicle.is_ok()) return refuse(vehicle.status());

@@ -33,7 +33,7 @@ EgoNode::EgoNode(pubsub::Bus& bus, EgoOptions options, SelectorChoice selector, 
       budget_(options_.budget, options_.frame_deadline_ms) {
   if (!options_.now_ns) options_.now_ns = steady_now;
   if (!options_.dispatch) options_.dispatch = [](std::function<void()> f) { f(); };
-  if (selector_.head) query_terms_.emplace(*selector_.head, options_.grid, *options_.model.embedding);
+  if (selector_.head) query_terms_.emplace(*selector_.head, options_.grid, query_embedding());
 }
 
 EgoNode::~EgoNode() = default;
@@ -44,12 +44,12 @@ Result<std::unique_ptr<EgoNode>> EgoNode::create(pubsub::Bus& bus, EgoOptions op
     return Status::invalid_argument("the ego cannot be its own partner");
   }
   if (Status s = options.grid.validate(); !s.is_ok()) return s;
-  if (!options.model.embedding) return Status::invalid_argument("the ego needs a feature model");
+  if (!options.model.basis) return Status::invalid_argument("the ego needs a feature model");
   if (!sensors) return Status::invalid_argument("the ego needs a sensor source");
   if (options.codec == msg::CODEC_PROJECTED && !options.model.projection) {
     return Status::invalid_argument("codec projected: the feature model '" + options.model.name() + "' has no projection (actformer_fit_projection makes one)");
   }
-  auto selector = choose_selector(options.selector, options.model.channels());
+  auto selector = choose_selector(options.selector, static_cast<int>(query_embedding().rows()));
   if (!selector.is_ok()) return selector.status();
   std::unique_ptr<EgoNode> node(new EgoNode(bus, std::move(options), std::move(selector).value(), std::move(sensors)));
   if (Status s = node->open(); !s.is_ok()) return s;

@@ -25,11 +25,11 @@ std::vector<float> to_semantic(const Eigen::MatrixXf& basis, const std::vector<f
   return semantic;
 }
 
-// The basis of one wire vector in semantic channels: E for the served
-// channels, P E for the projected codec's k (the reconstruction P^T y is
+// The basis of one wire vector in semantic channels: B for the served
+// channels, P B for the projected codec's k (the reconstruction P^T y is
 // never formed). Null: the model cannot decode the codec.
 const Eigen::MatrixXf* semantic_basis(msg::FeatureCodec codec, const features::FeatureModel& model) {
-  return codec == msg::CODEC_PROJECTED ? model.projected_embedding.get() : model.embedding.get();
+  return codec == msg::CODEC_PROJECTED ? model.projected_basis.get() : model.basis.get();
 }
 
 const CameraSelection* selection_for(const FrameState& f, const PendingRequest& pending, uint32_t agent, uint32_t camera) {

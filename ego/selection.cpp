@@ -3,6 +3,7 @@
 #include <bit>
 #include <cmath>
 
+#include "common/features/feature_model.h"
 #include "common/features/semantic_layout.h"
 #include "common/sampling/bilinear_sampler.h"
 #include "ego/psa_fusion.h"
@@ -94,6 +95,11 @@ Eigen::MatrixXf bev_positional_encoding(const geometry::BevGridSpec& grid, Eigen
     }
   }
   return pos;
+}
+
+const Eigen::MatrixXf& query_embedding() {
+  static const Eigen::MatrixXf embedding = features::generated_embedding(256, 7);
+  return embedding;
 }
 
 Eigen::MatrixXf query_features(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& own,

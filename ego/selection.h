@@ -91,9 +91,15 @@ class MlpSelector final : public Selector {
   float threshold_;
 };
 
+// The embedding of the ego's BEV queries (256 x kSemanticChannels, the
+// default simulated model's: features::generated_embedding(256, 7)). It is
+// the ego's own, fixed whatever backbone it or its partners run, because
+// the selection head was trained on it.
+const Eigen::MatrixXf& query_embedding();
+
 // The ego's query features for the MLP selector (query_dim x cells): its own
-// BEV state after its own cameras (the fused semantic cell, embedded with the
-// feature model's embedding) plus a sinusoidal positional encoding of the
+// BEV state after its own cameras (the fused semantic cell, embedded with
+// query_embedding()) plus a sinusoidal positional encoding of the
 // cell centre, as the reference's `query + bev_pos`.
 Eigen::MatrixXf query_features(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& own,
                                const Eigen::MatrixXf& embedding);

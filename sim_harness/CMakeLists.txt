@@ -20,7 +20,8 @@ actformer_layer(actformer_sim_world OWNS sim_harness/world
   SOURCES world/polyline.cpp world/town.cpp world/world.cpp
   USES actformer_config actformer_geometry actformer_msgs EXTERNAL Eigen)
 actformer_layer(actformer_render OWNS sim_harness/render
-  SOURCES render/rasterizer.cpp render/scene_renderer.cpp render/frame_view.cpp
+  SOURCES render/rasterizer.cpp render/appearance.cpp render/scene_renderer.cpp render/camera_effects.cpp
+          render/frame_view.cpp
   USES actformer_sim_world EXTERNAL OpenCV)
 # The simulated sensors: the world feed and history, the cameras and the
 # simulated backbone (it reads ground truth, so it lives here).

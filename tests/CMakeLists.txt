@@ -32,7 +32,7 @@ actformer_test(actformer_common_tests
   SOURCES common/projection_test.cc common/hit_set_test.cc common/bilinear_sampler_test.cc
           common/geometry_validation_test.cc common/bandwidth_meter_test.cc common/inproc_bus_test.cc
           common/onnx_backbone_test.cc common/hostile_input_test.cc common/faulty_sensor_source_test.cc
-          common/codec_test.cc common/frame_ring_test.cc common/vocabulary_test.cc
+          common/codec_test.cc common/frame_ring_test.cc common/vocabulary_test.cc common/feature_model_test.cc
   LIBS actformer_vehicle actformer_pubsub_inproc actformer_codec actformer_config ${OpenCV_LIBS})
 
 # The Fast DDS backend: the type objects against the generated ones, the
@@ -48,6 +48,7 @@ actformer_test(actformer_dds_tests
 actformer_test(actformer_sim_tests
   SOURCES sim/scenario_config_test.cc sim/world_test.cc sim/render_test.cc sim/world_server_test.cc sim/evaluation_test.cc
           sim/fault_schedule_test.cc sim/run_folder_test.cc sim/launch_plan_test.cc sim/stage_breakdown_test.cc sim/fit_projection_test.cc sim/start_gate_test.cc
+          sim/appearance_test.cc
   LIBS actformer_grading actformer_launcher actformer_world_server
   DEFINES ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>" ACTFORMER_FIT_PROJECTION="$<TARGET_FILE:actformer_fit_projection>"
   DEPENDS actformer_world actformer_fit_projection)
@@ -60,7 +61,7 @@ actformer_test(actformer_agent_tests
 # ...and the agent process over real Fast DDS.
 actformer_test(actformer_agent_process_tests
   SOURCES agent/agent_process_test.cc
-  LIBS actformer_pubsub_dds actformer_process actformer_protocol actformer_sampling actformer_scenarios actformer_sim_world
+  LIBS actformer_pubsub_dds actformer_process actformer_protocol actformer_sampling actformer_scenarios actformer_sim_world actformer_vehicle
   DEFINES ACTFORMER_AGENT="$<TARGET_FILE:actformer_agent_bin>" ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
   DEPENDS actformer_agent_bin actformer_world)
 
@@ -132,6 +133,18 @@ if(Torch_FOUND)
     DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>" ACTFORMER_TRAIN_SELECTOR="$<TARGET_FILE:actformer_train_selector>"
     DEPENDS actformer_launch actformer_train_selector
     TIMEOUT 400 SERIAL)
+  # The image backbone: output sizes, OpenCV dnn running the exported ONNX
+  # against libtorch, deterministic bytes, and the onnx package's checker.
+  if(ONNX_FOUND)
+    actformer_test(actformer_backbone_net_tests
+      SOURCES training/backbone_net_test.cc training/backbone_trainer_test.cc
+      LIBS actformer_backbone_training actformer_vehicle ${ACTFORMER_EXTERNAL_onnx} ${OpenCV_LIBS})
+  endif()
+  if(ONNX_FOUND)
+    add_test(NAME ShippedBackbone.IsReproducedByTheDocumentedCommand
+      COMMAND ${PROJECT_SOURCE_DIR}/tests/training/reproduce_backbone.sh ${PROJECT_BINARY_DIR})
+    set_tests_properties(ShippedBackbone.IsReproducedByTheDocumentedCommand PROPERTIES LABELS train TIMEOUT 3600 RUN_SERIAL TRUE)
+  endif()
   add_test(NAME ShippedWeights.AreReproducedByTheDocumentedCommand
     COMMAND ${PROJECT_SOURCE_DIR}/tests/training/reproduce_weights.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(ShippedWeights.AreReproducedByTheDocumentedCommand PROPERTIES LABELS train TIMEOUT 3600 RUN_SERIAL TRUE)

@@ -12,7 +12,10 @@
 #include <chrono>
 #include <fstream>
 
+#include "common/config/name_check.h"
+#include "common/config/vocabulary.h"
 #include "common/features/feature_model.h"
+#include "common/vehicle/backbone_choice.h"
 #include "training/selector_trainer.h"
 #include "training/training_frames.h"
 
@@ -21,7 +24,7 @@ namespace {
 using namespace actformer;
 
 Result<std::vector<training::TrainingFrame>> frames_of(const std::vector<std::string>& specs, const training::FrameSpec& shape,
-                                                       const features::FeatureModel& model) {
+                                                       const features::FeatureModel& model, config::BackboneKind backbone) {
   std::vector<training::TrainingFrame> all;
   for (const std::string& text : specs) {
     auto spec = training::parse_frame_spec(text);
@@ -30,7 +33,7 @@ Result<std::vector<training::TrainingFrame>> frames_of(const std::vector<std::st
     spec->frame_step = shape.frame_step;
     spec->egos_per_frame = shape.egos_per_frame;
     spec->image_width = shape.image_width;
-    auto frames = training::make_training_frames(*spec, model, [](const std::string& where) { spdlog::debug("made {}", where); });
+    auto frames = training::make_training_frames(*spec, model, backbone, [](const std::string& where) { spdlog::debug("made {}", where); });
     if (!frames.is_ok()) return Status(frames.status().code(), text + ": " + frames.status().message());
     std::size_t pairs = 0, helps = 0, hurts = 0, strong = 0;
     for (const auto& f : *frames) {
@@ -54,7 +57,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> train_specs = {"intersection:101,102,103", "scale:201:10"}, heldout_specs = {"intersection:1", "urban_grid:2"};
   training::FrameSpec shape;
   training::TrainOptions options;
-  std::string model_path, out, curve_path;
+  std::string model_path, out, curve_path, backbone_name = config::name_of(config::kDefaultBackbone);
   bool linear = false;
   app.add_option("--train", train_specs, "training frames, SCENARIO:SEED[,SEED...][:CARS] (repeatable)");
   app.add_option("--heldout", heldout_specs, "held-out frames for the curve, same form (repeatable)");
@@ -62,7 +65,9 @@ int main(int argc, char** argv) {
   app.add_option("--frame-step", shape.frame_step, "keep every n-th world frame")->check(CLI::Range(1, 1000));
   app.add_option("--egos-per-frame", shape.egos_per_frame, "connected vehicles that take turns as the ego")->check(CLI::Range(1, 64));
   app.add_option("--image-size", shape.image_width, "camera image width (default: the scenario's)")->check(CLI::Range(16, 8192));
-  app.add_option("--model", model_path, "feature model (default: built-in)");
+  app.add_option("--backbone", backbone_name, "the vehicles' backbone: " + config::backbone_kind_names())
+      ->check(config::name_check(config::parse_backbone_kind));
+  app.add_option("--model", model_path, "feature model (default: the backbone's)");
   app.add_option("--epochs", options.epochs, "passes over the training frames (0: write the seeded initial weights)")->check(CLI::Range(0, 100000));
   app.add_option("--lr", options.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
   app.add_option("--pair-cost", options.pair_cost, "cost per kept pair (on mean I)")->check(CLI::NonNegativeNumber);
@@ -77,7 +82,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   options.relu = !linear;
 
-  auto model = features::load_feature_model(model_path);
+  const config::BackboneKind backbone = *config::parse_backbone_kind(backbone_name);
+  auto model = vehicle::feature_model_for(backbone, model_path);
   if (!model.is_ok()) {
     spdlog::error("{}", model.status().message());
     return 2;
@@ -85,8 +91,8 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<training::TrainingFrame> train, heldout;
   if (options.epochs > 0) {
-    auto t = frames_of(train_specs, shape, *model);
-    auto h = t.is_ok() ? frames_of(heldout_specs, shape, *model) : t;
+    auto t = frames_of(train_specs, shape, *model, backbone);
+    auto h = t.is_ok() ? frames_of(heldout_specs, shape, *model, backbone) : t;
     if (!t.is_ok() || !h.is_ok()) {
       spdlog::error("{}", (!t.is_ok() ? t : h).status().message());
       return 2;

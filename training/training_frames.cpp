@@ -8,7 +8,7 @@
 #include "ego/selection.h"
 #include "sim_harness/grading/grader.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
-#include "sim_harness/sensors/simulated_sensors.h"
+#include "sim_harness/sensors/vehicle_sensors.h"
 #include "sim_harness/world/world.h"
 #include "training/pair_oracle.h"
 
@@ -40,7 +40,7 @@ TrainingFrame frame_for_ego(const geometry::BevGridSpec& grid, const std::vector
   ego::PsaFusion own_fusion(grid);
   const std::vector<ego::FusedCell> own_cells = own_fused(grid, own, model, own_fusion);
   TrainingFrame frame;
-  frame.queries = ego::query_features(grid, own_cells, *model.embedding);
+  frame.queries = ego::query_features(grid, own_cells, ego::query_embedding());
   const float cell_size = static_cast<float>(std::min(grid.dx(), grid.dy()));
   const ego::GeometricPrior prior(grid, ego::ego_sees_well(grid, own, ego::kDefaultReliableRangeM, ego::kPriorOcclusionMarginM));
   int car = 1;
@@ -84,29 +84,37 @@ Result<FrameSpec> parse_frame_spec(const std::string& text) {
   return spec;
 }
 
+config::Scenario scenario_for(const config::Scenario& base, const FrameSpec& spec, uint64_t seed) {
+  config::Scenario scenario = base;
+  scenario.set_seed(seed);
+  if (spec.cars > 0) {
+    scenario.mutable_connected()->set_count(std::min(spec.cars, scenario.connected().count()));
+    while (scenario.connected().spawn_size() > scenario.connected().count()) scenario.mutable_connected()->mutable_spawn()->RemoveLast();
+  }
+  if (spec.image_width > 0) {
+    scenario.mutable_rig()->set_image_height(spec.image_width * scenario.rig().image_height() / scenario.rig().image_width());
+    scenario.mutable_rig()->set_image_width(spec.image_width);
+  }
+  return scenario;
+}
+
 Result<std::vector<TrainingFrame>> make_training_frames(const FrameSpec& spec, const features::FeatureModel& model,
+                                                        config::BackboneKind backbone,
                                                         const std::function<void(const std::string&)>& progress) {
   auto base = sim::load_scenario(spec.scenario);
   if (!base.is_ok()) return base.status();
   std::vector<TrainingFrame> frames;
   for (uint64_t seed : spec.seeds) {
-    config::Scenario scenario = *base;
-    scenario.set_seed(seed);
-    if (spec.cars > 0) {
-      scenario.mutable_connected()->set_count(std::min(spec.cars, scenario.connected().count()));
-      while (scenario.connected().spawn_size() > scenario.connected().count()) scenario.mutable_connected()->mutable_spawn()->RemoveLast();
-    }
-    if (spec.image_width > 0) {
-      scenario.mutable_rig()->set_image_height(spec.image_width * scenario.rig().image_height() / scenario.rig().image_width());
-      scenario.mutable_rig()->set_image_width(spec.image_width);
-    }
+    const config::Scenario scenario = scenario_for(*base, spec, seed);
     auto world = sim::World::create(scenario);
     if (!world.is_ok()) return world.status();
     const geometry::BevGridSpec grid = config::bev_grid_of(scenario);
     auto history = std::make_shared<sim::WorldHistory>(4);
-    std::vector<std::unique_ptr<sim::SimulatedSensors>> sensors;
+    std::vector<std::shared_ptr<vehicle::SensorSource>> sensors;
     for (int v = 0; v < scenario.connected().count(); ++v) {
-      sensors.push_back(std::make_unique<sim::SimulatedSensors>(scenario, static_cast<uint32_t>(v), history, model));
+      auto source = sim::make_vehicle_sensors(backbone, "", scenario, static_cast<uint32_t>(v), history, model);
+      if (!source.is_ok()) return source.status();
+      sensors.push_back(std::move(source).value());
     }
     for (int f = 0; f < spec.frames; ++f, world->step()) {
       if (f % std::max(spec.frame_step, 1) != 0) continue;

@@ -1,7 +1,7 @@
 #pragma once
 // Training frames for the selector, made by the simulator: the scenario's
 // world runs, every connected vehicle's rig is rendered through the
-// simulated backbone, and for each chosen ego of a frame
+// backbone it is given, and for each chosen ego of a frame
 //   - the query features are the ego's own (ego::query_features of its own
 //     fused cameras, exactly what the ego's MlpSelector sees),
 //   - each partner camera contributes its ego-to-image matrix and its R_hit
@@ -16,6 +16,8 @@
 #include <Eigen/Core>
 
 #include "common/core/status.h"
+#include "actformer/config/record.pb.h"
+#include "actformer/config/scenario.pb.h"
 #include "common/features/feature_model.h"
 
 namespace actformer::training {
@@ -47,8 +49,15 @@ struct FrameSpec {
 // Parses "name:seed,seed,...[:cars]", e.g. "intersection:101,102" or "scale:201:20".
 Result<FrameSpec> parse_frame_spec(const std::string& text);
 
-// The frames of a spec; `progress` (optional) hears each finished world frame.
+// The scenario of one seed of a spec: `base` with the seed, the spec's
+// connected cars and image width.
+config::Scenario scenario_for(const config::Scenario& base, const FrameSpec& spec, uint64_t seed);
+
+// The frames of a spec, the vehicles' features made by `backbone` with
+// `model` (sim_harness/sensors/vehicle_sensors.h); `progress` (optional)
+// hears each finished world frame.
 Result<std::vector<TrainingFrame>> make_training_frames(const FrameSpec& spec, const features::FeatureModel& model,
+                                                        config::BackboneKind backbone,
                                                         const std::function<void(const std::string&)>& progress = {});
 
 }  // namespace actformer::training

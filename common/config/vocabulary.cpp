@@ -7,6 +7,7 @@ namespace {
 
 constexpr NameTable<RunMode, 4> kModes{
     "mode", {{{MODE_SINGLE, "single"}, {MODE_ALL_HIT, "all_hit"}, {MODE_ACTIVE, "active"}, {MODE_FEATURE_MAP, "feature_map"}}}};
+constexpr NameTable<BackboneKind, 3> kBackbones{"backbone", {{{BACKBONE_NET, "net"}, {BACKBONE_SIM, "sim"}, {BACKBONE_ONNX, "onnx"}}}};
 constexpr NameTable<SelectorKind, 2> kSelectors{"selector", {{{SELECTOR_LEARNED, "learned"}, {SELECTOR_PRIOR, "prior"}}}};
 constexpr NameTable<OutcomeKind, 9> kOutcomes{"outcome",
                                               {{{OUTCOME_OK, "ok"},
@@ -27,6 +28,8 @@ constexpr NameTable<PoseRejection, 3> kPoseRejections{"pose rejection",
 
 const char* name_of(RunMode mode) { return kModes.name(mode); }
 Result<RunMode> parse_run_mode(std::string_view name) { return kModes.parse(name); }
+const char* name_of(BackboneKind backbone) { return kBackbones.name(backbone); }
+Result<BackboneKind> parse_backbone_kind(std::string_view name) { return kBackbones.parse(name); }
 const char* name_of(SelectorKind selector) { return kSelectors.name(selector); }
 Result<SelectorKind> parse_selector_kind(std::string_view name) { return kSelectors.parse(name); }
 const char* name_of(OutcomeKind outcome) { return kOutcomes.name(outcome); }
@@ -34,6 +37,7 @@ Result<OutcomeKind> parse_outcome_kind(std::string_view name) { return kOutcomes
 const char* name_of(PoseRejection rejection) { return kPoseRejections.name(rejection); }
 std::string run_mode_names() { return kModes.known(); }
 std::string selector_kind_names() { return kSelectors.known(); }
+std::string backbone_kind_names() { return kBackbones.known(); }
 
 std::string outcome_label(OutcomeKind kind, std::string_view detail) {
   std::string label = name_of(kind);

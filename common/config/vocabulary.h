@@ -16,6 +16,10 @@ const char* name_of(RunMode mode);                // "single", "all_hit", "activ
 Result<RunMode> parse_run_mode(std::string_view name);
 const char* name_of(SelectorKind selector);       // "learned", "prior"
 Result<SelectorKind> parse_selector_kind(std::string_view name);
+// The backbone every vehicle (and tool) runs unless told otherwise.
+inline constexpr BackboneKind kDefaultBackbone = BACKBONE_SIM;
+const char* name_of(BackboneKind backbone);       // "net", "sim", "onnx"
+Result<BackboneKind> parse_backbone_kind(std::string_view name);
 const char* name_of(OutcomeKind outcome);         // "ok", "no_pose", ..., "rejected"
 Result<OutcomeKind> parse_outcome_kind(std::string_view name);
 const char* name_of(PoseRejection rejection);     // "feature_model_mismatch", "bad_pose", "pose_out_of_window"
@@ -23,6 +27,7 @@ const char* name_of(PoseRejection rejection);     // "feature_model_mismatch", "
 // Every mode and selector name, in order ("single, all_hit, active or feature_map").
 std::string run_mode_names();
 std::string selector_kind_names();
+std::string backbone_kind_names();
 
 // Fills a record's outcome: kind, detail, and the label older readers read.
 void set_outcome(PartnerOutcome& partner, OutcomeKind kind, std::string detail = "");

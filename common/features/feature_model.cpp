@@ -14,7 +14,91 @@
 namespace actformer::features {
 namespace {
 
-// Orthonormal columns from a seeded Gaussian matrix (SplitMix64 + Box-Muller, then QR).
+using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+uint64_t digest_of(const config::FeatureModel& config, const Eigen::MatrixXf& coding, const Eigen::MatrixXf* projection) {
+  uint64_t hash = 0xcbf29ce484222325ull;
+  auto mix = [&hash](const void* data, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) hash = (hash ^ static_cast<const uint8_t*>(data)[i]) * 0x100000001b3ull;
+  };
+  mix(config.name().data(), config.name().size());
+  const int32_t layout[2] = {config.channels(), config.stride()};
+  mix(layout, sizeof layout);
+  mix(coding.data(), sizeof(float) * static_cast<std::size_t>(coding.size()));
+  if (projection) mix(projection->data(), sizeof(float) * static_cast<std::size_t>(projection->size()));
+  return hash;
+}
+
+// The projection of `config`, if any: k x C with orthonormal rows.
+Result<std::shared_ptr<const Eigen::MatrixXf>> projection_of(const config::FeatureModel& config, const std::string& source) {
+  if (config.projection_size() == 0 && config.projection_rank() == 0) return std::shared_ptr<const Eigen::MatrixXf>();
+  const int k = config.projection_rank(), c = config.channels();
+  if (k < 1 || k > c) return Status::invalid_argument(source + ": projection_rank: must be in [1, channels], got " + std::to_string(k));
+  if (config.projection_size() != k * c) {
+    return Status::invalid_argument(source + ": projection: needs projection_rank x channels = " + std::to_string(k * c) +
+                                    " values, got " + std::to_string(config.projection_size()));
+  }
+  Eigen::MatrixXf p = Eigen::Map<const RowMajor>(config.projection().data(), k, c);
+  const float error = (p * p.transpose() - Eigen::MatrixXf::Identity(k, k)).cwiseAbs().maxCoeff();
+  if (!(error < 1e-3f)) return Status::invalid_argument(source + ": projection: rows are not orthonormal");
+  return std::make_shared<const Eigen::MatrixXf>(std::move(p));
+}
+
+// A simulated model's embedding: C x 16, orthonormal columns.
+Result<Eigen::MatrixXf> embedding_of(const config::FeatureModel& config, const std::string& source) {
+  if (config.channels() < kSemanticChannels) {
+    return Status::invalid_argument(source + ": channels: a simulated model needs at least 16, got " + std::to_string(config.channels()));
+  }
+  if (config.embedding_size() == 0) return generated_embedding(config.channels(), config.embedding_seed());
+  if (config.embedding_size() != config.channels() * kSemanticChannels) {
+    return Status::invalid_argument(source + ": embedding: needs channels x 16 = " + std::to_string(config.channels() * kSemanticChannels) +
+                                    " values, got " + std::to_string(config.embedding_size()));
+  }
+  Eigen::MatrixXf embedding = Eigen::Map<const RowMajor>(config.embedding().data(), config.channels(), kSemanticChannels);
+  const float error =
+      (embedding.transpose() * embedding - Eigen::MatrixXf::Identity(kSemanticChannels, kSemanticChannels)).cwiseAbs().maxCoeff();
+  if (!(error < 1e-4f)) return Status::invalid_argument(source + ": embedding: columns are not orthonormal");
+  return embedding;
+}
+
+// A learned model's decoding basis: the decoder (16 x C) transposed.
+Result<Eigen::MatrixXf> decoder_basis_of(const config::FeatureModel& config, const std::string& source) {
+  if (config.embedding_size() != 0) return Status::invalid_argument(source + ": a model has an embedding or a decoder, not both");
+  if (config.decoder_size() != config.channels() * kSemanticChannels) {
+    return Status::invalid_argument(source + ": decoder: needs 16 x channels = " + std::to_string(config.channels() * kSemanticChannels) +
+                                    " values, got " + std::to_string(config.decoder_size()));
+  }
+  Eigen::MatrixXf decoder = Eigen::Map<const RowMajor>(config.decoder().data(), kSemanticChannels, config.channels());
+  if (!decoder.allFinite()) return Status::invalid_argument(source + ": decoder: values must be finite");
+  return Eigen::MatrixXf(decoder.transpose());
+}
+
+Status check_common_fields(const config::FeatureModel& config, const std::string& source) {
+  if (config.channels() < 1 || config.channels() > 4096) {
+    return Status::invalid_argument(source + ": channels: must be in [1, 4096], got " + std::to_string(config.channels()));
+  }
+  if (config.stride() < 1 || config.stride() > 64) {
+    return Status::invalid_argument(source + ": stride: must be in [1, 64], got " + std::to_string(config.stride()));
+  }
+  if (config.network_input_width() < 0 || config.network_input_width() > 8192) {
+    return Status::invalid_argument(source + ": network_input_width: must be in [0, 8192]");
+  }
+  const config::NoiseModel& n = config.noise();
+  for (double p : {n.miss_probability_small(), n.miss_probability_hidden(), n.min_visible_fraction()}) {
+    if (!(p >= 0 && p <= 1)) return Status::invalid_argument(source + ": noise: probabilities must be in [0, 1]");
+  }
+  if (!(n.depth_sigma_base_m() >= 0 && n.depth_sigma_per_m() >= 0 && n.false_positives_per_camera() >= 0 &&
+        n.feature_sigma() >= 0)) {
+    return Status::invalid_argument(source + ": noise: sigmas and rates must be non-negative");
+  }
+  if (config.name().empty() || config.name().size() > kMaxModelName) {
+    return Status::invalid_argument(source + ": name: 1 to " + std::to_string(kMaxModelName) + " characters");
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
 Eigen::MatrixXf generated_embedding(int channels, uint64_t seed) {
   uint64_t state = seed;
   auto next = [&state] {
@@ -31,90 +115,41 @@ Eigen::MatrixXf generated_embedding(int channels, uint64_t seed) {
   return (qr.householderQ() * Eigen::MatrixXd::Identity(channels, kSemanticChannels)).cast<float>();
 }
 
-uint64_t digest_of(const config::FeatureModel& config, const Eigen::MatrixXf& embedding, const Eigen::MatrixXf* projection) {
-  uint64_t hash = 0xcbf29ce484222325ull;
-  auto mix = [&hash](const void* data, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) hash = (hash ^ static_cast<const uint8_t*>(data)[i]) * 0x100000001b3ull;
-  };
-  mix(config.name().data(), config.name().size());
-  const int32_t layout[2] = {config.channels(), config.stride()};
-  mix(layout, sizeof layout);
-  mix(embedding.data(), sizeof(float) * static_cast<std::size_t>(embedding.size()));
-  if (projection) mix(projection->data(), sizeof(float) * static_cast<std::size_t>(projection->size()));
-  return hash;
-}
-
-// The projection of `config`, if any: k x C with orthonormal rows.
-Result<std::shared_ptr<const Eigen::MatrixXf>> projection_of(const config::FeatureModel& config, const std::string& source) {
-  if (config.projection_size() == 0 && config.projection_rank() == 0) return std::shared_ptr<const Eigen::MatrixXf>();
-  const int k = config.projection_rank(), c = config.channels();
-  if (k < 1 || k > c) return Status::invalid_argument(source + ": projection_rank: must be in [1, channels], got " + std::to_string(k));
-  if (config.projection_size() != k * c) {
-    return Status::invalid_argument(source + ": projection: needs projection_rank x channels = " + std::to_string(k * c) +
-                                    " values, got " + std::to_string(config.projection_size()));
-  }
-  Eigen::MatrixXf p = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(config.projection().data(), k, c);
-  const float error = (p * p.transpose() - Eigen::MatrixXf::Identity(k, k)).cwiseAbs().maxCoeff();
-  if (!(error < 1e-3f)) return Status::invalid_argument(source + ": projection: rows are not orthonormal");
-  return std::make_shared<const Eigen::MatrixXf>(std::move(p));
-}
-
-}  // namespace
-
 Result<FeatureModel> make_feature_model(config::FeatureModel config, const std::string& source) {
-  if (config.channels() < kSemanticChannels || config.channels() > 4096) {
-    return Status::invalid_argument(source + ": channels: must be in [16, 4096], got " + std::to_string(config.channels()));
-  }
-  if (config.stride() < 1 || config.stride() > 64) {
-    return Status::invalid_argument(source + ": stride: must be in [1, 64], got " + std::to_string(config.stride()));
-  }
-  Eigen::MatrixXf embedding;
-  if (config.embedding_size() == 0) {
-    embedding = generated_embedding(config.channels(), config.embedding_seed());
-  } else {
-    if (config.embedding_size() != config.channels() * kSemanticChannels) {
-      return Status::invalid_argument(source + ": embedding: needs channels x 16 = " +
-                                      std::to_string(config.channels() * kSemanticChannels) + " values, got " +
-                                      std::to_string(config.embedding_size()));
-    }
-    embedding = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-        config.embedding().data(), config.channels(), kSemanticChannels);
-    const float error = (embedding.transpose() * embedding - Eigen::MatrixXf::Identity(kSemanticChannels, kSemanticChannels))
-                            .cwiseAbs()
-                            .maxCoeff();
-    if (!(error < 1e-4f)) return Status::invalid_argument(source + ": embedding: columns are not orthonormal");
-  }
-  const config::NoiseModel& n = config.noise();
-  for (double p : {n.miss_probability_small(), n.miss_probability_hidden(), n.min_visible_fraction()}) {
-    if (!(p >= 0 && p <= 1)) return Status::invalid_argument(source + ": noise: probabilities must be in [0, 1]");
-  }
-  if (!(n.depth_sigma_base_m() >= 0 && n.depth_sigma_per_m() >= 0 && n.false_positives_per_camera() >= 0 &&
-        n.feature_sigma() >= 0)) {
-    return Status::invalid_argument(source + ": noise: sigmas and rates must be non-negative");
-  }
-  if (config.name().empty() || config.name().size() > kMaxModelName) {
-    return Status::invalid_argument(source + ": name: 1 to " + std::to_string(kMaxModelName) + " characters");
-  }
+  if (Status s = check_common_fields(config, source); !s.is_ok()) return s;
+  const bool learned = config.decoder_size() > 0;
+  auto coding = learned ? decoder_basis_of(config, source) : embedding_of(config, source);
+  if (!coding.is_ok()) return coding.status();
   auto projection = projection_of(config, source);
   if (!projection.is_ok()) return projection.status();
   FeatureModel model;
   model.config = std::move(config);
   model.projection = std::move(projection).value();
-  if (model.projection) model.projected_embedding = std::make_shared<const Eigen::MatrixXf>(*model.projection * embedding);
-  model.digest = digest_of(model.config, embedding, model.projection.get());
-  model.embedding = std::make_shared<const Eigen::MatrixXf>(std::move(embedding));
+  // The digest mixes the embedding of a simulated model and the decoder
+  // (row-major 16 x C, i.e. the basis' column-major bytes) of a learned one.
+  model.digest = digest_of(model.config, *coding, model.projection.get());
+  model.basis = std::make_shared<const Eigen::MatrixXf>(std::move(coding).value());
+  if (!learned) model.embedding = model.basis;
+  if (model.projection) {
+    model.projected_basis = std::make_shared<const Eigen::MatrixXf>(*model.projection * *model.basis);
+    if (!learned) model.projected_embedding = model.projected_basis;
+  }
   return model;
+}
+
+Result<FeatureModel> parse_feature_model(const std::string& bytes, const std::string& source) {
+  config::FeatureModel config;
+  if (!google::protobuf::TextFormat::ParseFromString(bytes, &config) && !config.ParseFromString(bytes)) {
+    return Status::invalid_argument(source + ": neither Protobuf text nor binary FeatureModel");
+  }
+  return make_feature_model(std::move(config), source);
 }
 
 Result<FeatureModel> load_feature_model(const std::string& path) {
   if (path.empty()) return make_feature_model(config::FeatureModel(), "default model");
   auto bytes = config::read_config_file(path);
   if (!bytes.is_ok()) return bytes.status();
-  config::FeatureModel config;
-  if (!google::protobuf::TextFormat::ParseFromString(*bytes, &config) && !config.ParseFromString(*bytes)) {
-    return Status::invalid_argument(path + ": neither Protobuf text nor binary FeatureModel");
-  }
-  return make_feature_model(std::move(config), path);
+  return parse_feature_model(*bytes, path);
 }
 
 }  // namespace actformer::features

@@ -1,7 +1,13 @@
 #pragma once
-// The loaded feature model: channel count, stride, the C x 16 embedding
-// with orthonormal columns (so the ego decodes with its transpose), noise,
-// and its name and digest, which agents advertise and the ego matches.
+// The loaded feature model: channel count, stride, how served channels
+// decode to the 16 semantic ones, the projection of the projected codec,
+// the simulated backbone's noise, and the name and digest agents advertise
+// and the ego matches.
+//
+// Every model decodes linearly: semantic = B^T f, B the decoding basis
+// (channels x 16). A simulated model has an embedding E with orthonormal
+// columns (the backbone serves E s for semantic s) and B = E; a learned
+// model has a decoder D (16 x channels) and B = D^T, and no embedding.
 
 #include <cstdint>
 #include <memory>
@@ -19,16 +25,25 @@ inline constexpr std::size_t kMaxModelName = 64;
 
 struct FeatureModel {
   config::FeatureModel config;
-  // C x kSemanticChannels; shared so feature maps can reference it cheaply.
+  // Simulated models: C x kSemanticChannels, shared so feature maps can
+  // reference it cheaply. Null for a learned model.
   std::shared_ptr<const Eigen::MatrixXf> embedding;
+  // C x kSemanticChannels: semantic = basis^T f. The embedding itself for a
+  // simulated model, the decoder's transpose for a learned one.
+  std::shared_ptr<const Eigen::MatrixXf> basis;
   // k x C with orthonormal rows, for CODEC_PROJECTED; null when the model has none.
   std::shared_ptr<const Eigen::MatrixXf> projection;
-  // projection * embedding (k x kSemanticChannels), made once: what the
-  // projected codec applies to semantic vectors, and (transposed) what
-  // decodes its k values to semantic channels. Null without a projection.
+  // projection * embedding (k x kSemanticChannels): what the projected
+  // codec applies to a simulated backbone's semantic vectors. Null without
+  // a projection or an embedding.
   std::shared_ptr<const Eigen::MatrixXf> projected_embedding;
-  // FNV-1a 64 over the name, channels, stride, embedding and projection values: two
-  // models with the same digest decode features the same way.
+  // projection * basis (k x kSemanticChannels): the k values y = P f decode
+  // to semantic = (P B)^T y = B^T P^T y, P^T y never formed. Null without a
+  // projection. For a simulated model it is projected_embedding.
+  std::shared_ptr<const Eigen::MatrixXf> projected_basis;
+  // FNV-1a 64 over the name, channels, stride, embedding (or decoder) and
+  // projection values: two models with the same digest decode features the
+  // same way.
   uint64_t digest = 0;
 
   const std::string& name() const { return config.name(); }
@@ -36,12 +51,20 @@ struct FeatureModel {
   int channels() const { return config.channels(); }
   int projection_rank() const { return projection ? static_cast<int>(projection->rows()) : 0; }
   int stride() const { return config.stride(); }
+  bool learned() const { return embedding == nullptr; }
   const config::NoiseModel& noise() const { return config.noise(); }
 };
 
-// Empty path: the default model. Otherwise a Protobuf text (.pbtxt) or
-// binary file; errors name the file and field.
+// Empty path: the default (simulated) model. Otherwise a Protobuf text
+// (.pbtxt) or binary file; errors name the file and field.
 Result<FeatureModel> load_feature_model(const std::string& path = "");
+// A model from Protobuf text or binary bytes; `source` names them in errors.
+Result<FeatureModel> parse_feature_model(const std::string& bytes, const std::string& source);
 Result<FeatureModel> make_feature_model(config::FeatureModel config, const std::string& source);
+
+// A C x 16 matrix with orthonormal columns from a seeded Gaussian matrix
+// (SplitMix64 + Box-Muller, then QR): the default embedding of a model
+// without explicit values.
+Eigen::MatrixXf generated_embedding(int channels, uint64_t seed);
 
 }  // namespace actformer::features

@@ -1,49 +1,146 @@
 #include "common/vehicle/onnx_backbone.h"
 
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
 #include "common/sampling/pillar_samples.h"
 
 namespace actformer::vehicle {
+namespace {
+
+Result<cv::dnn::Net> checked(cv::dnn::Net net, const std::string& source) {
+  if (net.empty()) return Status::invalid_argument(source + ": not an ONNX network");
+  return net;
+}
+
+// The image the network sees: `bgr` itself, or resized to `width` (aspect kept).
+cv::Mat network_input(const cv::Mat& bgr, int width) {
+  if (width <= 0 || width == bgr.cols) return bgr;
+  const int height = std::max(1, static_cast<int>(std::lround(double(bgr.rows) * width / bgr.cols)));
+  cv::Mat resized;
+  cv::resize(bgr, resized, cv::Size(width, height), 0, 0, width < bgr.cols ? cv::INTER_AREA : cv::INTER_LINEAR);
+  return resized;
+}
+
+// Channel c of a 1 x C x h x w blob, resampled (bilinear, pixel centres) to out_h x out_w.
+cv::Mat channel_plane(const cv::Mat& blob, int c, int out_h, int out_w) {
+  const int h = blob.size[2], w = blob.size[3];
+  const cv::Mat plane(h, w, CV_32F, const_cast<float*>(blob.ptr<float>()) + static_cast<std::size_t>(c) * h * w);
+  if (h == out_h && w == out_w) return plane;
+  cv::Mat resized;
+  cv::resize(plane, resized, cv::Size(out_w, out_h), 0, 0, cv::INTER_LINEAR);
+  return resized;
+}
+
+// The network's input blob: 1 x 3 x h x w RGB in [0, 1], then the rays if asked.
+cv::Mat input_blob(const cv::Mat& image, const geometry::PinholeCamera& camera, bool rays) {
+  cv::Mat rgb = cv::dnn::blobFromImage(image, 1.0 / 255.0, cv::Size(), cv::Scalar(), /*swapRB=*/true);
+  if (!rays) return rgb;
+  const int sizes[] = {1, 5, image.rows, image.cols};
+  cv::Mat blob(4, sizes, CV_32F);
+  const std::size_t plane = static_cast<std::size_t>(image.rows) * image.cols;
+  std::copy(rgb.ptr<float>(), rgb.ptr<float>() + 3 * plane, blob.ptr<float>());
+  const std::vector<float> r = network_rays(camera, image.cols, image.rows);
+  std::copy(r.begin(), r.end(), blob.ptr<float>() + 3 * plane);
+  return blob;
+}
+
+}  // namespace
+
+std::vector<float> network_rays(const geometry::PinholeCamera& camera, int w, int h) {
+  const double sx = double(w) / std::max(camera.width, 1), sy = double(h) / std::max(camera.height, 1);
+  const double fx = camera.fx * sx, fy = camera.fy * sy, cx = camera.cx * sx, cy = camera.cy * sy;
+  std::vector<float> rays(2 * static_cast<std::size_t>(w) * h);
+  const std::size_t plane = static_cast<std::size_t>(w) * h;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      rays[static_cast<std::size_t>(y) * w + x] = static_cast<float>((x + 0.5 - cx) / fx);
+      rays[plane + static_cast<std::size_t>(y) * w + x] = static_cast<float>((y + 0.5 - cy) / fy);
+    }
+  }
+  return rays;
+}
+
+OnnxBackbone::Shape OnnxBackbone::shape_of(const features::FeatureModel& model) {
+  return {model.stride(), model.channels(), model.config.network_input_width(), model.config.network_input_rays(), model.projection};
+}
 
 Result<std::unique_ptr<OnnxBackbone>> OnnxBackbone::load(const std::string& path, int stride) {
   if (stride <= 0) return Status::invalid_argument("stride must be positive");
   try {
-    cv::dnn::Net net = cv::dnn::readNetFromONNX(path);
-    if (net.empty()) return Status::invalid_argument(path + ": not an ONNX network");
-    return std::unique_ptr<OnnxBackbone>(new OnnxBackbone(std::move(net), stride));
+    auto net = checked(cv::dnn::readNetFromONNX(path), path);
+    if (!net.is_ok()) return net.status();
+    return std::unique_ptr<OnnxBackbone>(new OnnxBackbone(std::move(net).value(), Shape{stride, 0, 0, false, nullptr}));
   } catch (const cv::Exception& e) {
     return Status::invalid_argument(path + ": " + e.what());
   }
 }
 
+Result<std::unique_ptr<OnnxBackbone>> OnnxBackbone::load(const std::string& path, const features::FeatureModel& model) {
+  auto backbone = load(path, model.stride());
+  if (backbone.is_ok()) (*backbone)->shape_ = shape_of(model);
+  return backbone;
+}
+
+Result<std::unique_ptr<OnnxBackbone>> OnnxBackbone::from_bytes(const std::string& bytes, const features::FeatureModel& model,
+                                                               const std::string& source) {
+  try {
+    auto net = checked(cv::dnn::readNetFromONNX(bytes.data(), bytes.size()), source);
+    if (!net.is_ok()) return net.status();
+    return std::unique_ptr<OnnxBackbone>(new OnnxBackbone(std::move(net).value(), shape_of(model)));
+  } catch (const cv::Exception& e) {
+    return Status::invalid_argument(source + ": " + e.what());
+  }
+}
+
+Result<CameraFeatures> OnnxBackbone::run_camera(const CameraImage& view) {
+  const int stride = shape_.stride;
+  const sampling::FeatureGridShape grid = sampling::feature_grid_for(view.camera.width, view.camera.height, stride);
+  if (view.bgr.type() != CV_8UC3 || view.bgr.cols != view.camera.width || view.bgr.rows != view.camera.height) {
+    return Status::invalid_argument("camera " + std::to_string(view.camera_id) + ": image is not 8-bit BGR of the camera's size");
+  }
+  const cv::Mat input = network_input(view.bgr, shape_.input_width);
+  cv::Mat result;
+  try {
+    net_.setInput(input_blob(input, view.camera, shape_.rays));
+    result = net_.forward();
+  } catch (const cv::Exception& e) {
+    return Status::invalid_argument(std::string("ONNX forward failed: ") + e.what());
+  }
+  const sampling::FeatureGridShape expected = sampling::feature_grid_for(input.cols, input.rows, stride);
+  if (result.dims != 4 || result.size[0] != 1 || result.size[2] != expected.height || result.size[3] != expected.width) {
+    return Status::invalid_argument("ONNX output must be 1 x C x " + std::to_string(expected.height) + " x " +
+                                    std::to_string(expected.width) + " for stride " + std::to_string(stride));
+  }
+  const int c = result.size[1];
+  if (shape_.channels > 0 && c != shape_.channels) {
+    return Status::invalid_argument("ONNX output has " + std::to_string(c) + " channels, the feature model " + std::to_string(shape_.channels));
+  }
+  CameraFeatures cam;
+  cam.camera_id = view.camera_id;
+  cam.name = view.name;
+  cam.camera = view.camera;
+  cam.stride = stride;
+  cam.map = sampling::FeatureMap(c, grid.height, grid.width);
+  cam.map_projection = shape_.projection;
+  for (int ch = 0; ch < c; ++ch) {
+    const cv::Mat plane = channel_plane(result, ch, grid.height, grid.width);
+    for (int y = 0; y < grid.height; ++y) {
+      const float* row = plane.ptr<float>(y);
+      for (int x = 0; x < grid.width; ++x) cam.map.pixel(x, y)[ch] = row[x];
+    }
+  }
+  return cam;
+}
+
 Result<std::vector<CameraFeatures>> OnnxBackbone::run(const CameraFrame& frame) {
   std::vector<CameraFeatures> out;
+  out.reserve(frame.cameras.size());
   for (const CameraImage& view : frame.cameras) {
-    const sampling::FeatureGridShape shape = sampling::feature_grid_for(view.camera.width, view.camera.height, stride_);
-    cv::Mat result;
-    try {
-      net_.setInput(cv::dnn::blobFromImage(view.bgr, 1.0 / 255.0, cv::Size(), cv::Scalar(), /*swapRB=*/true));
-      result = net_.forward();
-    } catch (const cv::Exception& e) {
-      return Status::invalid_argument(std::string("ONNX forward failed: ") + e.what());
-    }
-    if (result.dims != 4 || result.size[0] != 1 || result.size[2] != shape.height || result.size[3] != shape.width) {
-      return Status::invalid_argument("ONNX output must be 1 x C x " + std::to_string(shape.height) + " x " +
-                                      std::to_string(shape.width) + " for stride " + std::to_string(stride_));
-    }
-    const int c = result.size[1];
-    CameraFeatures cam;
-    cam.camera_id = view.camera_id;
-    cam.name = view.name;
-    cam.camera = view.camera;
-    cam.stride = stride_;
-    cam.map = sampling::FeatureMap(c, shape.height, shape.width);
-    const float* chw = result.ptr<float>();
-    for (int ch = 0; ch < c; ++ch) {
-      for (int y = 0; y < shape.height; ++y) {
-        for (int x = 0; x < shape.width; ++x) cam.map.pixel(x, y)[ch] = chw[(static_cast<std::size_t>(ch) * shape.height + y) * shape.width + x];
-      }
-    }
-    out.push_back(std::move(cam));
+    auto cam = run_camera(view);
+    if (!cam.is_ok()) return cam.status();
+    out.push_back(std::move(cam).value());
   }
   return out;
 }

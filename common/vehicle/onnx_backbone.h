@@ -2,23 +2,55 @@
 // A backbone that runs an ONNX network through OpenCV's dnn module on each
 // camera's RGB image. Input: 1 x 3 x H x W, RGB, scaled to [0, 1]. Output:
 // 1 x C x ceil(H / stride) x ceil(W / stride), served as is (no embedding).
+//
+// With a feature model (load(..., model)): the output must have the model's
+// channels; the model's projection is offered for the projected codec; and
+// if the model names a network_input_width, an image of another width is
+// resized to it (aspect kept) and the network's map resampled bilinearly to
+// the image's own ceil(H / stride) x ceil(W / stride) grid, so the network
+// always sees the scale it was trained at; and if the model says
+// network_input_rays, the input has two more channels after RGB, the
+// pixel rays of network_rays().
+
+#include <memory>
+#include <string>
 
 #include <opencv2/dnn.hpp>
 
+#include "common/features/feature_model.h"
 #include "common/vehicle/backbone.h"
 
 namespace actformer::vehicle {
+
+// 2 x h x w (channel-major) for an image of w x h pixels seen by `camera`
+// (intrinsics scaled from camera.width x camera.height to w x h):
+// ((x + 0.5 - cx) / fx, (y + 0.5 - cy) / fy) at pixel (x, y).
+std::vector<float> network_rays(const geometry::PinholeCamera& camera, int w, int h);
 
 class OnnxBackbone final : public Backbone {
  public:
   // Fails if the file cannot be read as an ONNX network.
   static Result<std::unique_ptr<OnnxBackbone>> load(const std::string& path, int stride);
+  static Result<std::unique_ptr<OnnxBackbone>> load(const std::string& path, const features::FeatureModel& model);
+  // The network from its bytes; `source` names them in errors.
+  static Result<std::unique_ptr<OnnxBackbone>> from_bytes(const std::string& bytes, const features::FeatureModel& model,
+                                                          const std::string& source);
   Result<std::vector<CameraFeatures>> run(const CameraFrame& frame) override;
 
  private:
-  OnnxBackbone(cv::dnn::Net net, int stride) : net_(std::move(net)), stride_(stride) {}
+  struct Shape {
+    int stride = 8;
+    int channels = 0;     // 0: any
+    int input_width = 0;  // 0: images as they are
+    bool rays = false;    // two ray channels after RGB
+    std::shared_ptr<const Eigen::MatrixXf> projection;
+  };
+  static Shape shape_of(const features::FeatureModel& model);
+  OnnxBackbone(cv::dnn::Net net, Shape shape) : net_(std::move(net)), shape_(std::move(shape)) {}
+  Result<CameraFeatures> run_camera(const CameraImage& view);
+
   cv::dnn::Net net_;
-  int stride_;
+  Shape shape_;
 };
 
 }  // namespace actformer::vehicle

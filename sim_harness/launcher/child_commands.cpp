@@ -100,12 +100,14 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
   const int agents = agent_count(spec);
   const std::string pose_deadline = std::to_string(spec.pose_deadline_ms > 0 ? spec.pose_deadline_ms : spec.lockstep ? 2000 : 100);
   const std::string frame_deadline = std::to_string(spec.frame_deadline_ms > 0 ? spec.frame_deadline_ms : spec.lockstep ? 2000 : 80);
+  const std::vector<std::string> vehicle = {"--backbone", config::name_of(spec.backbone)};
   std::vector<std::string> common = {"--scenario", scenario_path, "--domain", std::to_string(spec.transport.domain_id),
                                      "--transport", pubsub::transport_kind_name(spec.transport.kind)};
   if (!spec.transport.security_dir.empty()) common.insert(common.end(), {"--security", spec.transport.security_dir});
   std::vector<Command> commands;
   for (int k = 1; k <= agents; ++k) {
     std::vector<std::string> args = {find_binary(spec.bin_dir, "actformer_agent"), "--id", std::to_string(k)};
+    args.insert(args.end(), vehicle.begin(), vehicle.end());
     args.insert(args.end(), spec.agent_args.begin(), spec.agent_args.end());
     commands.push_back({"agent_" + std::to_string(k), args});
   }
@@ -113,6 +115,7 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
                                   "--records", spec.out_dir + "/records.pb", "--pictures", spec.out_dir + "/png",
                                   "--picture-every", std::to_string(spec.picture_every), "--stats", spec.out_dir + "/ego_stats.json",
                                   "--idle-exit", "60"};
+  ego.insert(ego.end(), vehicle.begin(), vehicle.end());
   if (spec.eps > 0) ego.insert(ego.end(), {"--eps", std::to_string(spec.eps)});
   ego.insert(ego.end(), spec.ego_args.begin(), spec.ego_args.end());
   commands.push_back({"ego", ego});

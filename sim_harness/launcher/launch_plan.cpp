@@ -94,6 +94,9 @@ Result<RunSpec> base_spec(const LaunchFlags& flags) {
   auto codec = codec::parse_codec(flags.codec);
   if (!codec.is_ok()) return codec.status();
   spec.codec = *codec;
+  auto backbone = config::parse_backbone_kind(flags.backbone);
+  if (!backbone.is_ok()) return backbone.status();
+  spec.backbone = *backbone;
   spec.eps = flags.eps;
   spec.lockstep = !flags.realtime;
   spec.pose_deadline_ms = spec.frame_deadline_ms = flags.deadline_ms;
@@ -144,6 +147,10 @@ void add_launch_flags(CLI::App& app, LaunchFlags& f) {
   app.add_option("--seed", f.seed, "the world's seed (default: the scenario's)")->envname("ACTFORMER_SEED");
   app.add_option("--codec", f.codec, codec::codec_names() + " (projected needs a feature model with a projection: --child-arg/--ego-arg --model)")
       ->check(config::name_check(codec::parse_codec));
+  app.add_option("--backbone", f.backbone,
+                 "every vehicle's backbone: net (the shipped network on the camera images), sim (the simulator's ground-truth oracle) or onnx "
+                 "(with --ego-arg/--agent-arg --onnx and --model)")
+      ->check(config::name_check(config::parse_backbone_kind))->envname("ACTFORMER_BACKBONE");
   app.add_option("--ego-arg", f.ego_args, "an extra argument for actformer_ego (repeatable), e.g. --ego-arg=--reliable-range-m=20");
   app.add_option("--agent-arg", f.agent_args, "an extra argument for every actformer_agent (repeatable), e.g. --agent-arg=--pose-noise-m=0.4");
   app.add_option("--child-arg", f.child_args, "NAME=ARG: an extra argument for one child, e.g. --child-arg agent_2=--answer-delay-frames=2");

@@ -15,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/config/vocabulary.h"
 #include "sim_harness/launcher/launcher.h"
 #include "sim_harness/launcher/run_folder.h"
 
@@ -32,6 +33,7 @@ struct LaunchFlags {
   double deadline_ms = 0;
   double eps = 0;
   std::string codec = "fp16";
+  std::string backbone = config::name_of(config::kDefaultBackbone);  // a config::BackboneKind name
   std::string transport;  // empty: chosen (choose_transport)
   std::optional<uint32_t> domain;
   std::string security_dir;

@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "actformer/config/record.pb.h"
+#include "common/config/vocabulary.h"
 #include "actformer/config/scenario.pb.h"
 #include "actformer/msg/common_types.h"
 #include "common/core/status.h"
@@ -33,6 +33,7 @@ struct RunSpec {
   bool lockstep = true;
   double eps = 0;  // the ego's --eps; 0: its selector's own (trained with the weights, or 0.01)
   msg::FeatureCodec codec = msg::CODEC_FP16;
+  config::BackboneKind backbone = config::kDefaultBackbone;  // every vehicle's (agents and the ego)
   double pose_deadline_ms = 0;   // 0: 2000 in lockstep, 100 in real time
   double frame_deadline_ms = 0;  // 0: 2000 in lockstep, 80 in real time
   int picture_every = 10;

@@ -14,6 +14,18 @@ namespace {
 
 cv::Scalar bgr(const cv::Vec3b& c) { return {double(c[0]), double(c[1]), double(c[2])}; }
 
+// The top view's legend colours (for people; the camera images use the scene's paints).
+cv::Scalar legend_color(const ActorBox& actor) {
+  if (actor.connected) return {60, 210, 60};
+  switch (actor.actor_class) {
+    case ActorClass::kPedestrian: return {40, 90, 235};
+    case ActorClass::kTruck: return {200, 120, 40};
+    case ActorClass::kCyclist: return {200, 60, 200};
+    case ActorClass::kCar: break;
+  }
+  return {200, 200, 200};
+}
+
 }  // namespace
 
 void draw_ground_truth(const geometry::PinholeCamera& camera, const geometry::Mat4& world_T_camera,
@@ -91,7 +103,7 @@ cv::Mat draw_top_view(const World& world, const Eigen::Vector2d& center, double 
     cv::Point2f corners[4];
     r.points(corners);
     std::vector<cv::Point> px(corners, corners + 4);
-    cv::fillConvexPoly(view, px, bgr(actor_color(actor)), cv::LINE_AA);
+    cv::fillConvexPoly(view, px, legend_color(actor), cv::LINE_AA);
     if (actor.connected) {
       cv::putText(view, std::to_string(actor.id), to_px(actor.center.head<2>()) + cv::Point(6, -6), cv::FONT_HERSHEY_SIMPLEX,
                   0.5, actor.id == uint32_t(focus_vehicle) ? cv::Scalar(0, 0, 255) : cv::Scalar(255, 255, 255), 1, cv::LINE_AA);

@@ -17,7 +17,8 @@ namespace actformer::sim {
 void draw_ground_truth(const geometry::PinholeCamera& camera, const geometry::Mat4& world_T_camera,
                        const std::vector<ActorBox>& actors, CameraBuffers& buffers);
 
-// A square top view of `half_extent_m` around `center`, `pixels` wide.
+// A square top view of `half_extent_m` around `center`, `pixels` wide; actors
+// in legend colours by class (connected vehicles green), not their paints.
 cv::Mat draw_top_view(const World& world, const Eigen::Vector2d& center, double half_extent_m, int pixels,
                       int focus_vehicle);
 

@@ -8,29 +8,6 @@
 namespace actformer::sim {
 namespace {
 
-const cv::Vec3b kSky(235, 206, 160);
-
-}  // namespace
-
-cv::Vec3b surface_color(Surface s) {
-  switch (s) {
-    case Surface::kGrass: return {70, 125, 85};
-    case Surface::kLot: return {120, 128, 125};
-    case Surface::kRoad: return {72, 72, 72};
-    case Surface::kSidewalk: return {165, 168, 170};
-  }
-  return {0, 0, 0};
-}
-
-namespace {
-
-cv::Vec3b shade(const cv::Vec3b& base, const Eigen::Vector3d& normal) {
-  static const Eigen::Vector3d sun = Eigen::Vector3d(0.45, 0.3, 0.84).normalized();
-  const double intensity = 0.45 + 0.55 * std::max(0.0, normal.dot(sun));
-  return {cv::saturate_cast<uchar>(base[0] * intensity), cv::saturate_cast<uchar>(base[1] * intensity),
-          cv::saturate_cast<uchar>(base[2] * intensity)};
-}
-
 // Is a sphere entirely outside the camera's view (behind it, or beyond a side plane)?
 bool outside_view(const Eigen::Vector3d& center_cam, double radius, const geometry::PinholeCamera& cam) {
   if (center_cam.z() < -radius) return true;
@@ -45,26 +22,14 @@ bool outside_view(const Eigen::Vector3d& center_cam, double radius, const geomet
 
 }  // namespace
 
-cv::Vec3b actor_color(const ActorBox& actor) {
-  if (actor.connected) return {60, 210, 60};
-  switch (actor.actor_class) {
-    case ActorClass::kPedestrian: return {40, 90, 235};
-    case ActorClass::kTruck: return {200, 120, 40};
-    case ActorClass::kCyclist: return {200, 60, 200};
-    case ActorClass::kCar: break;
-  }
-  static const cv::Vec3b palette[] = {{40, 40, 200}, {200, 200, 200}, {30, 30, 30}, {60, 180, 220}, {150, 80, 60}, {120, 60, 160}};
-  return palette[actor.id % 6];
-}
-
-SceneRenderer::SceneRenderer(const Town& town) : ground_(town.ground) {
+SceneRenderer::SceneRenderer(const Town& town, const SceneAppearance& appearance)
+    : appearance_(appearance), ground_(town.ground) {
   for (std::size_t i = 0; i < town.buildings.size(); ++i) {
     const Building& b = town.buildings[i];
-    const uchar tone = static_cast<uchar>(150 + (i * 37) % 70);
     buildings_.push_back({{b.center.x(), b.center.y(), 0.5 * b.height},
                           {b.size.x(), b.size.y(), b.height},
                           0.0,
-                          cv::Vec3b(tone, static_cast<uchar>(tone - 10), static_cast<uchar>(tone - 25)),
+                          building_color(i),
                           kBuildingInstanceBase + static_cast<int32_t>(i)});
   }
 }
@@ -87,7 +52,7 @@ void SceneRenderer::draw_box(const Box& box, const geometry::Mat4& camera_T_worl
                                                  face_center - du + dv};
     std::array<Eigen::Vector3d, 4> cam;
     for (int k = 0; k < 4; ++k) cam[k] = rotation * quad[k] + translation;
-    const cv::Vec3b color = shade(box.color, normal);
+    const cv::Vec3b color = shade(box.color, shade_factor(appearance_, normal));
     raster.draw({cam[0], cam[1], cam[2]}, color, box.instance, true);
     raster.draw({cam[0], cam[2], cam[3]}, color, box.instance, true);
   }
@@ -96,7 +61,8 @@ void SceneRenderer::draw_box(const Box& box, const geometry::Mat4& camera_T_worl
 void SceneRenderer::render(const geometry::PinholeCamera& camera, const geometry::Mat4& world_T_camera,
                            const std::vector<ActorBox>& actors, std::optional<uint32_t> hidden_actor,
                            CameraBuffers& out) const {
-  Rasterizer raster(camera, out, kSky);
+  Rasterizer raster(camera, out, appearance_.sky);
+  const double ground_light = shade_factor(appearance_, Eigen::Vector3d::UnitZ());
   const geometry::Mat4 camera_T_world = geometry::inverse_rigid(world_T_camera);
   const Eigen::Matrix3d rotation = camera_T_world.topLeftCorner<3, 3>();
   const Eigen::Vector3d translation = camera_T_world.topRightCorner<3, 1>();
@@ -105,14 +71,14 @@ void SceneRenderer::render(const geometry::PinholeCamera& camera, const geometry
   for (const GroundPatch& patch : ground_) {
     std::array<Eigen::Vector3d, 4> cam;
     for (int k = 0; k < 4; ++k) cam[k] = rotation * Eigen::Vector3d(patch.corners[k].x(), patch.corners[k].y(), 0) + translation;
-    const cv::Vec3b color = surface_color(patch.surface);
+    const cv::Vec3b color = shade(surface_color(patch.surface), ground_light);
     raster.draw({cam[0], cam[1], cam[2]}, color, kNoInstance, false);
     raster.draw({cam[0], cam[2], cam[3]}, color, kNoInstance, false);
   }
   for (const Box& building : buildings_) draw_box(building, camera_T_world, camera_position, camera, raster);
   for (const ActorBox& actor : actors) {
     if (hidden_actor && actor.id == *hidden_actor) continue;
-    draw_box({actor.center, actor.size, actor.yaw, actor_color(actor), actor_instance(actor.id)}, camera_T_world,
+    draw_box({actor.center, actor.size, actor.yaw, actor_color(appearance_, actor), actor_instance(actor.id)}, camera_T_world,
              camera_position, camera, raster);
   }
 }

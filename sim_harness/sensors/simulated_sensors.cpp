@@ -2,6 +2,7 @@
 
 #include "common/config/scenario_loader.h"
 #include "common/core/stopwatch.h"
+#include "sim_harness/render/camera_effects.h"
 
 namespace actformer::sim {
 
@@ -9,7 +10,7 @@ VehicleRenderer::VehicleRenderer(const config::Scenario& scenario, uint32_t vehi
     : vehicle_id_(vehicle_id),
       history_(std::move(history)),
       town_(build_town(scenario.town(), scenario.seed())),
-      renderer_(town_),
+      renderer_(town_, appearance_for_scene(scenario.seed())),
       rig_(config::camera_rig_of(scenario)),
       names_(config::camera_names_of(scenario)) {}
 
@@ -23,8 +24,21 @@ Result<VehicleRenderer::Rendered> VehicleRenderer::render(uint64_t frame_id) con
   return out;
 }
 
+void VehicleRenderer::apply_camera_effects(uint64_t frame_id, Rendered& rendered) const {
+  for (std::size_t i = 0; i < rendered.buffers.size(); ++i) {
+    CameraBuffers& b = rendered.buffers[i];
+    sim::apply_camera_effects(appearance(), camera_image_stream(vehicle_id_, frame_id, static_cast<uint32_t>(i)), b.depth, b.rgb);
+  }
+}
+
+Result<VehicleRenderer::Rendered> VehicleRenderer::render_camera_images(uint64_t frame_id) const {
+  auto rendered = render(frame_id);
+  if (rendered.is_ok()) apply_camera_effects(frame_id, *rendered);
+  return rendered;
+}
+
 Result<vehicle::CameraFrame> SimulatedCameras::grab(const vehicle::FrameTick& tick) {
-  auto rendered = renderer_.render(tick.frame_id);
+  auto rendered = renderer_.render_camera_images(tick.frame_id);
   if (!rendered.is_ok()) return rendered.status();
   vehicle::CameraFrame frame;
   frame.frame_id = tick.frame_id;

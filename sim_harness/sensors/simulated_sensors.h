@@ -6,6 +6,15 @@
 //   SimulatedSensors (a SensorSource): render plus the simulated backbone,
 //     which reads ground truth (the default).
 // A frame not (or no longer) in the history is an error.
+//
+// Appearance: the scene's look (lighting, actor paints) comes from
+// appearance_for_scene(scenario.seed()) and is part of rendering; it never
+// changes depth or instance. The per-image sensor effects (range blur,
+// noise; camera_effects.h) are applied only to the images handed out as
+// camera images: SimulatedCameras::grab uses render_camera_images, and a
+// trainer that wants the same pixels with the buffers calls it too.
+// SimulatedSensors::capture renders without them (its backbone reads only
+// depth and instance).
 
 #include <memory>
 #include <string>
@@ -30,7 +39,15 @@ class VehicleRenderer {
     geometry::Mat4 world_T_vehicle;
     std::vector<CameraBuffers> buffers;
   };
+  // The rig's buffers without sensor effects (what the simulated backbone reads).
   Result<Rendered> render(uint64_t frame_id) const;
+  // render() plus the sensor effects on every camera's rgb (depth and
+  // instance as render() gives them): the exact pixels SimulatedCameras::grab
+  // hands out for this frame.
+  Result<Rendered> render_camera_images(uint64_t frame_id) const;
+  // The sensor effects of frame `frame_id` on buffers render(frame_id) made, in place.
+  void apply_camera_effects(uint64_t frame_id, Rendered& rendered) const;
+  const SceneAppearance& appearance() const { return renderer_.appearance(); }
   const std::vector<geometry::PinholeCamera>& rig() const { return rig_; }
   const std::vector<std::string>& names() const { return names_; }
   uint32_t vehicle_id() const { return vehicle_id_; }

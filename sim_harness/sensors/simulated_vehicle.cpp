@@ -1,5 +1,8 @@
 #include "sim_harness/sensors/simulated_vehicle.h"
 
+#include "common/config/name_check.h"
+#include "common/config/vocabulary.h"
+#include "common/vehicle/backbone_choice.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 #include "sim_harness/sensors/vehicle_sensors.h"
 
@@ -8,9 +11,12 @@ namespace actformer::sim {
 void add_vehicle_flags(CLI::App& app, VehicleFlags& flags, bool with_model) {
   flags.scenario = kDefaultScenario;
   app.add_option("--scenario", flags.scenario, "built-in name or .pbtxt path");
-  if (with_model) app.add_option("--model", flags.model_path, "feature model file (default: built-in model)");
-  app.add_option("--backbone", flags.backbone, "sim or onnx")->check(CLI::IsMember({"sim", "onnx"}));
-  app.add_option("--onnx", flags.onnx_path, "ONNX network for --backbone onnx (its features follow the feature model)");
+  if (with_model) app.add_option("--model", flags.model_path, "feature model file (default: the backbone's own)");
+  app.add_option("--backbone", flags.backbone,
+                 "net (the shipped network on the camera images), sim (the simulator's ground-truth oracle) or onnx (--onnx FILE)")
+      ->check(config::name_check(config::parse_backbone_kind))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the launcher's --backbone, then an --agent-arg's
+  app.add_option("--onnx", flags.onnx_path, "ONNX network for --backbone onnx (its features follow --model)");
 }
 
 Result<SimulatedVehicle> simulated_vehicle(const VehicleFlags& flags, uint32_t vehicle_id, const features::FeatureModel* model) {
@@ -22,15 +28,17 @@ Result<SimulatedVehicle> simulated_vehicle(const VehicleFlags& flags, uint32_t v
     return Status::invalid_argument("--id " + std::to_string(vehicle_id) + ": the scenario has connected vehicles 0.." +
                                     std::to_string(vehicle.scenario.connected().count() - 1));
   }
+  auto backbone = config::parse_backbone_kind(flags.backbone);
+  if (!backbone.is_ok()) return backbone.status();
   if (model != nullptr) {
     vehicle.model = *model;
   } else {
-    auto loaded = features::load_feature_model(flags.model_path);
+    auto loaded = vehicle::feature_model_for(*backbone, flags.model_path);
     if (!loaded.is_ok()) return loaded.status();
     vehicle.model = std::move(loaded).value();
   }
   vehicle.history = std::make_shared<WorldHistory>();
-  auto sensors = make_vehicle_sensors(flags.backbone, flags.onnx_path, vehicle.scenario, vehicle_id, vehicle.history, vehicle.model);
+  auto sensors = make_vehicle_sensors(*backbone, flags.onnx_path, vehicle.scenario, vehicle_id, vehicle.history, vehicle.model);
   if (!sensors.is_ok()) return sensors.status();
   vehicle.sensors = std::move(sensors).value();
   return vehicle;

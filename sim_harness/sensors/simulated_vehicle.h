@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/config/vocabulary.h"
 #include "common/features/feature_model.h"
 #include "common/pubsub/frame_path_report.h"
 #include "sim_harness/sensors/world_feed.h"
@@ -21,8 +22,8 @@ namespace actformer::sim {
 
 struct VehicleFlags {
   std::string scenario;      // built-in name or .pbtxt path (default: kDefaultScenario)
-  std::string model_path;    // feature model (default: built-in); the ego reads its own from EgoFlags
-  std::string backbone = "sim";
+  std::string model_path;    // feature model (default: the backbone's); the ego reads its own from EgoFlags
+  std::string backbone = config::name_of(config::kDefaultBackbone);  // a config::BackboneKind name
   std::string onnx_path;
 };
 // --scenario, --backbone, --onnx, and --model unless with_model is false.

@@ -13,6 +13,8 @@
 #include "common/process/child_process.h"
 #include "common/protocol/messages_io.h"
 #include "common/pubsub/dds/dds_bus.h"
+#include "common/config/vocabulary.h"
+#include "common/vehicle/backbone_choice.h"
 #include "common/pubsub/frame_path_report.h"
 #include "common/pubsub/messages.h"
 #include "common/sampling/pillar_samples.h"
@@ -61,7 +63,7 @@ TEST(AgentProcess, AnswersAHandBuiltRequestOverDds) {
   auto state = states.wait_for(pose->frame_id(), std::chrono::seconds(10));
   ASSERT_TRUE(state.has_value());
   EXPECT_EQ(pose->cameras().size(), 6u);
-  EXPECT_EQ(pose->cameras()[0].feature_dim(), 256u);
+  EXPECT_EQ(pose->cameras()[0].feature_dim(), static_cast<uint32_t>(vehicle::feature_model_for(config::kDefaultBackbone, "")->channels()));
 
   // Ask for every cell of the ego's grid that agent camera 0 sees.
   auto scenario = sim::load_scenario("intersection");
@@ -90,7 +92,8 @@ TEST(AgentProcess, AnswersAHandBuiltRequestOverDds) {
   auto valid = sampling::count_valid(got.validity(), cells.size() * grid.n_ref);
   ASSERT_TRUE(valid.is_ok());
   EXPECT_GT(*valid, 0u);
-  EXPECT_EQ(got.payload().size() % (256 * 2), 0u) << "fp16 vectors of 256 channels";
+  const std::size_t channels = static_cast<std::size_t>(vehicle::feature_model_for(config::kDefaultBackbone, "")->channels());
+  EXPECT_EQ(got.payload().size() % (channels * 2), 0u) << "fp16 vectors of the default model's channels";
 
   h.request_id = 8;
   ASSERT_TRUE(requests->write(protocol::make_query_request(h, grid, {{17, cells}})).is_ok());

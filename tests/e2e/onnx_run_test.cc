@@ -2,7 +2,9 @@
 // network from agent/make_tiny_onnx.py, 32 channels) instead of the
 // simulated one, and advertise its feature model. The ego, told of that
 // model (--partner-model), decodes and fuses their features; told of none,
-// it refuses them by reason.
+// it refuses them by reason. And a run where every vehicle, the ego too,
+// runs the shipped network (--backbone net): the ego knows its model
+// without being told, and fuses every partner in every frame.
 
 #include <gtest/gtest.h>
 
@@ -36,14 +38,18 @@ class OnnxRun : public ::testing::Test {
   static std::string network() { return ::testing::TempDir() + "/onnx_run_tiny.onnx"; }
   static std::string model() { return ::testing::TempDir() + "/onnx_run_tiny.pbtxt"; }
 
-  // Runs active mode with ONNX agents; the ego gets `ego_args`.
-  static nlohmann::json run(const std::string& name, const std::string& domain, const std::vector<std::string>& ego_args) {
+  // Runs active mode with ONNX agents (or, `shipped`, every vehicle on the
+  // shipped network); the ego gets `ego_args`.
+  static nlohmann::json run(const std::string& name, const std::string& domain, const std::vector<std::string>& ego_args,
+                            bool shipped = false) {
     const std::string out = ::testing::TempDir() + "/onnx_run_" + name;
     std::filesystem::remove_all(out);
     std::vector<std::string> args = {ACTFORMER_LAUNCH, "--scenario", kScenario, "--cars", "3", "--frames", std::to_string(kFrames),
-                                     "--modes", "active", "--domain", domain, "--out", out,
-                                     "--agent-arg=--backbone", "--agent-arg=onnx", "--agent-arg=--onnx", "--agent-arg=" + network(),
-                                     "--agent-arg=--model", "--agent-arg=" + model()};
+                                     "--modes", "active", "--domain", domain, "--out", out};
+    const std::vector<std::string> onnx_agents = {"--agent-arg=--backbone", "--agent-arg=onnx", "--agent-arg=--onnx", "--agent-arg=" + network(),
+                                                  "--agent-arg=--model", "--agent-arg=" + model()};
+    const std::vector<std::string> net_everywhere = {"--backbone", "net"};
+    for (const std::string& a : shipped ? net_everywhere : onnx_agents) args.push_back(a);
     for (const std::string& a : ego_args) args.push_back("--ego-arg=" + a);
     auto launcher = process::ChildProcess::spawn(args, out + ".log");
     EXPECT_TRUE(launcher.is_ok());
@@ -74,6 +80,18 @@ TEST_F(OnnxRun, AnEgoThatLacksTheirModelRefusesThemByReason) {
   ASSERT_FALSE(stats.is_discarded());
   EXPECT_EQ(stats["partner_outcomes"].value("ok", 0), 0) << stats.dump();
   EXPECT_GT(stats["partner_outcomes"].value("feature_model_mismatch", 0), 0) << stats.dump();
+}
+
+TEST_F(OnnxRun, EveryVehicleRunsTheShippedNetwork) {
+  const nlohmann::json stats = run("shipped", "81", {}, /*shipped=*/true);
+  ASSERT_FALSE(stats.is_discarded());
+  EXPECT_EQ(stats["partner_outcomes"].value("ok", 0), 2 * kFrames) << stats.dump();
+  auto records = config::read_records(::testing::TempDir() + "/onnx_run_shipped/3cars_active/records.pb");
+  ASSERT_TRUE(records.is_ok());
+  ASSERT_EQ(records->size(), static_cast<std::size_t>(kFrames));
+  for (const config::FrameRecord& r : *records) EXPECT_GT(r.n_act_partners(), 0u) << "frame " << r.frame_id();
+  const std::string agent_log = testing::slurp(::testing::TempDir() + "/onnx_run_shipped/3cars_active/agent_1.log");
+  EXPECT_EQ(agent_log.find("error"), std::string::npos) << agent_log;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // actformer_fit_projection: the model it writes loads, its projection keeps
 // the simulated features' 16-dimensional span at rank 16 (P^T P E = E) and
-// not at rank 4, and the same flags write the same file.
+// not at rank 4, and the same flags write the same file; a rank above the
+// default model's channels is refused.
 
 #include <gtest/gtest.h>
 
@@ -15,8 +16,8 @@ namespace {
 
 std::string fit(int rank, const std::string& name) {
   const std::string out = ::testing::TempDir() + "/" + name + ".pbtxt";
-  auto child = process::ChildProcess::spawn({ACTFORMER_FIT_PROJECTION, "--rank", std::to_string(rank), "--frames", "1", "--pixel-step",
-                                             "40", "--out", out},
+  auto child = process::ChildProcess::spawn({ACTFORMER_FIT_PROJECTION, "--backbone", "sim", "--rank", std::to_string(rank), "--frames", "1",
+                                             "--pixel-step", "40", "--out", out},
                                             ::testing::TempDir() + "/" + name + ".log");
   EXPECT_TRUE(child.is_ok());
   EXPECT_EQ(child->wait_for(std::chrono::seconds(120)), 0);

@@ -79,7 +79,7 @@ TEST(PairOracle, APartnerHelpsWhereTheEgoIsWrongAndNotWhereItIsRight) {
 TEST(TrainingFrames, SimulatedFramesCarryLabelledPairsOfEveryPartnerCamera) {
   auto model = features::load_feature_model("");
   ASSERT_TRUE(model.is_ok());
-  auto frames = make_training_frames(testing::tiny_frame_spec(1, 2), *model);
+  auto frames = make_training_frames(testing::tiny_frame_spec(1, 2), *model, config::BACKBONE_SIM);
   ASSERT_TRUE(frames.is_ok()) << frames.status().message();
   ASSERT_EQ(frames->size(), 2u);  // two egos of one world frame
   for (const TrainingFrame& f : *frames) {

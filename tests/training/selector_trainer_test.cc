@@ -49,7 +49,7 @@ TEST(SelectorTrainer, ExportedWeightsComputeTheNetworksLogits) {
 
 std::vector<TrainingFrame> tiny_set() {
   auto model = features::load_feature_model("");
-  auto frames = make_training_frames(testing::tiny_frame_spec(3, 2), *model);
+  auto frames = make_training_frames(testing::tiny_frame_spec(3, 2), *model, config::BACKBONE_SIM);
   EXPECT_TRUE(frames.is_ok()) << frames.status().message();
   return frames.is_ok() ? *frames : std::vector<TrainingFrame>{};
 }

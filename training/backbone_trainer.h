@@ -1,0 +1,69 @@
+#pragma once
+// Trains the image backbone (backbone_net.h) and its learned 1 x 1 decoder
+// on simulated samples (backbone_samples.h): images in, the teacher's 16
+// semantic channels per feature pixel as targets.
+//   decoded = D net(image)   (D: 16 x C, no bias: what the feature model carries)
+//   loss = mean over pixels of (1 + 4 o) sum_c w_c (decoded_c - target_c)^2
+// with o the pixel's target class share (objects are a few percent of an
+// image) and channel weights w (class shares and object attributes count
+// more than the near-constant bias; backbone_trainer.cpp). Adam, samples in a seeded
+// shuffled order, a fixed thread count: the same samples, options and
+// seed give the same weights bit for bit on one machine.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/features/semantic_layout.h"
+#include "training/backbone_net.h"
+#include "training/backbone_samples.h"
+
+namespace actformer::training {
+
+struct BackboneTrainOptions {
+  BackboneNetOptions net;
+  int epochs = 12;
+  int batch = 8;
+  double learning_rate = 2e-3;
+  double final_learning_rate = 2e-4;  // cosine decay to this over the epochs
+  uint64_t seed = 1;
+};
+
+// What the network gets right on some samples.
+struct BackboneQuality {
+  double loss = 0;
+  // IoU of "vehicle" pixels (car + truck share >= 0.5), predicted against target.
+  double vehicle_iou = 0;
+  // Mean |depth error| / depth over pixels whose target surface is within 30 m.
+  double depth_error_30m = 0;
+};
+
+struct BackboneEpoch {
+  int epoch = 0;  // 0: before training
+  double train_loss = 0;
+  BackboneQuality heldout;
+  double seconds = 0;  // since training started
+};
+
+struct TrainedBackbone {
+  BackboneNet net{nullptr};
+  Eigen::MatrixXf decoder;  // 16 x C
+  std::vector<BackboneEpoch> curve;
+};
+
+// The network's input for `samples` (all of one image size): [n, 3, H, W]
+// RGB in [0, 1], and with `rays` the two ray channels of
+// vehicle::network_rays after it, exactly what OnnxBackbone feeds the
+// exported network.
+torch::Tensor network_input(const std::vector<const BackboneSample*>& samples, bool rays);
+
+TrainedBackbone train_backbone(const std::vector<BackboneSample>& train, const std::vector<BackboneSample>& heldout,
+                               const BackboneTrainOptions& options, const std::function<void(const BackboneEpoch&)>& progress = {});
+
+// The quality of `net` and `decoder` (16 x C) on `samples`.
+BackboneQuality evaluate_backbone(BackboneNet& net, const Eigen::MatrixXf& decoder, const std::vector<BackboneSample>& samples);
+
+}  // namespace actformer::training
