@@ -14,16 +14,7 @@ Status add_vehicle_samples(const sim::VehicleRenderer& renderer, const sim::Simu
                            const std::string& where, std::vector<BackboneSample>& out) {
   auto rendered = renderer.render_camera_images(world.frame_id);
   if (!rendered.is_ok()) return rendered.status();
-  sim::RenderedFrame input;
-  input.vehicle_id = renderer.vehicle_id();
-  input.frame_id = world.frame_id;
-  input.actors = &world.actors;
-  for (std::size_t i = 0; i < renderer.rig().size(); ++i) {
-    const geometry::PinholeCamera& cam = renderer.rig()[i];
-    input.views.push_back({static_cast<uint32_t>(i), renderer.names()[i], cam, rendered->world_T_vehicle * cam.vehicle_T_camera,
-                           &rendered->buffers[i]});
-  }
-  auto targets = teacher.run(input);
+  auto targets = teacher.run(renderer.backbone_input(*rendered));
   if (!targets.is_ok()) return targets.status();
   for (std::size_t i = 0; i < targets->size(); ++i) {
     const sampling::FeatureMap& map = (*targets)[i].map;

@@ -28,12 +28,8 @@ using namespace actformer;
 Result<std::vector<training::BackboneSample>> samples_of(const std::vector<std::string>& specs, const training::FrameSpec& shape) {
   std::vector<training::BackboneSample> all;
   for (const std::string& text : specs) {
-    auto spec = training::parse_frame_spec(text);
+    auto spec = training::parse_frame_spec(text, shape);
     if (!spec.is_ok()) return spec.status();
-    spec->frames = shape.frames;
-    spec->frame_step = shape.frame_step;
-    spec->egos_per_frame = shape.egos_per_frame;
-    spec->image_width = shape.image_width;
     auto samples = training::make_backbone_samples(*spec);
     if (!samples.is_ok()) return Status(samples.status().code(), text + ": " + samples.status().message());
     spdlog::info("{}: {} camera images", text, samples->size());

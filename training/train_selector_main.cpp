@@ -27,12 +27,8 @@ Result<std::vector<training::TrainingFrame>> frames_of(const std::vector<std::st
                                                        const features::FeatureModel& model, config::BackboneKind backbone) {
   std::vector<training::TrainingFrame> all;
   for (const std::string& text : specs) {
-    auto spec = training::parse_frame_spec(text);
+    auto spec = training::parse_frame_spec(text, shape);
     if (!spec.is_ok()) return spec.status();
-    spec->frames = shape.frames;
-    spec->frame_step = shape.frame_step;
-    spec->egos_per_frame = shape.egos_per_frame;
-    spec->image_width = shape.image_width;
     auto frames = training::make_training_frames(*spec, model, backbone, [](const std::string& where) { spdlog::debug("made {}", where); });
     if (!frames.is_ok()) return Status(frames.status().code(), text + ": " + frames.status().message());
     std::size_t pairs = 0, helps = 0, hurts = 0, strong = 0;

@@ -84,6 +84,16 @@ Result<FrameSpec> parse_frame_spec(const std::string& text) {
   return spec;
 }
 
+Result<FrameSpec> parse_frame_spec(const std::string& text, const FrameSpec& shape) {
+  auto spec = parse_frame_spec(text);
+  if (!spec.is_ok()) return spec;
+  spec->frames = shape.frames;
+  spec->frame_step = shape.frame_step;
+  spec->egos_per_frame = shape.egos_per_frame;
+  spec->image_width = shape.image_width;
+  return spec;
+}
+
 config::Scenario scenario_for(const config::Scenario& base, const FrameSpec& spec, uint64_t seed) {
   config::Scenario scenario = base;
   scenario.set_seed(seed);

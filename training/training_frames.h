@@ -48,6 +48,8 @@ struct FrameSpec {
 
 // Parses "name:seed,seed,...[:cars]", e.g. "intersection:101,102" or "scale:201:20".
 Result<FrameSpec> parse_frame_spec(const std::string& text);
+// The same, with the frames, frame step, vehicles per frame and image width of `shape`.
+Result<FrameSpec> parse_frame_spec(const std::string& text, const FrameSpec& shape);
 
 // The scenario of one seed of a spec: `base` with the seed, the spec's
 // connected cars and image width.

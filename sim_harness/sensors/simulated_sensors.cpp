@@ -37,6 +37,17 @@ Result<VehicleRenderer::Rendered> VehicleRenderer::render_camera_images(uint64_t
   return rendered;
 }
 
+RenderedFrame VehicleRenderer::backbone_input(const Rendered& rendered) const {
+  RenderedFrame input;
+  input.vehicle_id = vehicle_id_;
+  input.frame_id = rendered.world->frame_id;
+  input.actors = &rendered.world->actors;
+  for (std::size_t i = 0; i < rig_.size(); ++i) {
+    input.views.push_back({static_cast<uint32_t>(i), names_[i], rig_[i], rendered.world_T_vehicle * rig_[i].vehicle_T_camera, &rendered.buffers[i]});
+  }
+  return input;
+}
+
 Result<vehicle::CameraFrame> SimulatedCameras::grab(const vehicle::FrameTick& tick) {
   auto rendered = renderer_.render_camera_images(tick.frame_id);
   if (!rendered.is_ok()) return rendered.status();
@@ -55,16 +66,7 @@ Result<vehicle::FrameFeatures> SimulatedSensors::capture(const vehicle::FrameTic
   auto rendered = renderer_.render(tick.frame_id);
   if (!rendered.is_ok()) return rendered.status();
   const double render_ms = watch.lap();
-  RenderedFrame input;
-  input.vehicle_id = renderer_.vehicle_id();
-  input.frame_id = tick.frame_id;
-  input.actors = &rendered->world->actors;
-  for (std::size_t i = 0; i < renderer_.rig().size(); ++i) {
-    const geometry::PinholeCamera& cam = renderer_.rig()[i];
-    input.views.push_back({static_cast<uint32_t>(i), renderer_.names()[i], cam, rendered->world_T_vehicle * cam.vehicle_T_camera,
-                           &rendered->buffers[i]});
-  }
-  auto cameras = backbone_.run(input);
+  auto cameras = backbone_.run(renderer_.backbone_input(*rendered));
   if (!cameras.is_ok()) return cameras.status();
   vehicle::FrameFeatures frame;
   frame.frame_id = tick.frame_id;

@@ -48,6 +48,9 @@ class VehicleRenderer {
   // The sensor effects of frame `frame_id` on buffers render(frame_id) made, in place.
   void apply_camera_effects(uint64_t frame_id, Rendered& rendered) const;
   const SceneAppearance& appearance() const { return renderer_.appearance(); }
+  // What the simulated backbone reads of a render: every camera's buffers,
+  // calibration and pose, and the frame's ground truth (borrowed from `rendered`).
+  RenderedFrame backbone_input(const Rendered& rendered) const;
   const std::vector<geometry::PinholeCamera>& rig() const { return rig_; }
   const std::vector<std::string>& names() const { return names_; }
   uint32_t vehicle_id() const { return vehicle_id_; }
