@@ -26,6 +26,12 @@ set(ACTFORMER_EXTERNAL_threads Threads::Threads)
 set(ACTFORMER_EXTERNAL_zlib ZLIB::ZLIB)
 set(ACTFORMER_EXTERNAL_openssl OpenSSL::Crypto)
 set(ACTFORMER_EXTERNAL_torch "${TORCH_LIBRARIES}")
+# websocketpp over standalone Asio (libwebsocketpp-dev, libasio-dev), header-only:
+# the live view's server (recording/foxglove_ws). Files including it build as C++17.
+add_library(actformer_websocketpp INTERFACE)
+target_link_libraries(actformer_websocketpp INTERFACE websocketpp::websocketpp Threads::Threads)
+target_compile_definitions(actformer_websocketpp INTERFACE ASIO_STANDALONE)
+set(ACTFORMER_EXTERNAL_websocketpp actformer_websocketpp)
 # ONNX's protobuf classes (libonnx-dev; the target brings ONNX_ML and ONNX_NAMESPACE=onnx).
 set(ACTFORMER_EXTERNAL_onnx onnx_proto)
 

@@ -10,9 +10,9 @@ actformer_layer(actformer_ego OWNS ego
 
 actformer_program(actformer_ego_bin OUTPUT_NAME actformer_ego OWNS ego/ego_main.cpp
   SOURCES ego_main.cpp
-  USES actformer_ego actformer_grading actformer_sim_sensors actformer_scenarios actformer_pubsub_dds
+  USES actformer_ego actformer_grading actformer_sim_sensors actformer_scenarios actformer_pubsub_dds actformer_run_recording
   EXTERNAL CLI11)
 
 actformer_program(actformer_records OWNS ego/records_main.cpp
   SOURCES records_main.cpp
-  USES actformer_config EXTERNAL CLI11)
+  USES actformer_config actformer_run_recording actformer_mcap EXTERNAL CLI11)

@@ -1,7 +1,8 @@
 // actformer_ego: the ego vehicle. The wiring: the simulator (a WorldFeed
 // and simulated sensors) feeds an EgoNode, which selects, requests, fuses,
 // detects and publishes; a Grader (ground truth, AP) and a FrameRecorder
-// (records, pictures) observe each finished frame. The flags and what they
+// (records, pictures) observe each finished frame, and with --mcap or
+// --foxglove-ws a RunRecorder (recording/run) turns it into channels. The flags and what they
 // resolve to are ego_flags.h; the run loop and the stats are ego_run.h.
 //
 //   actformer_ego --mode active --records run/records.pb --pictures run/png
@@ -16,6 +17,7 @@
 #include "ego/ego_flags.h"
 #include "ego/ego_run.h"
 #include "ego/frame_recorder.h"
+#include "recording/run/recording_flags.h"
 #include "sim_harness/grading/grader.h"
 #include "sim_harness/sensors/simulated_vehicle.h"
 
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
   std::string stats_path;
   double idle_exit_s = 0;
   pubsub::TransportOptions transport;
+  recording::RecordingFlags recording_flags;
   sim::add_vehicle_flags(app, vehicle_flags, /*with_model=*/false);
   ego::add_ego_flags(app, flags);
   app.add_option("--records", recorder_options.record_path, "length-delimited FrameRecord file");
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
   app.add_option("--picture-every", recorder_options.picture_every, "frames between pictures");
   app.add_option("--stats", stats_path, "write final counters and AP as JSON here");
   app.add_option("--idle-exit", idle_exit_s, "exit after this many seconds without a frame (0: never)");
+  recording::add_recording_flags(app, recording_flags);
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
 
@@ -62,6 +66,14 @@ int main(int argc, char** argv) {
   if (!recorder.is_ok()) return refuse(recorder.status());
   auto grader = std::make_shared<grading::Grader>(vehicle->scenario, options->ego_id, vehicle->history);
   options->observers = {grader, std::shared_ptr<ego::FrameObserver>(std::move(recorder).value())};
+  std::unique_ptr<recording::RunRecording> recording;
+  if (recording_flags.enabled()) {
+    auto opened = recording::RunRecording::open(recording_flags, options->ego_id);
+    if (!opened.is_ok()) return refuse(opened.status());
+    recording = std::move(opened).value();
+    vehicle->sensors->keep_images(recording->image_width());
+    options->observers.push_back(recording->observer());
+  }
   auto worker = std::make_shared<Worker>();  // every event and tick: the node is single-threaded
   options->dispatch = [worker](std::function<void()> f) { worker->post(std::move(f)); };
   auto node = ego::EgoNode::create(*dds->bus, *options, vehicle->sensors);
@@ -82,6 +94,10 @@ int main(int argc, char** argv) {
                 {"callback_exceptions", dds->bus->callback_exceptions()},
                 {"malformed_samples", pubsub::malformed_samples_total()},
                 {"corrupt_samples", pubsub::corrupt_samples_total()}});
+  if (recording) {
+    if (Status s = recording->finish(); !s.is_ok()) spdlog::error("ego: recording: {}", s.message());
+    stats["recording"] = recording->stats();
+  }
   spdlog::info("ego done: {}", stats.dump());
   // Written whole: a conductor on another host takes the file's existence as "the ego is done".
   if (!stats_path.empty()) {

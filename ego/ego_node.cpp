@@ -377,7 +377,7 @@ void EgoNode::finish() {
                   ms_between(f.selection_started_ns, t_fused), ms_between(f.started_ns, t_head)};
   config::FrameRecord record = build_record(f, in);
   for (const config::PartnerOutcome& p : record.partners()) ++counters_.frame_outcomes[config::outcome_label(p)];
-  const FrameResult result{options_.grid, detections, fused, f.selections};
+  const FrameResult result{options_.grid, detections, fused, f.selections, f};
   for (const auto& observer : options_.observers) observer->on_frame(result, record);
   last_record_ = std::move(record);
   ++counters_.frames;

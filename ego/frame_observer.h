@@ -9,6 +9,7 @@
 #include "actformer/config/record.pb.h"
 #include "common/geometry/bev_grid.h"
 #include "common/pubsub/messages.h"
+#include "ego/frame_state.h"
 #include "ego/psa_fusion.h"
 #include "ego/selection.h"
 
@@ -19,6 +20,7 @@ struct FrameResult {
   const msg::Detections& detections;               // exactly what was published
   const std::vector<FusedCell>& fused;
   const std::vector<CameraSelection>& selections;  // the partners' cameras
+  const FrameState& frame;  // the tick, the ego's own frame and pose, the partners' poses
 };
 
 class FrameObserver {

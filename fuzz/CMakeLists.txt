@@ -26,6 +26,7 @@ actformer_fuzzer(agent_pose LIBS actformer_ego actformer_pubsub_inproc)
 actformer_fuzzer(world_state LIBS actformer_sim_sensors actformer_scenarios actformer_ego actformer_pubsub_inproc)
 actformer_fuzzer(node_ready LIBS actformer_world_server)
 actformer_fuzzer(scenario_text LIBS actformer_config)
+actformer_fuzzer(foxglove_request LIBS actformer_foxglove_ws)
 
 add_executable(fuzz_make_seeds make_seeds.cc)
 target_include_directories(fuzz_make_seeds PRIVATE ${PROJECT_SOURCE_DIR})

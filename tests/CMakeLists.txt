@@ -71,12 +71,41 @@ actformer_test(actformer_ego_tests
   SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/projected_exchange_test.cc ego/frame_paths_test.cc ego/pose_table_test.cc ego/ego_flags_test.cc
   LIBS actformer_ego actformer_agent actformer_pubsub_inproc)
 
+# Recordings and the live view: the MCAP writer against a parser written
+# from the specification in the test, the run recorder on a hand-made
+# frame, the Foxglove WebSocket server against a websocketpp client; and
+# the readers we did not write (tools/node) on our files and schemas.
+actformer_test(actformer_recording_tests
+  SOURCES recording/mcap_writer_test.cc recording/mcap_file_walk.cc recording/mcap_file_check.cc recording/run_recorder_test.cc
+  LIBS actformer_mcap actformer_run_recording)
+add_executable(actformer_write_sample_mcap recording/write_sample_mcap.cpp)
+target_include_directories(actformer_write_sample_mcap PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(actformer_write_sample_mcap PRIVATE actformer_mcap protobuf::libprotobuf)
+add_library(actformer_ws_test_client STATIC recording/ws_test_client.cc)  # C++17: includes websocketpp
+target_include_directories(actformer_ws_test_client PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(actformer_ws_test_client PRIVATE actformer_websocketpp)
+set_target_properties(actformer_ws_test_client PROPERTIES CXX_STANDARD 17)
+actformer_test(actformer_foxglove_ws_tests
+  SOURCES recording/foxglove_server_test.cc recording/foxglove_protocol_test.cc
+  LIBS actformer_foxglove_ws actformer_ws_test_client nlohmann_json::nlohmann_json)
+add_executable(actformer_serve_sample_channels recording/serve_sample_channels.cpp)
+target_include_directories(actformer_serve_sample_channels PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(actformer_serve_sample_channels PRIVATE actformer_foxglove_ws protobuf::libprotobuf)
+add_test(NAME Recording.NodeClientChecksOurLiveView
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/recording/node_foxglove_ws_checker_test.sh $<TARGET_FILE:actformer_serve_sample_channels>)
+set_tests_properties(Recording.NodeClientChecksOurLiveView PROPERTIES TIMEOUT 120)
+add_test(NAME Recording.NodeReaderChecksOurMcapFiles
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/recording/node_mcap_checker_test.sh $<TARGET_FILE:actformer_write_sample_mcap>)
+add_test(NAME Recording.SchemasMatchFoxglove COMMAND node ${PROJECT_SOURCE_DIR}/tools/node/check_schemas.mjs ${PROJECT_SOURCE_DIR}/recording/schemas)
+set_tests_properties(Recording.NodeReaderChecksOurMcapFiles Recording.SchemasMatchFoxglove PROPERTIES TIMEOUT 120)
+
 # End to end: the launcher over real Fast DDS, alone on the machine.
 actformer_test(actformer_e2e_tests
   SOURCES e2e/end_to_end_test.cc e2e/hosts_of_their_own_test.cc e2e/secure_run_test.cc e2e/onnx_run_test.cc e2e/start_gate_test.cc
+          e2e/recording_run_test.cc
   LIBS actformer_launcher
-  DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>"
-  DEPENDS actformer_launch
+  DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>" ACTFORMER_RECORDS="$<TARGET_FILE:actformer_records>"
+  DEPENDS actformer_launch actformer_records
   TIMEOUT 400 SERIAL)
 
 # Interop with Cyclone DDS over UDP: a foreign-vendor ego against a real run.

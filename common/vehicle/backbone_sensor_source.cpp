@@ -1,5 +1,7 @@
 #include "common/vehicle/backbone_sensor_source.h"
 
+#include <algorithm>
+
 #include "common/core/stopwatch.h"
 
 namespace actformer::vehicle {
@@ -18,7 +20,17 @@ Result<FrameFeatures> BackboneSensorSource::capture(const FrameTick& tick) {
   frame.capture_stamp_ns = images->capture_stamp_ns;
   frame.world_T_vehicle = images->world_T_vehicle;
   frame.cameras = std::move(maps).value();
+  if (kept_image_width_ > 0) {
+    for (std::size_t i = 0; i < frame.cameras.size() && i < images->cameras.size(); ++i) {
+      frame.cameras[i].image = kept_image(images->cameras[i].bgr, kept_image_width_);
+    }
+  }
   return frame;
+}
+
+void BackboneSensorSource::keep_images(int max_width) {
+  std::lock_guard lock(mutex_);
+  kept_image_width_ = std::max(0, max_width);
 }
 
 }  // namespace actformer::vehicle

@@ -40,6 +40,7 @@ class FaultySensorSource final : public SensorSource {
  public:
   FaultySensorSource(std::shared_ptr<SensorSource> inner, ApplicationFaults faults);
   Result<FrameFeatures> capture(const FrameTick& tick) override;
+  void keep_images(int max_width) override { inner_->keep_images(max_width); }
 
  private:
   void perturb_pose(FrameFeatures& frame);

@@ -117,6 +117,8 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
                                   "--idle-exit", "60"};
   ego.insert(ego.end(), vehicle.begin(), vehicle.end());
   if (spec.eps > 0) ego.insert(ego.end(), {"--eps", std::to_string(spec.eps)});
+  if (spec.mcap) ego.insert(ego.end(), {"--mcap", spec.out_dir + "/run.mcap"});
+  if (spec.foxglove_ws_port) ego.insert(ego.end(), {"--foxglove-ws", std::to_string(*spec.foxglove_ws_port)});
   ego.insert(ego.end(), spec.ego_args.begin(), spec.ego_args.end());
   commands.push_back({"ego", ego});
   std::string expected = "ego_0";

@@ -103,6 +103,8 @@ Result<RunSpec> base_spec(const LaunchFlags& flags) {
   spec.ego_args = flags.ego_args;
   spec.agent_args = flags.agent_args;
   spec.link_netns = flags.link_netns;
+  spec.mcap = flags.mcap;
+  spec.foxglove_ws_port = flags.foxglove_ws_port;
   spec.bin_dir = default_bin_dir();
   if (Status s = add_child_args(flags.child_args, spec); !s.is_ok()) return s;
   return spec;
@@ -151,6 +153,9 @@ void add_launch_flags(CLI::App& app, LaunchFlags& f) {
                  "every vehicle's backbone: net (the shipped network on the camera images), sim (the simulator's ground-truth oracle) or onnx "
                  "(with --ego-arg/--agent-arg --onnx and --model)")
       ->check(config::name_check(config::parse_backbone_kind))->envname("ACTFORMER_BACKBONE");
+  app.add_flag("--mcap", f.mcap, "every run's ego records its channels to <run>/run.mcap (Foxglove, Lichtblick; docs/RECORDING.md)");
+  app.add_option("--foxglove-ws", f.foxglove_ws_port, "serve the ego's channels live on this port (Foxglove WebSocket, 127.0.0.1; runs take turns)")
+      ->check(CLI::Range(1, 65535));
   app.add_option("--ego-arg", f.ego_args, "an extra argument for actformer_ego (repeatable), e.g. --ego-arg=--reliable-range-m=20");
   app.add_option("--agent-arg", f.agent_args, "an extra argument for every actformer_agent (repeatable), e.g. --agent-arg=--pose-noise-m=0.4");
   app.add_option("--child-arg", f.child_args, "NAME=ARG: an extra argument for one child, e.g. --child-arg agent_2=--answer-delay-frames=2");

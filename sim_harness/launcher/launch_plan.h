@@ -42,6 +42,8 @@ struct LaunchFlags {
   std::string sweep_cars, sweep_eps, sweep_scenario = "scale";
   std::string only, report;
   bool attach = false;
+  bool mcap = false;                   // every run's ego records <run>/run.mcap
+  std::optional<int> foxglove_ws_port;  // every run's ego serves a live view here (runs take turns)
 };
 
 // Adds the launcher's flags (with their ACTFORMER_* environment names).

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ struct RunSpec {
   // Non-empty: a watcher (participant name) the world also waits for before
   // frame 0, as the conductor of a compose scenario (see attached_run.h).
   std::string observer;
+  bool mcap = false;                    // the ego writes <out_dir>/run.mcap
+  std::optional<int> foxglove_ws_port;  // the ego serves its channels live here
 };
 
 // The scenario with `cars` connected vehicles (spawns beyond that dropped).

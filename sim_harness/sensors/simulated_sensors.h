@@ -16,6 +16,7 @@
 // SimulatedSensors::capture renders without them (its backbone reads only
 // depth and instance).
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,10 +81,13 @@ class SimulatedSensors final : public vehicle::SensorSource {
                    features::FeatureModel model)
       : renderer_(scenario, vehicle_id, std::move(history)), backbone_(std::move(model)) {}
   Result<vehicle::FrameFeatures> capture(const vehicle::FrameTick& tick) override;
+  // The kept images are the render's colour, without sensor effects.
+  void keep_images(int max_width) override { kept_image_width_.store(max_width > 0 ? max_width : 0); }
 
  private:
   VehicleRenderer renderer_;
   SimulatedBackbone backbone_;
+  std::atomic<int> kept_image_width_{0};
 };
 
 }  // namespace actformer::sim

@@ -1,0 +1,115 @@
+#!/usr/bin/python3
+"""What recording and watching a run cost: the same lockstep active run at
+--cars, side by side in one invocation (the arms alternate, --repeats times
+each):
+  plain     no recording
+  mcap      --mcap (run.mcap with images)
+  live      --foxglove-ws with a viewer subscribed to every channel
+            (tools/node/check_foxglove_ws.mjs, reading all the time)
+  stalled   --foxglove-ws with a viewer that subscribes, then stops reading
+            (tools/node/stalled_viewer.mjs)
+
+Per arm, the median over its runs of:
+  frame p50      the ego's frame latency (records' total_ms: tick to detections)
+  period p50     the wall time between consecutive finished frames, which
+                 also holds what runs after the detections (records,
+                 recording, FrameDone): in lockstep this is what a recorder
+                 would slow
+  vs plain       period p50 / plain's
+  MB             run.mcap's size
+  sent/dropped   the live view's messages sent and dropped (ego_stats.json)
+
+  /usr/bin/python3 bench/recording_overhead.py build runs/recording --cars 5 --frames 20 --repeats 3
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ARMS = ["plain", "mcap", "live", "stalled"]
+
+
+def records(build, run):
+    tool = os.path.join(build, "ego", "actformer_records")
+    out = subprocess.run([tool, os.path.join(run, "records.pb"), "--json"], capture_output=True, text=True, check=True).stdout
+    return [json.loads(line) for line in out.splitlines() if line.strip()]
+
+
+def viewer(arm, port, log):
+    if arm == "live":
+        script = ["check_foxglove_ws.mjs", "--url", "ws://127.0.0.1:%d" % port, "--expect-topics", "/ego_0/stats",
+                  "--min-messages", "1000000", "--timeout-s", "600"]
+    elif arm == "stalled":
+        script = ["stalled_viewer.mjs", "--url", "ws://127.0.0.1:%d" % port]
+    else:
+        return None
+    return subprocess.Popen(["node", os.path.join(ROOT, "tools", "node", script[0])] + script[1:], stdout=log, stderr=subprocess.STDOUT)
+
+
+def one_run(a, arm, index):
+    out = os.path.join(a.out, "%s_%d" % (arm, index))
+    port = a.port + index * len(ARMS) + ARMS.index(arm)
+    command = [os.path.join(a.build, "sim_harness", "actformer_launch"), "--cars", str(a.cars), "--frames", str(a.frames),
+               "--modes", "active", "--domain", str(a.domain + index % 50), "--out", out]
+    if arm == "mcap":
+        command.append("--mcap")
+    if arm in ("live", "stalled"):
+        command += ["--foxglove-ws", str(port)]
+    os.makedirs(a.out, exist_ok=True)
+    with open(out + ".log", "w") as log, open(out + ".viewer.log", "w") as vlog:
+        child = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT)
+        watcher = viewer(arm, port, vlog)
+        code = child.wait()
+        if watcher:
+            watcher.kill()
+            watcher.wait()
+    if code != 0:
+        sys.exit("%s run %d failed; see %s.log" % (arm, index, out))
+    run = os.path.join(out, "%dcars_active" % a.cars)
+    recs = records(a.build, run)
+    stamps = sorted(int(r["wallTimeNs"]) for r in recs)
+    periods = [(b - c) / 1e6 for c, b in zip(stamps, stamps[1:])]
+    stats = json.load(open(os.path.join(run, "ego_stats.json")))
+    live = stats.get("recording", {}).get("foxglove_ws", {})
+    mcap = os.path.join(run, "run.mcap")
+    return {"arm": arm, "frame_p50": statistics.median(r["latency"]["totalMs"] for r in recs),
+            "period_p50": statistics.median(periods), "mb": os.path.getsize(mcap) / 1e6 if os.path.exists(mcap) else 0.0,
+            "sent": live.get("sent", 0), "dropped": live.get("dropped", 0)}
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("build")
+    p.add_argument("out")
+    p.add_argument("--cars", type=int, default=5)
+    p.add_argument("--frames", type=int, default=20)
+    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--domain", type=int, default=140)
+    p.add_argument("--port", type=int, default=28700)
+    a = p.parse_args()
+    results = []
+    for i in range(a.repeats):
+        for arm in ARMS:
+            results.append(one_run(a, arm, i))
+            print("run %d %-8s period p50 %.1f ms" % (i, arm, results[-1]["period_p50"]), file=sys.stderr)
+    rows = {arm: [r for r in results if r["arm"] == arm] for arm in ARMS}
+    med = lambda arm, key: statistics.median(r[key] for r in rows[arm])
+    base = med("plain", "period_p50")
+    lines = ["| arm | frame p50 ms | period p50 ms | vs plain | run.mcap MB | live sent | live dropped |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for arm in ARMS:
+        lines.append("| %s | %.1f | %.1f | %.3f | %.1f | %d | %d |" % (arm, med(arm, "frame_p50"), med(arm, "period_p50"),
+                                                                     med(arm, "period_p50") / base, med(arm, "mb"),
+                                                                     med(arm, "sent"), med(arm, "dropped")))
+    table = "\n".join(lines)
+    print("%d cars, %d lockstep frames, active, %d runs per arm, medians\n\n%s" % (a.cars, a.frames, a.repeats, table))
+    with open(os.path.join(a.out, "recording_overhead.json"), "w") as f:
+        json.dump({"runs": results, "table": table}, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
