@@ -61,19 +61,22 @@ def main():
             ax.imshow(mpimg.imread(path))
         ax.set_title("/ego_0/camera/%s" % name, fontsize=8)
         ax.axis("off")
-    bottom = fig.add_gridspec(1, 2 + len(interests), left=0.03, right=0.98, top=0.56, bottom=0.05, wspace=0.25,
-                              width_ratios=[1.3] + [1] * len(interests) + [1.5])
-    ax = fig.add_subplot(bottom[0, 0])
-    bev(ax, grids["fused_bev"], "/ego_0/fused_bev + detections (red), ground_truth (green)", "gray")
+    bottom = fig.add_gridspec(2, 4, left=0.03, right=0.98, top=0.57, bottom=0.05, wspace=0.15, hspace=0.2,
+                              width_ratios=[2, 1, 1, 2.2])
+    ax = fig.add_subplot(bottom[:, 0])
+    bev(ax, grids["fused_bev"], "/ego_0/fused_bev, detections (red), ground_truth (green)", "gray")
+    limits = ax.get_xlim(), ax.get_ylim()
     for b in boxes.get("ground_truth", []):
         ax.plot(*box_outline(b), color=(0.1, b["green"], 0.1), lw=1.2)
     for b in boxes.get("detections", []):
         ax.plot(*box_outline(b), color="red", lw=1.2)
     ax.plot([0], [0], marker="^", color="orange", ms=8)
-    for i, key in enumerate(interests):
-        ax = fig.add_subplot(bottom[0, 1 + i])
+    ax.set_xlim(limits[0])
+    ax.set_ylim(limits[1])
+    for i, key in enumerate(interests[:4]):
+        ax = fig.add_subplot(bottom[i // 2, 1 + i % 2])
         bev(ax, grids[key], "/ego_0/" + key.replace("_agent", "/agent"), "viridis")
-    ax = fig.add_subplot(bottom[0, -1])
+    ax = fig.add_subplot(bottom[:, 3])
     for agent, values in sorted(series["bytes_received"].items()):
         ax.plot(series["frame"][:len(values)], [v / 1e6 for v in values], label=agent, marker=".")
     ax.set_xlabel("frame")

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     auto opened = recording::RunRecording::open(recording_flags, options->ego_id);
     if (!opened.is_ok()) return refuse(opened.status());
     recording = std::move(opened).value();
-    vehicle->sensors->keep_images(recording->image_width());
+    vehicle->sensors->keep_images(recording->wants_images());
     options->observers.push_back(recording->observer());
   }
   auto worker = std::make_shared<Worker>();  // every event and tick: the node is single-threaded

@@ -1,7 +1,5 @@
 #include "common/vehicle/backbone_sensor_source.h"
 
-#include <algorithm>
-
 #include "common/core/stopwatch.h"
 
 namespace actformer::vehicle {
@@ -20,17 +18,15 @@ Result<FrameFeatures> BackboneSensorSource::capture(const FrameTick& tick) {
   frame.capture_stamp_ns = images->capture_stamp_ns;
   frame.world_T_vehicle = images->world_T_vehicle;
   frame.cameras = std::move(maps).value();
-  if (kept_image_width_ > 0) {
-    for (std::size_t i = 0; i < frame.cameras.size() && i < images->cameras.size(); ++i) {
-      frame.cameras[i].image = kept_image(images->cameras[i].bgr, kept_image_width_);
-    }
+  if (keep_images_) {
+    for (std::size_t i = 0; i < frame.cameras.size() && i < images->cameras.size(); ++i) frame.cameras[i].image = images->cameras[i].bgr;
   }
   return frame;
 }
 
-void BackboneSensorSource::keep_images(int max_width) {
+void BackboneSensorSource::keep_images(bool keep) {
   std::lock_guard lock(mutex_);
-  kept_image_width_ = std::max(0, max_width);
+  keep_images_ = keep;
 }
 
 }  // namespace actformer::vehicle

@@ -17,13 +17,13 @@ class BackboneSensorSource final : public SensorSource {
   BackboneSensorSource(std::unique_ptr<CameraSource> cameras, std::unique_ptr<Backbone> backbone)
       : cameras_(std::move(cameras)), backbone_(std::move(backbone)) {}
   Result<FrameFeatures> capture(const FrameTick& tick) override;
-  void keep_images(int max_width) override;
+  void keep_images(bool keep) override;
 
  private:
   std::mutex mutex_;
   std::unique_ptr<CameraSource> cameras_;
   std::unique_ptr<Backbone> backbone_;
-  int kept_image_width_ = 0;
+  bool keep_images_ = false;
 };
 
 }  // namespace actformer::vehicle

@@ -32,19 +32,15 @@ struct CameraFeatures {
   // applies to this map's vectors (P E for a semantic map, P for one of
   // served channels); null: the codec is not offered.
   std::shared_ptr<const Eigen::MatrixXf> map_projection;
-  // The camera's BGR image of this frame, downscaled, when the source was
-  // asked to keep images (SensorSource::keep_images); empty otherwise. For
-  // recordings and viewers only: it is never served.
+  // The camera's BGR image of this frame (shared, not copied), when the
+  // source was asked to keep images (SensorSource::keep_images); empty
+  // otherwise. For recordings and viewers only: it is never served.
   cv::Mat image;
 
   int served_channels() const { return embedding ? static_cast<int>(embedding->rows()) : map.channels; }
   // Served features of n map-space vectors (n x map.channels, vector-major) into n x served_channels().
   std::vector<float> serve(const std::vector<float>& map_vectors, std::size_t n) const;
 };
-
-// `bgr` downscaled to at most max_width pixels wide (aspect kept, never
-// enlarged; a copy, so the frame does not hold the full image alive).
-cv::Mat kept_image(const cv::Mat& bgr, int max_width);
 
 // How long producing a frame took (milliseconds; 0 where a source does not
 // tell): making the images and running the backbone on them.

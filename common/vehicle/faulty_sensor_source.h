@@ -40,7 +40,7 @@ class FaultySensorSource final : public SensorSource {
  public:
   FaultySensorSource(std::shared_ptr<SensorSource> inner, ApplicationFaults faults);
   Result<FrameFeatures> capture(const FrameTick& tick) override;
-  void keep_images(int max_width) override { inner_->keep_images(max_width); }
+  void keep_images(bool keep) override { inner_->keep_images(keep); }
 
  private:
   void perturb_pose(FrameFeatures& frame);

@@ -28,10 +28,11 @@ class SensorSource {
   virtual ~SensorSource() = default;
   // The feature frame of tick.frame_id; an error if it cannot be produced.
   virtual Result<FrameFeatures> capture(const FrameTick& tick) = 0;
-  // From now on, keep each camera's image in the frames it captures
-  // (CameraFeatures::image), at most max_width pixels wide; 0 keeps none
-  // (the default). A source that has no images keeps none.
-  virtual void keep_images(int max_width) { (void)max_width; }
+  // From now on (keep) or no longer, each frame it captures holds its
+  // cameras' images (CameraFeatures::image), shared with the capture, not
+  // copied: the images are made anyway, and a recorder downscales them
+  // later, off the frame's critical path. A source without images keeps none.
+  virtual void keep_images(bool keep) { (void)keep; }
 };
 
 }  // namespace actformer::vehicle

@@ -40,7 +40,7 @@ Result<std::unique_ptr<RunRecording>> RunRecording::open(const RecordingFlags& f
     spdlog::info("foxglove: live view on ws://{}:{}", flags.ws_host, recording->server_->port());
     sinks.push_back(recording->server_);
   }
-  recording->image_width_ = sinks.empty() ? 0 : flags.images.max_width;
+  recording->wants_images_ = !sinks.empty();
   recording->recorder_ = std::make_shared<RunRecorder>(ego_id, std::move(sinks), flags.images);
   return recording;
 }

@@ -47,8 +47,8 @@ class RunRecording {
   static Result<std::unique_ptr<RunRecording>> open(const RecordingFlags& flags, uint32_t ego_id);
   ~RunRecording();
   std::shared_ptr<RunRecorder> observer() const { return recorder_; }
-  // Images the sensors should keep (SensorSource::keep_images).
-  int image_width() const { return image_width_; }
+  // Whether the sensors should keep their images (SensorSource::keep_images).
+  bool wants_images() const { return wants_images_; }
   // Closes the MCAP file; the counters of the recorder and both sinks.
   Status finish();
   nlohmann::json stats() const;
@@ -58,7 +58,7 @@ class RunRecording {
   std::shared_ptr<McapWriter> mcap_;
   std::shared_ptr<FoxgloveServer> server_;
   std::shared_ptr<RunRecorder> recorder_;
-  int image_width_ = 0;
+  bool wants_images_ = false;
 };
 
 }  // namespace actformer::recording

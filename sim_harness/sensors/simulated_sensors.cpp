@@ -74,10 +74,8 @@ Result<vehicle::FrameFeatures> SimulatedSensors::capture(const vehicle::FrameTic
   frame.world_T_vehicle = rendered->world_T_vehicle;
   frame.cameras = std::move(cameras).value();
   frame.timing = {render_ms, watch.lap()};
-  if (const int width = kept_image_width_.load(); width > 0) {
-    for (std::size_t i = 0; i < frame.cameras.size() && i < rendered->buffers.size(); ++i) {
-      frame.cameras[i].image = vehicle::kept_image(rendered->buffers[i].rgb, width);
-    }
+  if (keep_images_.load()) {
+    for (std::size_t i = 0; i < frame.cameras.size() && i < rendered->buffers.size(); ++i) frame.cameras[i].image = rendered->buffers[i].rgb;
   }
   return frame;
 }

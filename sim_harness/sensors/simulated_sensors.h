@@ -82,12 +82,12 @@ class SimulatedSensors final : public vehicle::SensorSource {
       : renderer_(scenario, vehicle_id, std::move(history)), backbone_(std::move(model)) {}
   Result<vehicle::FrameFeatures> capture(const vehicle::FrameTick& tick) override;
   // The kept images are the render's colour, without sensor effects.
-  void keep_images(int max_width) override { kept_image_width_.store(max_width > 0 ? max_width : 0); }
+  void keep_images(bool keep) override { keep_images_.store(keep); }
 
  private:
   VehicleRenderer renderer_;
   SimulatedBackbone backbone_;
-  std::atomic<int> kept_image_width_{0};
+  std::atomic<bool> keep_images_{false};
 };
 
 }  // namespace actformer::sim

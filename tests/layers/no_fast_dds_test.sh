@@ -10,5 +10,6 @@ for binary in actformer_common_tests actformer_agent_tests actformer_ego_tests; 
   fi
   echo "$binary: no libfastrtps"
 done
-ldd "$build/tests/actformer_dds_tests" | grep -q libfastrtps
+# grep reads all of ldd's output (grep -q would stop early and, under pipefail, fail the pipeline on ldd's SIGPIPE)
+ldd "$build/tests/actformer_dds_tests" | grep libfastrtps >/dev/null
 echo "actformer_dds_tests: links libfastrtps, as it should"

@@ -11,18 +11,7 @@ checker="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../tools/node" && pwd)/check_fo
 dir="$(mktemp -d)"
 server_pid=""
 trap '[[ -n "$server_pid" ]] && kill "$server_pid" 2>/dev/null; rm -rf "$dir"' EXIT
-failures=0
-passes=0
-expect() {  # expect CODE what -- command...
-  local want="$1" what="$2"; shift 3
-  "$@" >"$dir/out.json" 2>"$dir/err.txt"
-  local got=$?
-  if [[ $got -ne $want ]]; then
-    echo "FAIL: $what: exit $got, wanted $want"; head -c 2000 "$dir/out.json" "$dir/err.txt"; failures=$((failures + 1))
-  else
-    echo "ok: $what (exit $got)"; passes=$((passes + 1))
-  fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/expect_exit.sh"
 "$serve" --seconds 60 >"$dir/port" 2>"$dir/serve.err" &
 server_pid=$!
 for _ in $(seq 100); do [[ -s "$dir/port" ]] && break; sleep 0.1; done

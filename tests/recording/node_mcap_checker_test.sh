@@ -11,17 +11,7 @@ writer="$1"
 checker="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../tools/node" && pwd)/check_mcap.mjs"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
-failures=0
-expect() {  # expect CODE what -- command...
-  local want="$1" what="$2"; shift 3
-  "$@" >"$dir/out.json" 2>"$dir/err.txt"
-  local got=$?
-  if [[ $got -ne $want ]]; then
-    echo "FAIL: $what: exit $got, wanted $want"; head -c 2000 "$dir/out.json" "$dir/err.txt"; failures=$((failures + 1))
-  else
-    echo "ok: $what (exit $got)"
-  fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/expect_exit.sh"
 "$writer" "$dir/good.mcap" --messages 400 --chunk-size 8192 || exit 1
 "$writer" "$dir/killed.mcap" --messages 403 --chunk-size 8192 --kill-before-close 2>/dev/null
 "$writer" "$dir/bad.mcap" --messages 50 --bad-message || exit 1
