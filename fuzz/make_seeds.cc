@@ -132,11 +132,11 @@ int main(int argc, char** argv) {
     fs::copy_file(source, out / "scenario_text" / name, fs::copy_options::overwrite_existing);
   }
   // What a viewer sends the live view: subscribe and unsubscribe as the protocol spells them.
-  const std::pair<const char*, const char*> requests[] = {
+  const std::pair<const char*, const char*> viewer_requests[] = {
       {"subscribe", R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":3},{"id":2,"channelId":4}]})"},
       {"unsubscribe", R"({"op":"unsubscribe","subscriptionIds":[1,2]})"},
       {"unknown_op", R"({"op":"advertise","channels":[]})"}};
-  for (const auto& [name, text] : requests) {
+  for (const auto& [name, text] : viewer_requests) {
     const std::string_view t(text);
     write(out / "foxglove_request", name, std::vector<uint8_t>(t.begin(), t.end()));
   }
