@@ -2,7 +2,7 @@
 # record file's frames as the subset it holds (records_to_channels); the
 # flags that open an MCAP file and a live view for a program (recording_flags).
 actformer_layer(actformer_run_recording OWNS recording/run
-  SOURCES frame_names.cpp foxglove_geometry.cpp record_messages.cpp bev_grids.cpp camera_images.cpp run_recorder.cpp records_to_channels.cpp recording_flags.cpp
+  SOURCES frame_names.cpp foxglove_geometry.cpp record_messages.cpp message_channels.cpp bev_grids.cpp camera_images.cpp run_recorder.cpp records_to_channels.cpp recording_flags.cpp
   USES actformer_ego actformer_recording_schemas actformer_channels actformer_mcap actformer_foxglove_ws actformer_protocol actformer_pubsub
        actformer_config actformer_geometry
   EXTERNAL OpenCV spdlog Eigen CLI11 nlohmann_json)

@@ -8,32 +8,31 @@
 #include "recording/run/foxglove_geometry.h"
 #include "recording/run/frame_names.h"
 #include "recording/run/record_messages.h"
-#include "recording/schemas/schema_of.h"
 
 namespace actformer::recording {
 
+namespace {
+
+std::vector<ChannelSink*> borrowed(const std::vector<std::shared_ptr<ChannelSink>>& sinks) {
+  std::vector<ChannelSink*> out;
+  for (const auto& sink : sinks) out.push_back(sink.get());
+  return out;
+}
+
+}  // namespace
+
 RunRecorder::RunRecorder(uint32_t ego_id, std::vector<std::shared_ptr<ChannelSink>> sinks, ImageEncoding images)
-    : ego_id_(ego_id), sinks_(std::move(sinks)), images_(images) {}
+    : ego_id_(ego_id), sinks_(std::move(sinks)), channels_(borrowed(sinks_)), images_(images) {}
+
+RunRecorderCounters RunRecorder::counters() const {
+  return {frames_, channels_.counters().messages, channels_.counters().write_errors + image_errors_};
+}
 
 void RunRecorder::publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns) {
-  auto [it, added] = channel_ids_.try_emplace(topic);
-  if (added) {
-    const Channel channel{topic, "protobuf", schema_of(*message.GetDescriptor())};
-    for (const auto& sink : sinks_) {
-      auto id = sink->add_channel(channel);
-      if (!id.is_ok()) spdlog::warn("recording: {}: {}", topic, id.status().message());
-      it->second.push_back(id.is_ok() ? *id : -1);
-    }
-  }
-  const std::string payload = message.SerializeAsString();
-  for (std::size_t s = 0; s < sinks_.size(); ++s) {
-    if (it->second[s] < 0) continue;
-    const Status written = sinks_[s]->write(static_cast<uint16_t>(it->second[s]), stamp_ns, payload);
-    if (written.is_ok()) {
-      ++counters_.messages;
-    } else if (counters_.write_errors++ == 0) {
-      spdlog::warn("recording: {}: {}", topic, written.message());
-    }
+  const Status published = channels_.publish(topic, message, stamp_ns);
+  if (!published.is_ok() && !failure_logged_) {
+    failure_logged_ = true;
+    spdlog::warn("recording: {}: {}", topic, published.message());
   }
 }
 
@@ -60,7 +59,7 @@ void RunRecorder::publish_images(const ego::FrameResult& result, uint64_t stamp_
     if (cam.image.empty()) continue;
     auto image = jpeg_image(cam.image, images_, camera_frame(ego, cam.name), stamp_ns);
     if (!image.is_ok()) {
-      ++counters_.write_errors;
+      ++image_errors_;
       continue;
     }
     publish(ego_topic(ego_id_, "camera/" + cam.name), *image, stamp_ns);
@@ -86,7 +85,7 @@ void RunRecorder::on_frame(const ego::FrameResult& result, config::FrameRecord& 
   publish(ego_topic(ego_id_, "fused_bev"), fused_grid(result.grid, result.fused, ego, stamp_ns), stamp_ns);
   publish_interest(result, stamp_ns);
   publish(ego_topic(ego_id_, "stats"), frame_stats(record, ego_id_, stamp_ns), stamp_ns);
-  ++counters_.frames;
+  ++frames_;
 }
 
 }  // namespace actformer::recording

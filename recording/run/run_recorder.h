@@ -11,8 +11,8 @@
 //   /ego_E/fused_bev         the fused objectness;
 //   /ego_E/interest/agent_K  the interest map that chose what to ask K;
 //   /ego_E/stats             bytes, outcomes and stage times (FrameStats).
-// Channels are added on first use. A sink that fails is reported once per
-// channel and frame in the counters, and the run goes on.
+// Channels are added on first use (MessageChannels). A sink that fails is
+// counted and logged (the first failure), and the run goes on.
 
 #include <map>
 #include <memory>
@@ -24,6 +24,7 @@
 #include "ego/frame_observer.h"
 #include "recording/channel_sink.h"
 #include "recording/run/camera_images.h"
+#include "recording/run/message_channels.h"
 
 namespace actformer::recording {
 
@@ -35,7 +36,7 @@ class RunRecorder final : public ego::FrameObserver {
  public:
   RunRecorder(uint32_t ego_id, std::vector<std::shared_ptr<ChannelSink>> sinks, ImageEncoding images = {});
   void on_frame(const ego::FrameResult& result, config::FrameRecord& record) override;
-  const RunRecorderCounters& counters() const { return counters_; }
+  RunRecorderCounters counters() const;
 
  private:
   void publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns);
@@ -44,10 +45,11 @@ class RunRecorder final : public ego::FrameObserver {
   void publish_interest(const ego::FrameResult& result, uint64_t stamp_ns);
 
   uint32_t ego_id_;
-  std::vector<std::shared_ptr<ChannelSink>> sinks_;
+  std::vector<std::shared_ptr<ChannelSink>> sinks_;  // owned here, borrowed by channels_
+  MessageChannels channels_;
   ImageEncoding images_;
-  std::map<std::string, std::vector<int>> channel_ids_;  // topic -> id per sink (-1: the sink refused it)
-  RunRecorderCounters counters_;
+  uint64_t frames_ = 0, image_errors_ = 0;
+  bool failure_logged_ = false;
 };
 
 }  // namespace actformer::recording

@@ -26,6 +26,7 @@ import { open, readFile } from "node:fs/promises";
 import { createRequire } from "node:module";
 import { crc32 } from "node:zlib";
 
+import { readableOf } from "./mcap_readable.mjs";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 
 const require = createRequire(import.meta.url);
@@ -146,19 +147,6 @@ class Tally {
   addChannel(channel, schema) {
     this.channels[channel.topic] ??= { schema: schema?.name ?? "", messages: 0 };
   }
-}
-
-// An IReadable over an open file, for McapIndexedReader.
-function readableOf(handle, size) {
-  return {
-    size: async () => BigInt(size),
-    read: async (offset, length) => {
-      const buffer = Buffer.alloc(Number(length));
-      const { bytesRead } = await handle.read(buffer, 0, buffer.length, Number(offset));
-      if (bytesRead !== buffer.length) throw new Error(`short read: ${bytesRead} of ${length} bytes at ${offset}`);
-      return new Uint8Array(buffer.buffer, buffer.byteOffset, bytesRead);
-    },
-  };
 }
 
 async function crcOfRange(handle, end) {

@@ -10,6 +10,7 @@ import { mkdir, open, writeFile } from "node:fs/promises";
 import { createRequire } from "node:module";
 import { parseArgs } from "node:util";
 import path from "node:path";
+import { readableOf } from "./mcap_readable.mjs";
 import { McapIndexedReader } from "@mcap/core";
 import protobuf from "protobufjs";
 
@@ -25,17 +26,6 @@ if (positionals.length !== 1 || !values.out) {
   process.exit(2);
 }
 const wanted = Number(values.frame);
-
-function readableOf(handle, size) {
-  return {
-    size: async () => BigInt(size),
-    read: async (offset, length) => {
-      const buffer = Buffer.alloc(Number(length));
-      await handle.read(buffer, 0, buffer.length, Number(offset));
-      return new Uint8Array(buffer.buffer, buffer.byteOffset, buffer.length);
-    },
-  };
-}
 
 const types = new Map();
 function typeOf(schema) {

@@ -1,0 +1,32 @@
+#include "recording/run/message_channels.h"
+
+#include "recording/schemas/schema_of.h"
+
+namespace actformer::recording {
+
+Status MessageChannels::publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns) {
+  Status first = Status::ok();
+  auto [it, added] = channel_ids_.try_emplace(topic);
+  if (added) {
+    const Channel channel{topic, "protobuf", schema_of(*message.GetDescriptor())};
+    for (ChannelSink* sink : sinks_) {
+      auto id = sink->add_channel(channel);
+      if (!id.is_ok() && first.is_ok()) first = id.status();
+      it->second.push_back(id.is_ok() ? *id : -1);
+    }
+  }
+  const std::string payload = message.SerializeAsString();
+  for (std::size_t s = 0; s < sinks_.size(); ++s) {
+    if (it->second[s] < 0) continue;
+    Status written = sinks_[s]->write(static_cast<uint16_t>(it->second[s]), stamp_ns, payload);
+    if (written.is_ok()) {
+      ++counters_.messages;
+      continue;
+    }
+    ++counters_.write_errors;
+    if (first.is_ok()) first = std::move(written);
+  }
+  return first;
+}
+
+}  // namespace actformer::recording
