@@ -52,6 +52,7 @@ add_subdirectory(ego)
 add_subdirectory(recording)
 add_subdirectory(sim_harness)
 add_subdirectory(training)
+add_subdirectory(datasets)
 add_subdirectory(interop)
 actformer_write_layers()
 

@@ -4,12 +4,18 @@
 
 namespace actformer::agent {
 
-void add_agent_flags(CLI::App& app, AgentFlags& flags) {
+void add_agent_flags(CLI::App& app, AgentFlags& flags, bool with_id) {
   AgentOptions& o = flags.options;
   vehicle::ApplicationFaults& f = flags.faults;
-  app.add_option("--id", o.agent_id, "connected vehicle index of this agent (1..N-1; 0 is the ego)")->required()->check(CLI::Range(1, 1 << 20));
+  if (with_id) {
+    app.add_option("--id", o.agent_id, "connected vehicle index of this agent (0..N-1; vehicle 0 serves when other vehicles are egos)")
+        ->required()
+        ->check(CLI::Range(0, 1 << 20));
+  }
   app.add_option("--ring", o.ring_frames, "frames of features to keep")->check(CLI::Range(1, 64));
-  app.add_option("--egos", o.egos, "ego ids to open response topics for up front");
+  app.add_option("--egos", o.egos, "the egos that ask this agent: response topics opened up front, and the paths frame 0 waits for")
+      ->delimiter(',');
+  app.add_option("--agent-stats", flags.stats_path, "write the final counters (per ego: requests, served, dropped, waits) as JSON here");
   app.add_option("--linger", flags.linger_s, "seconds to keep serving after the last frame");
   app.add_option("--no-world-exit", flags.no_world_exit_s, "exit with 3 when no frame arrived for this many seconds (0: never)")
       ->check(CLI::NonNegativeNumber);

@@ -16,13 +16,16 @@ namespace actformer::agent {
 
 struct AgentFlags {
   AgentOptions options;
+  std::string stats_path;        // the final counters as JSON (agent_run.h), if given
   double linger_s = 3.0;         // keep serving this long after the last frame
   double no_world_exit_s = 300;  // exit (3) when no frame came for this long; 0: never
   vehicle::ApplicationFaults faults;
   std::string noise_kind = "gauss";
 };
 
-void add_agent_flags(CLI::App& app, AgentFlags& flags);
+// With with_id false, --id is left to the caller (a vehicle process has one
+// --id for its agent and its ego).
+void add_agent_flags(CLI::App& app, AgentFlags& flags, bool with_id = true);
 
 // The faults the flags ask for, their seed mixed with the agent id; an
 // error if they are out of range.

@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 #include "common/core/guarded.h"
 #include "common/protocol/messages_io.h"
 
@@ -10,7 +12,11 @@ namespace actformer::agent {
 AgentNode::AgentNode(pubsub::Bus& bus, AgentOptions options, std::shared_ptr<vehicle::SensorSource> sensors)
     : bus_(bus), options_(std::move(options)), sensors_(std::move(sensors)), ring_(options_.ring_frames), server_(options_.agent_id) {}
 
-AgentNode::~AgentNode() = default;
+AgentNode::~AgentNode() {
+  request_sub_.reset();  // no request arrives any more
+  queue_.stop();
+  if (serving_thread_.joinable()) serving_thread_.join();
+}
 
 Result<std::unique_ptr<AgentNode>> AgentNode::create(pubsub::Bus& bus, AgentOptions options,
                                                      std::shared_ptr<vehicle::SensorSource> sensors) {
@@ -30,7 +36,7 @@ Status AgentNode::open() {
   }
   if (options_.threaded) {
     perception_ = std::make_unique<Worker>(/*keep_latest=*/true);
-    serving_ = std::make_unique<Worker>();
+    serving_thread_ = std::thread([this] { serve_queue(); });
   }
   auto requests = bus_.subscribe(pubsub::topics::query_request_for(options_.agent_id),
                                  [this](const msg::QueryRequest& r, const pubsub::SampleInfo&) { on_request(r); });
@@ -55,8 +61,49 @@ void AgentNode::on_frame(const vehicle::FrameTick& tick) {
 
 void AgentNode::on_request(const msg::QueryRequest& request) {
   const Stopwatch received;
-  if (!serving_) return serve(request, received);
-  serving_->post([this, request, received] { serve(request, received); });
+  {
+    std::lock_guard lock(serving_mutex_);
+    if (EgoServing* ego = serving_of(request.ego_id())) ++ego->requests;
+  }
+  if (!serving_thread_.joinable()) return serve(request, received);
+  if (const auto dropped = queue_.push(request, received)) {
+    std::lock_guard lock(serving_mutex_);
+    if (EgoServing* ego = serving_of(dropped->request.ego_id())) ++ego->dropped_full;
+  }
+}
+
+void AgentNode::serve_queue() {
+  while (auto item = queue_.pop()) {
+    const double waited = item->received.elapsed();
+    const bool late = RequestQueue::Clock::now() > item->deadline;
+    uint64_t late_before = 0;
+    {
+      std::lock_guard lock(serving_mutex_);
+      if (EgoServing* ego = serving_of(item->request.ego_id())) {
+        ego->wait_ms_total += waited;
+        ego->wait_ms_max = std::max(ego->wait_ms_max, waited);
+        late_before = ego->dropped_late;
+        ego->dropped_late += late ? 1 : 0;
+      }
+    }
+    if (late) {
+      if (late_before >= 3) continue;  // the first few are logged, all are counted
+      spdlog::info("agent {}: request {} of ego {} for frame {} waited {:.0f} ms, past its {} ms: dropped", options_.agent_id,
+                   item->request.request_id(), item->request.ego_id(), item->request.frame_id(), waited, item->request.answer_within_ms());
+      continue;
+    }
+    serve(item->request, item->received);
+  }
+}
+
+EgoServing* AgentNode::serving_of(uint32_t ego_id) {
+  if (!serving_.count(ego_id) && serving_.size() >= options_.max_egos) return nullptr;
+  return &serving_[ego_id];
+}
+
+std::map<uint32_t, EgoServing> AgentNode::serving_by_ego() const {
+  std::lock_guard lock(serving_mutex_);
+  return serving_;
 }
 
 void AgentNode::perceive(const vehicle::FrameTick& tick) {
@@ -94,6 +141,8 @@ void AgentNode::serve(const msg::QueryRequest& request, Stopwatch since_received
     pubsub::Publisher<msg::FeatureResponse>* writer = response_writer(request.ego_id());
     if (writer == nullptr) return;
     if (Status s = writer->write(response); !s.is_ok()) spdlog::warn("agent {}: {}", options_.agent_id, s.message());
+    std::lock_guard lock(serving_mutex_);
+    if (EgoServing* ego = serving_of(request.ego_id())) ++ego->served;
   });
 }
 

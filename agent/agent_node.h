@@ -8,8 +8,10 @@
 //
 // With threaded = false (in-process tests) handlers run inside the caller;
 // with threaded = true perception runs on a keep-latest worker (a slow
-// agent skips frames) and requests on a FIFO worker, so neither blocks the
-// transport or the other. A handler that throws is counted and logged; the
+// agent skips frames) and requests on a serving thread of their own, from a
+// RequestQueue: earliest deadline first over every ego asking, a request
+// past its deadline dropped and counted for its ego (EgoServing). Neither
+// blocks the transport or the other. A handler that throws is counted and logged; the
 // node keeps serving.
 //
 // A request is answered only for a frame this node announced since it
@@ -22,7 +24,9 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <thread>
 
+#include "agent/request_queue.h"
 #include "agent/request_server.h"
 #include "common/core/stopwatch.h"
 #include "common/core/worker.h"
@@ -43,6 +47,14 @@ struct AgentOptions {
   // The feature model this agent's features follow, advertised in AgentPose.
   std::string feature_model = "simulated";
   uint64_t feature_model_digest = 0;
+};
+
+// What one ego got from this agent: requests received, answered, dropped
+// (past their deadline when their turn came, or pushed out of a full
+// queue), and how long they waited in the queue before serving started.
+struct EgoServing {
+  uint64_t requests = 0, served = 0, dropped_late = 0, dropped_full = 0;
+  double wait_ms_total = 0, wait_ms_max = 0;
 };
 
 struct AgentCounters {
@@ -68,6 +80,8 @@ class AgentNode {
   const AgentCounters& counters() const { return counters_; }
   const RequestServer& server() const { return server_; }
   const vehicle::FrameRing& ring() const { return ring_; }
+  // Per ego (at most max_egos of them), a copy.
+  std::map<uint32_t, EgoServing> serving_by_ego() const;
   // Declares the paths every frame uses, for each ego of options.egos: the
   // poses and responses to it, the requests from it.
   void declare_paths(pubsub::FramePathReport& report);
@@ -79,6 +93,9 @@ class AgentNode {
   Status open();
   void perceive(const vehicle::FrameTick& tick);
   void serve(const msg::QueryRequest& request, Stopwatch since_received);
+  void serve_queue();  // the serving thread
+  // Under serving_mutex_: the ego's entry, or null past max_egos.
+  EgoServing* serving_of(uint32_t ego_id);
   // The response's AgentTiming: the frame's capture times and pose write, the queue and serving times.
   msg::AgentTiming timing_of(uint64_t frame_id, double queue_ms, double serve_ms) const;
   void note_pose_publish(uint64_t frame_id, double ms);
@@ -102,7 +119,11 @@ class AgentNode {
   std::optional<pubsub::Publisher<msg::AgentPose>> pose_writer_;
   std::mutex response_mutex_;
   std::map<uint32_t, std::unique_ptr<pubsub::Publisher<msg::FeatureResponse>>> response_writers_;
-  std::unique_ptr<Worker> perception_, serving_;
+  std::unique_ptr<Worker> perception_;
+  RequestQueue queue_;
+  std::thread serving_thread_;
+  mutable std::mutex serving_mutex_;
+  std::map<uint32_t, EgoServing> serving_;
   std::optional<pubsub::Subscription> request_sub_;  // last: stop callbacks first
 };
 

@@ -30,6 +30,23 @@ int serve_until_done(const AgentNode& node, const std::string& name, const Serve
   return 0;
 }
 
+nlohmann::json agent_stats(const AgentNode& node) {
+  const AgentCounters& c = node.counters();
+  nlohmann::json per_ego = nlohmann::json::object();
+  for (const auto& [ego, e] : node.serving_by_ego()) {
+    per_ego[std::to_string(ego)] = {{"requests", e.requests},         {"served", e.served},
+                                    {"dropped_late", e.dropped_late}, {"dropped_full", e.dropped_full},
+                                    {"wait_ms_max", e.wait_ms_max},   {"wait_ms_mean", e.served + e.dropped_late > 0 ? e.wait_ms_total / static_cast<double>(e.served + e.dropped_late) : 0.0}};
+  }
+  return {{"frames", c.frames.load()},
+          {"frames_skipped", c.frames_skipped.load()},
+          {"requests", c.requests.load()},
+          {"responses_ok", node.server().count(msg::RESPONSE_OK)},
+          {"stale_requests", c.stale_requests.load()},
+          {"handler_exceptions", c.handler_exceptions.load()},
+          {"per_ego", per_ego}};
+}
+
 std::string agent_summary(const AgentNode& node, uint64_t bad_world_states, uint64_t callback_exceptions) {
   const AgentCounters& c = node.counters();
   return fmt::format(

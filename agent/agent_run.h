@@ -7,6 +7,8 @@
 #include <functional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "agent/agent_node.h"
 
 namespace actformer::agent {
@@ -20,6 +22,10 @@ struct ServeLimits {
 
 // The exit status: 0, or 3 when the world stopped sending frames.
 int serve_until_done(const AgentNode& node, const std::string& name, const ServeLimits& limits);
+
+// The node's counters as JSON: frames, requests, responses by status, and
+// per_ego (EgoServing, with wait_ms_mean).
+nlohmann::json agent_stats(const AgentNode& node);
 
 // One line of the node's counters and the process's sample counters.
 std::string agent_summary(const AgentNode& node, uint64_t bad_world_states, uint64_t callback_exceptions);

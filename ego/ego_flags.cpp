@@ -63,6 +63,8 @@ Status load_models(const EgoFlags& flags, config::BackboneKind own_backbone, Ego
 
 void add_ego_flags(CLI::App& app, EgoFlags& flags) {
   EgoOptions& o = flags.options;
+  app.add_option("--id", o.ego_id, "connected vehicle index of this ego (default 0); its responses come on FeatureResponse_ego_<id>")
+      ->check(CLI::Range(0, 1 << 20));
   app.add_option("--model", flags.model_path, "feature model of the ego's own features (default: its backbone's)");
   app.add_option("--partner-model", flags.partner_model_paths, "a further feature model partners may advertise (repeatable; the shipped network's and the simulated one are known)");
   app.add_option("--mode", flags.mode, config::run_mode_names())->check(config::name_check(config::parse_run_mode));

@@ -1,9 +1,10 @@
 #include "ego/ego_node.h"
 
-#include <cmath>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "common/codec/feature_codec.h"
 #include "common/core/guarded.h"
@@ -306,6 +307,7 @@ void EgoNode::send_request(uint32_t agent, FrameState& f) {
   h.world_T_ego = f.world_T_ego;
   h.codec = options_.codec;
   h.whole_maps = pending.whole_maps;
+  h.answer_within_ms = static_cast<uint32_t>(std::max(0.0, std::min(options_.frame_deadline_ms, 3.6e6)));
   pending.request_id = h.request_id;
   const msg::QueryRequest request = protocol::make_query_request(h, options_.grid, pending.whole_maps ? decltype(cells){} : cells);
   pending.sent_ns = now();

@@ -27,11 +27,15 @@ actformer_fuzzer(world_state LIBS actformer_sim_sensors actformer_scenarios actf
 actformer_fuzzer(node_ready LIBS actformer_world_server)
 actformer_fuzzer(scenario_text LIBS actformer_config)
 actformer_fuzzer(foxglove_request LIBS actformer_foxglove_ws)
+# The recorded datasets' readers (datasets/): V2X-Sim's tables, one OPV2V frame file.
+actformer_fuzzer(v2x_sim_tables LIBS actformer_datasets)
+actformer_fuzzer(opv2v_frame LIBS actformer_datasets)
 
-add_executable(fuzz_make_seeds make_seeds.cc)
+add_executable(fuzz_make_seeds make_seeds.cc dataset_seeds.cc)
 target_include_directories(fuzz_make_seeds PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fuzz_make_seeds PRIVATE ACTFORMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(fuzz_make_seeds PRIVATE actformer_agent actformer_ego actformer_sim_sensors actformer_scenarios actformer_pubsub_inproc)
+target_link_libraries(fuzz_make_seeds PRIVATE actformer_agent actformer_ego actformer_sim_sensors actformer_scenarios actformer_pubsub_inproc
+                      actformer_datasets)
 add_custom_target(fuzzers DEPENDS fuzz_make_seeds)
 foreach(t ${ACTFORMER_FUZZ_TARGETS})
   add_dependencies(fuzzers ${t}_fuzz)

@@ -16,6 +16,7 @@
 #include "common/pubsub/frame_path_report.h"
 #include "common/pubsub/inproc/inproc_bus.h"
 #include "common/sampling/pillar_samples.h"
+#include "fuzz/dataset_seeds.h"
 #include "fuzz/fuzz_context.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 #include "sim_harness/world/world.h"
@@ -140,6 +141,8 @@ int main(int argc, char** argv) {
     const std::string_view t(text);
     write(out / "foxglove_request", name, std::vector<uint8_t>(t.begin(), t.end()));
   }
+  // The recorded datasets' tables and frame files, as our writers write them.
+  fuzz::write_dataset_seeds(out.string());
   std::printf("seeds in %s: %zu poses, %zu responses\n", out.c_str(), poses.size(), responses.size());
   return 0;
 }

@@ -32,7 +32,7 @@ actformer_test(actformer_common_tests
   SOURCES common/projection_test.cc common/hit_set_test.cc common/bilinear_sampler_test.cc
           common/geometry_validation_test.cc common/bandwidth_meter_test.cc common/inproc_bus_test.cc
           common/onnx_backbone_test.cc common/hostile_input_test.cc common/faulty_sensor_source_test.cc
-          common/codec_test.cc common/frame_ring_test.cc common/vocabulary_test.cc common/feature_model_test.cc
+          common/codec_test.cc common/frame_ring_test.cc common/vocabulary_test.cc common/feature_model_test.cc common/shared_capture_test.cc
   LIBS actformer_vehicle actformer_pubsub_inproc actformer_codec actformer_config ${OpenCV_LIBS})
 
 # The Fast DDS backend: the type objects against the generated ones, the
@@ -48,15 +48,15 @@ actformer_test(actformer_dds_tests
 actformer_test(actformer_sim_tests
   SOURCES sim/scenario_config_test.cc sim/world_test.cc sim/render_test.cc sim/world_server_test.cc sim/evaluation_test.cc
           sim/fault_schedule_test.cc sim/run_folder_test.cc sim/launch_plan_test.cc sim/stage_breakdown_test.cc sim/fit_projection_test.cc sim/start_gate_test.cc
-          sim/appearance_test.cc
-  LIBS actformer_grading actformer_launcher actformer_world_server
+          sim/appearance_test.cc sim/vehicle_roles_test.cc sim/done_tracker_test.cc sim/world_feed_test.cc
+  LIBS actformer_grading actformer_launcher actformer_world_server actformer_pubsub_inproc
   DEFINES ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>" ACTFORMER_FIT_PROJECTION="$<TARGET_FILE:actformer_fit_projection>"
   DEPENDS actformer_world actformer_fit_projection)
 
 # The agent node: request serving and the projected codec over the
 # in-process bus (no Fast DDS linked)...
 actformer_test(actformer_agent_tests
-  SOURCES agent/projected_codec_test.cc agent/request_server_test.cc
+  SOURCES agent/projected_codec_test.cc agent/request_server_test.cc agent/request_queue_test.cc
   LIBS actformer_agent actformer_pubsub_inproc actformer_sim_sensors actformer_scenarios)
 # ...and the agent process over real Fast DDS.
 actformer_test(actformer_agent_process_tests
@@ -102,9 +102,10 @@ set_tests_properties(Recording.NodeReaderChecksOurMcapFiles Recording.SchemasMat
 # End to end: the launcher over real Fast DDS, alone on the machine.
 actformer_test(actformer_e2e_tests
   SOURCES e2e/end_to_end_test.cc e2e/hosts_of_their_own_test.cc e2e/secure_run_test.cc e2e/onnx_run_test.cc e2e/start_gate_test.cc
-          e2e/recording_run_test.cc
+          e2e/recording_run_test.cc e2e/all_egos_run_test.cc
   LIBS actformer_launcher
   DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>" ACTFORMER_RECORDS="$<TARGET_FILE:actformer_records>"
+          ACTFORMER_EGO="$<TARGET_FILE:actformer_ego_bin>" ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
   DEPENDS actformer_launch actformer_records
   TIMEOUT 400 SERIAL)
 
@@ -194,3 +195,15 @@ add_test(NAME Readme.TablesNameWhatExists COMMAND ${PROJECT_SOURCE_DIR}/scripts/
 add_test(NAME Readme.CheckCatchesPlantedErrors
   COMMAND ${PROJECT_SOURCE_DIR}/tests/layers/readme_planted_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(Readme.TablesNameWhatExists Readme.CheckCatchesPlantedErrors PROPERTIES LABELS default TIMEOUT 120)
+
+# Recorded datasets (issue 25): the V2X-Sim and OPV2V readers behind the
+# sensor seam against the simulator's own render (export, read back,
+# bit-identical images), the formats' conventions against oracles written
+# from their formulas, and every broken-dataset case refused by name.
+actformer_test(actformer_datasets_tests
+  SOURCES datasets/handmade_dataset.cc datasets/conventions_test.cc datasets/round_trip_test.cc
+          datasets/broken_dataset_test.cc
+  LIBS actformer_dataset_export ${OpenCV_LIBS}
+  DEFINES ACTFORMER_EXPORT="$<TARGET_FILE:actformer_export>"
+  DEPENDS actformer_export)
+# end of recorded datasets

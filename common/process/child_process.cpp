@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <cerrno>
@@ -35,7 +36,7 @@ Result<ChildProcess> ChildProcess::spawn(const std::vector<std::string>& argv, c
   return ChildProcess(pid);
 }
 
-ChildProcess::ChildProcess(ChildProcess&& other) noexcept : pid_(other.pid_), exit_code_(other.exit_code_) {
+ChildProcess::ChildProcess(ChildProcess&& other) noexcept : pid_(other.pid_), exit_code_(other.exit_code_), cpu_s_(other.cpu_s_) {
   other.pid_ = -1;
 }
 
@@ -44,6 +45,7 @@ ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
     kill_and_reap();
     pid_ = other.pid_;
     exit_code_ = other.exit_code_;
+    cpu_s_ = other.cpu_s_;
     other.pid_ = -1;
   }
   return *this;
@@ -61,8 +63,12 @@ void ChildProcess::kill_and_reap() {
 std::optional<int> ChildProcess::poll() {
   if (exit_code_ || pid_ <= 0) return exit_code_;
   int status = 0;
-  const pid_t done = ::waitpid(pid_, &status, WNOHANG);
-  if (done == pid_) exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  struct rusage usage {};
+  const pid_t done = ::wait4(pid_, &status, WNOHANG, &usage);
+  if (done != pid_) return exit_code_;
+  exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  cpu_s_ = seconds(usage.ru_utime) + seconds(usage.ru_stime);
   return exit_code_;
 }
 

@@ -28,6 +28,8 @@ class ChildProcess {
   // Exit code once the child ended (128 + signal if it was killed);
   // nullopt if it is still running after `timeout`.
   std::optional<int> wait_for(std::chrono::milliseconds timeout);
+  // CPU seconds (user + system) the child used, once it was reaped; 0 before.
+  double cpu_seconds() const { return cpu_s_; }
   // Sends `signal` (e.g. SIGTERM); no-op if already reaped.
   void signal(int signal);
 
@@ -38,6 +40,7 @@ class ChildProcess {
 
   pid_t pid_ = -1;
   std::optional<int> exit_code_;
+  double cpu_s_ = 0;
 };
 
 }  // namespace actformer::process

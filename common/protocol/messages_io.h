@@ -33,6 +33,7 @@ struct RequestHeader {
   geometry::Mat4 world_T_ego = geometry::Mat4::Identity();
   msg::FeatureCodec codec = msg::CODEC_FP16;
   bool whole_maps = false;
+  uint32_t answer_within_ms = 0;  // 0: no limit
 };
 
 // One mask per camera (ascending cells each), each encoded as the smaller of

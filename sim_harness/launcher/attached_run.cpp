@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +14,8 @@
 #include "sim_harness/launcher/child_commands.h"
 #include "sim_harness/launcher/fault_runner.h"
 #include "sim_harness/launcher/progress_watch.h"
+#include "sim_harness/launcher/summary_files.h"
+#include "sim_harness/launcher/vehicle_roles.h"
 
 namespace actformer::launcher {
 namespace fs = std::filesystem;
@@ -30,6 +33,11 @@ std::string host_name() {
 Status exec_child(const RunSpec& spec, const std::string& name) {
   auto scenario_path = write_scenario(spec);
   if (!scenario_path.is_ok()) return scenario_path.status();
+  for (uint32_t ego : spec.egos) {
+    std::error_code error;
+    fs::create_directories(ego_output_dir(spec.out_dir, ego), error);
+    if (error) return Status::io(ego_output_dir(spec.out_dir, ego) + ": " + error.message());
+  }
   std::string child = name;
   if (name == kAnyAgent) {
     auto id = claim_agent_id(spec.out_dir, spec.scenario.connected().count() - 1, host_name());
@@ -45,8 +53,11 @@ Status exec_child(const RunSpec& spec, const std::string& name) {
     ::execv(argv[0], argv.data());
     return Status::io(command.args[0] + ": " + std::strerror(errno));
   }
-  return Status::invalid_argument("'" + name + "' is not a process of this run (world, ego, agent_1.." +
-                                  std::to_string(spec.scenario.connected().count() - 1) + " or " + kAnyAgent + ")");
+  std::string names = "world";
+  for (const VehicleRole& v : process_roles(vehicle_roles(spec.scenario.connected().count(), spec.egos, spec.mode), spec.separate_roles)) {
+    names += ", " + child_name(v);
+  }
+  return Status::invalid_argument("'" + name + "' is not a process of this run (" + names + " or " + kAnyAgent + ")");
 }
 
 Result<nlohmann::json> observe(const RunSpec& spec, const std::atomic<bool>& stop, double start_timeout_s, double stall_timeout_s) {
@@ -64,11 +75,15 @@ Result<nlohmann::json> observe(const RunSpec& spec, const std::atomic<bool>& sto
     if (!(requests << f.to_json().dump() << std::endl)) return Status::io(std::string(kFaultRequests) + ": cannot write");
     return Status::ok();
   };
-  const std::string stats = spec.out_dir + "/ego_stats.json";
+  // Each ego writes its stats whole when it is done: the run is over once every one has.
+  const auto every_ego_done = [&spec] {
+    return std::all_of(spec.egos.begin(), spec.egos.end(),
+                       [&spec](uint32_t ego) { return fs::exists(ego_output_dir(spec.out_dir, ego) + "/ego_stats.json"); });
+  };
   const auto t0 = Clock::now();
   auto last_progress = t0;
   uint64_t last_done = 0;
-  while (!fs::exists(stats)) {
+  while (!every_ego_done()) {
     if (stop) return Status::io("interrupted");
     (*watch)->wait_for_frame(std::chrono::milliseconds(200));
     const auto now = Clock::now();

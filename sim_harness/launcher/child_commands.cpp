@@ -4,10 +4,12 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <google/protobuf/text_format.h>
 
@@ -16,6 +18,7 @@
 #include "common/core/whole_file.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/launcher/child_set.h"
+#include "sim_harness/launcher/vehicle_roles.h"
 
 namespace actformer::launcher {
 namespace fs = std::filesystem;
@@ -41,10 +44,9 @@ std::string find_ip_tool() {
   return "ip";
 }
 
-// The transport faults of one child: the run's, where they apply to it, and
-// the partition signals when the schedule partitions it.
-pubsub::FaultSpec faults_of(const RunSpec& spec, const std::string& child) {
-  const std::string node = child == "ego" ? "ego_0" : child;
+// The transport faults of the child whose node is `node`: the run's, where
+// they apply to it, and the partition signals when the schedule partitions it.
+pubsub::FaultSpec faults_of(const RunSpec& spec, const std::string& child, const std::string& node) {
   pubsub::FaultSpec faults = spec.transport.faults.applies_to(node) ? spec.transport.faults : pubsub::FaultSpec{};
   faults.peers.clear();
   for (const ProcessFault& f : spec.process_faults) {
@@ -80,16 +82,62 @@ void place_in_netns(const RunSpec& spec, Command& c, int agents) {
   c.args.insert(c.args.begin(), {find_ip_tool(), "netns", "exec", spec.link_netns + (agent ? "_a" + k : "_ego")});
 }
 
-int agent_count(const RunSpec& spec) {
-  return spec.mode == config::MODE_SINGLE ? 0 : spec.scenario.connected().count() - 1;  // single: the partners drive but nobody asks them
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : ",") + item;
+  return out;
+}
+
+std::vector<VehicleRole> roles_of(const RunSpec& spec) { return vehicle_roles(spec.scenario.connected().count(), spec.egos, spec.mode); }
+
+// What an ego (alone or in a vehicle process) is told: mode, codec, deadlines, its files.
+std::vector<std::string> ego_arguments(const RunSpec& spec, uint32_t ego_id, std::size_t ego_index) {
+  const std::string pose_deadline = std::to_string(spec.pose_deadline_ms > 0 ? spec.pose_deadline_ms : spec.lockstep ? 2000 : 100);
+  const std::string frame_deadline = std::to_string(spec.frame_deadline_ms > 0 ? spec.frame_deadline_ms : spec.lockstep ? 2000 : 80);
+  const std::string dir = ego_output_dir(spec.out_dir, ego_id);
+  std::vector<std::string> ego = {"--mode", config::name_of(spec.mode), "--codec", codec::codec_name(spec.codec), "--pose-deadline-ms", pose_deadline,
+                                  "--frame-deadline-ms", frame_deadline, "--records", dir + "/records.pb", "--pictures", dir + "/png",
+                                  "--picture-every", std::to_string(spec.picture_every), "--stats", dir + "/ego_stats.json", "--idle-exit", "60"};
+  if (spec.eps > 0) ego.insert(ego.end(), {"--eps", std::to_string(spec.eps)});
+  if (spec.mcap) ego.insert(ego.end(), {"--mcap", dir + "/run.mcap"});
+  if (spec.foxglove_ws_port) ego.insert(ego.end(), {"--foxglove-ws", std::to_string(*spec.foxglove_ws_port + static_cast<int>(ego_index))});
+  ego.insert(ego.end(), spec.ego_args.begin(), spec.ego_args.end());
+  return ego;
+}
+
+// The egos that ask vehicle `id`: every ego but its own.
+std::vector<std::string> askers_of(const RunSpec& spec, uint32_t id) {
+  std::vector<std::string> egos;
+  for (uint32_t e : spec.egos) {
+    if (e != id) egos.push_back(std::to_string(e));
+  }
+  return egos;
+}
+
+Command vehicle_command(const RunSpec& spec, const VehicleRole& v) {
+  const char* binary = v.ego && v.agent ? "actformer_vehicle" : v.ego ? "actformer_ego" : "actformer_agent";
+  std::vector<std::string> args = {find_binary(spec.bin_dir, binary), "--id", std::to_string(v.id), "--backbone", config::name_of(spec.backbone)};
+  if (v.agent) {
+    args.insert(args.end(), {"--egos", joined(askers_of(spec, v.id)), "--agent-stats",
+                             spec.out_dir + "/" + pubsub::agent_node_name(v.id) + "_stats.json"});
+    args.insert(args.end(), spec.agent_args.begin(), spec.agent_args.end());
+  }
+  if (v.ego) {
+    const auto index = static_cast<std::size_t>(std::find(spec.egos.begin(), spec.egos.end(), v.id) - spec.egos.begin());
+    const std::vector<std::string> ego = ego_arguments(spec, v.id, index);
+    args.insert(args.end(), ego.begin(), ego.end());
+  }
+  return {child_name(v), args};
 }
 
 }  // namespace
 
 Status check_identities(const RunSpec& spec, const std::string& watcher) {
   if (spec.transport.security_dir.empty()) return Status::ok();
-  std::vector<std::string> nodes = {"world", pubsub::ego_node_name(0), watcher};
-  for (int k = 1; k <= agent_count(spec); ++k) nodes.push_back(pubsub::agent_node_name(static_cast<uint32_t>(k)));
+  std::vector<std::string> nodes = {"world", watcher};
+  for (const VehicleRole& v : roles_of(spec)) {
+    for (const std::string& node : node_names(v)) nodes.push_back(node);
+  }
   for (const std::string& node : nodes) {
     if (auto files = pubsub::security_files(spec.transport.security_dir, node); !files.is_ok()) return files.status();
   }
@@ -97,40 +145,29 @@ Status check_identities(const RunSpec& spec, const std::string& watcher) {
 }
 
 std::vector<Command> child_commands(const RunSpec& spec, const std::string& scenario_path) {
-  const int agents = agent_count(spec);
-  const std::string pose_deadline = std::to_string(spec.pose_deadline_ms > 0 ? spec.pose_deadline_ms : spec.lockstep ? 2000 : 100);
-  const std::string frame_deadline = std::to_string(spec.frame_deadline_ms > 0 ? spec.frame_deadline_ms : spec.lockstep ? 2000 : 80);
-  const std::vector<std::string> vehicle = {"--backbone", config::name_of(spec.backbone)};
+  const std::vector<VehicleRole> roles = roles_of(spec);
   std::vector<std::string> common = {"--scenario", scenario_path, "--domain", std::to_string(spec.transport.domain_id),
                                      "--transport", pubsub::transport_kind_name(spec.transport.kind)};
   if (!spec.transport.security_dir.empty()) common.insert(common.end(), {"--security", spec.transport.security_dir});
   std::vector<Command> commands;
-  for (int k = 1; k <= agents; ++k) {
-    std::vector<std::string> args = {find_binary(spec.bin_dir, "actformer_agent"), "--id", std::to_string(k)};
-    args.insert(args.end(), vehicle.begin(), vehicle.end());
-    args.insert(args.end(), spec.agent_args.begin(), spec.agent_args.end());
-    commands.push_back({"agent_" + std::to_string(k), args});
+  std::map<std::string, std::string> fault_node = {{"world", pubsub::kWorldNodeName}};
+  std::vector<std::string> expected, egos;
+  for (const VehicleRole& v : process_roles(roles, spec.separate_roles)) {
+    commands.push_back(vehicle_command(spec, v));
+    fault_node[commands.back().name] = fault_node_of(v);
+    for (const std::string& node : node_names(v)) expected.push_back(node);
   }
-  std::vector<std::string> ego = {find_binary(spec.bin_dir, "actformer_ego"), "--mode", config::name_of(spec.mode), "--codec", codec::codec_name(spec.codec), "--pose-deadline-ms", pose_deadline, "--frame-deadline-ms", frame_deadline,
-                                  "--records", spec.out_dir + "/records.pb", "--pictures", spec.out_dir + "/png",
-                                  "--picture-every", std::to_string(spec.picture_every), "--stats", spec.out_dir + "/ego_stats.json",
-                                  "--idle-exit", "60"};
-  ego.insert(ego.end(), vehicle.begin(), vehicle.end());
-  if (spec.eps > 0) ego.insert(ego.end(), {"--eps", std::to_string(spec.eps)});
-  if (spec.mcap) ego.insert(ego.end(), {"--mcap", spec.out_dir + "/run.mcap"});
-  if (spec.foxglove_ws_port) ego.insert(ego.end(), {"--foxglove-ws", std::to_string(*spec.foxglove_ws_port)});
-  ego.insert(ego.end(), spec.ego_args.begin(), spec.ego_args.end());
-  commands.push_back({"ego", ego});
-  std::string expected = "ego_0";
-  for (int k = 1; k <= agents; ++k) expected += ",agent_" + std::to_string(k);
-  if (!spec.observer.empty()) expected += "," + spec.observer;
-  std::vector<std::string> world = {find_binary(spec.bin_dir, "actformer_world"), "--wait-for", expected, "--start-timeout", "60"};
+  for (uint32_t e : spec.egos) egos.push_back(std::to_string(e));
+  if (!spec.observer.empty()) expected.push_back(spec.observer);
+  std::vector<std::string> world = {find_binary(spec.bin_dir, "actformer_world"), "--egos", joined(egos), "--wait-for", joined(expected),
+                                    "--start-timeout", "60"};
   if (spec.lockstep) world.insert(world.end(), {"--lockstep", "--lockstep-timeout", std::to_string(ChildSet::kLockstepTimeoutS)});
   commands.push_back({"world", world});
 
+  const int agents = static_cast<int>(std::count_if(roles.begin(), roles.end(), [](const VehicleRole& v) { return v.agent; }));
   for (Command& c : commands) {
     c.args.insert(c.args.begin() + 1, common.begin(), common.end());
-    if (const pubsub::FaultSpec faults = faults_of(spec, c.name); faults.any()) c.args.insert(c.args.end(), {"--faults", faults.to_string()});
+    if (const pubsub::FaultSpec faults = faults_of(spec, c.name, fault_node[c.name]); faults.any()) c.args.insert(c.args.end(), {"--faults", faults.to_string()});
     c.args.insert(c.args.end(), {"--traffic-json", spec.out_dir + "/" + c.name + ".traffic.json"});
     if (auto extra = spec.child_args.find(c.name); extra != spec.child_args.end()) {
       c.args.insert(c.args.end(), extra->second.begin(), extra->second.end());

@@ -21,7 +21,7 @@ struct Command {
 std::vector<Command> child_commands(const RunSpec& spec, const std::string& scenario_path);
 
 // With DDS-Security on: ok iff the security folder holds the files of every
-// participant of the run (world, ego_0, its agents, and `watcher`, the
+// participant of the run (world, every ego_K and agent_K, and `watcher`, the
 // launcher or conductor); else the error names the first file missing.
 Status check_identities(const RunSpec& spec, const std::string& watcher);
 

@@ -37,6 +37,7 @@ Status ChildSet::apply(const ProcessFault& fault, int* pid) {
     case Action::kRestart: {
       child->process.signal(SIGKILL);
       child->process.wait_for(std::chrono::seconds(5));
+      retired_cpu_s_[child->name] += child->process.cpu_seconds();
       auto process = process::ChildProcess::spawn(child->args, out_dir_ + "/" + child->name + ".log", /*append_log=*/true);
       if (!process.is_ok()) return process.status();
       child->process = std::move(process).value();
@@ -85,6 +86,12 @@ void ChildSet::stop_all() {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
     if (!child.process.wait_for(std::max(left, std::chrono::milliseconds(1)))) child.process.signal(SIGKILL);
   }
+}
+
+std::map<std::string, double> ChildSet::cpu_seconds() const {
+  std::map<std::string, double> cpu = retired_cpu_s_;
+  for (const Child& child : children_) cpu[child.name] += child.process.cpu_seconds();
+  return cpu;
 }
 
 }  // namespace actformer::launcher

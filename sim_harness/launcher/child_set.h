@@ -5,6 +5,7 @@
 // until it is restarted; a restart appends to the same log.
 
 #include <chrono>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,8 @@ class ChildSet {
   std::string check(bool world_done, bool all_frames_done);
   // SIGCONT and SIGTERM to all, then SIGKILL after 5 s.
   void stop_all();
+  // CPU seconds by child, over all its processes (restarts too) that were reaped.
+  std::map<std::string, double> cpu_seconds() const;
 
  private:
   struct Child {
@@ -52,6 +55,7 @@ class ChildSet {
 
   std::string out_dir_;
   std::vector<Child> children_;
+  std::map<std::string, double> retired_cpu_s_;  // of processes a restart replaced
   std::optional<std::chrono::steady_clock::time_point> early_exit_;
 };
 

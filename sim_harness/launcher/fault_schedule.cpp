@@ -21,11 +21,11 @@ constexpr Named kActions[] = {{"kill", ProcessFault::Action::kKill},
                               {"heal", ProcessFault::Action::kHeal}};
 
 Result<ProcessFault> parse_event(const std::string& text) {
-  static const std::regex kEvent(R"(\s*([a-z]+)\s+(world|ego|agent_[0-9]+)\s*@\s*(frame|t)\s*=\s*([0-9]+(\.[0-9]+)?)\s*)");
+  static const std::regex kEvent(R"(\s*([a-z]+)\s+(world|ego|(?:ego|agent|vehicle)_[0-9]+)\s*@\s*(frame|t)\s*=\s*([0-9]+(\.[0-9]+)?)\s*)");
   std::smatch m;
   if (!std::regex_match(text, m, kEvent)) {
     return Status::invalid_argument("fault event '" + text + "' is not 'ACTION TARGET@frame=N' or 'ACTION TARGET@t=SECONDS' " +
-                                    "(ACTION: kill, term, stop, cont, restart, partition, heal; TARGET: world, ego, agent_K)");
+                                    "(ACTION: kill, term, stop, cont, restart, partition, heal; TARGET: world, ego, ego_K, agent_K, vehicle_K)");
   }
   ProcessFault fault;
   const auto action = std::find_if(std::begin(kActions), std::end(kActions), [&](const Named& a) { return m[1] == a.name; });

@@ -12,6 +12,7 @@
 #include "common/config/name_check.h"
 #include "common/core/comma_list.h"
 #include "common/config/vocabulary.h"
+#include "sim_harness/launcher/vehicle_roles.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 
 namespace actformer::launcher {
@@ -103,6 +104,7 @@ Result<RunSpec> base_spec(const LaunchFlags& flags) {
   spec.ego_args = flags.ego_args;
   spec.agent_args = flags.agent_args;
   spec.link_netns = flags.link_netns;
+  spec.separate_roles = flags.separate_roles;
   spec.mcap = flags.mcap;
   spec.foxglove_ws_port = flags.foxglove_ws_port;
   spec.bin_dir = default_bin_dir();
@@ -110,12 +112,15 @@ Result<RunSpec> base_spec(const LaunchFlags& flags) {
   return spec;
 }
 
-PlannedRun planned(RunSpec spec, const config::Scenario& scenario, const std::string& out, RunFolder folder) {
+Result<PlannedRun> planned(RunSpec spec, const config::Scenario& scenario, const std::string& out, RunFolder folder, const std::string& egos) {
   spec.mode = folder.mode;
   spec.scenario = with_cars(scenario, folder.cars);
+  auto ego_ids = parse_egos(egos, folder.cars);
+  if (!ego_ids.is_ok()) return ego_ids.status();
+  spec.egos = std::move(ego_ids).value();
   if (folder.eps) spec.eps = *folder.eps;
   spec.out_dir = out + "/" + run_folder_name(folder);
-  return {std::move(spec), folder};
+  return PlannedRun{std::move(spec), folder};
 }
 
 }  // namespace
@@ -134,6 +139,10 @@ void add_launch_flags(CLI::App& app, LaunchFlags& f) {
   app.add_option("--scenario", f.scenario, "built-in name or .pbtxt path")->envname("ACTFORMER_SCENARIO");
   app.add_option("--modes", f.modes, "comma-separated: " + config::run_mode_names())
       ->check(config::name_check(parse_modes))->envname("ACTFORMER_MODES");
+  app.add_option("--egos", f.egos, "which vehicles run an ego: all, none or ids like 0,2 (default 0); a vehicle that is an ego and is asked "
+                 "by another runs as one process, actformer_vehicle")
+      ->envname("ACTFORMER_EGOS");
+  app.add_flag("--separate-roles", f.separate_roles, "run a vehicle that is ego and agent as two processes (the baseline actformer_vehicle saves)");
   app.add_option("--cars", f.cars, "connected vehicles, ego included (default: the scenario's)")->check(CLI::Range(1, 64))->envname("ACTFORMER_CARS");
   app.add_option("--frames", f.frames, "frames per run")->check(CLI::Range(1, 1000000))->envname("ACTFORMER_FRAMES");
   app.add_option("--out", f.out, "run folder (default: runs/<timestamp>)")->envname("ACTFORMER_OUT");
@@ -206,11 +215,15 @@ Result<LaunchPlan> plan_launch(const LaunchFlags& flags, const ScenarioLoader& l
     for (config::RunMode mode : *modes) {
       const bool nobody_to_ask = n == 1 && (mode == config::MODE_ALL_HIT || mode == config::MODE_FEATURE_MAP);
       if (nobody_to_ask && !hosts_of_their_own) continue;
-      plan.runs.push_back(planned(*base, scene, plan.out, {n, mode, std::nullopt}));
+      auto run = planned(*base, scene, plan.out, {n, mode, std::nullopt}, flags.egos);
+      if (!run.is_ok()) return run.status();
+      plan.runs.push_back(std::move(run).value());
     }
   }
   for (double eps : *eps_points) {
-    plan.eps_runs.push_back(planned(*base, *scenario, plan.out, {car_counts.front(), config::MODE_ACTIVE, eps}));
+    auto run = planned(*base, *scenario, plan.out, {car_counts.front(), config::MODE_ACTIVE, eps}, flags.egos);
+    if (!run.is_ok()) return run.status();
+    plan.eps_runs.push_back(std::move(run).value());
   }
   return plan;
 }

@@ -24,6 +24,8 @@ namespace actformer::launcher {
 struct LaunchFlags {
   std::string scenario;  // default: the built-in default scenario
   std::string modes = "single,all_hit,active,feature_map";
+  std::string egos = "0";  // all, none or vehicle ids (vehicle_roles.h)
+  bool separate_roles = false;
   int cars = 0;          // 0: the scenario's
   int frames = 20;
   std::string out;       // default: runs/<timestamp>

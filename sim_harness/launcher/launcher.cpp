@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -12,6 +13,8 @@
 #include "sim_harness/launcher/child_set.h"
 #include "sim_harness/launcher/fault_runner.h"
 #include "sim_harness/launcher/progress_watch.h"
+#include "sim_harness/launcher/summary_files.h"
+#include "sim_harness/launcher/vehicle_roles.h"
 
 namespace actformer::launcher {
 namespace fs = std::filesystem;
@@ -38,7 +41,16 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
   if (!spec.link_netns.empty() && spec.transport.kind != pubsub::TransportConfig::Kind::kUdp) {
     return Status::invalid_argument("network-namespace links need the UDP transport");
   }
+  if (!spec.link_netns.empty() && spec.egos != std::vector<uint32_t>{0}) {
+    return Status::invalid_argument("network-namespace links hold one ego, vehicle 0 (--egos 0)");
+  }
+  if (spec.egos.empty()) return Status::invalid_argument("--egos none: no vehicle runs an ego, so nothing asks, fuses or is graded");
   if (Status s = check_identities(spec, "launcher"); !s.is_ok()) return s;
+  for (uint32_t ego : spec.egos) {
+    std::error_code error;
+    fs::create_directories(ego_output_dir(spec.out_dir, ego), error);
+    if (error) return Status::io(ego_output_dir(spec.out_dir, ego) + ": " + error.message());
+  }
   auto scenario_path = write_scenario(spec);
   if (!scenario_path.is_ok()) return scenario_path.status();
   const auto frames = static_cast<uint64_t>(spec.scenario.frames());
@@ -46,9 +58,16 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
   if (!watch.is_ok()) return watch.status();
 
   ChildSet children(spec.out_dir);
+  std::vector<std::string> egos;  // the children that run an ego
   for (const Command& command : child_commands(spec, *scenario_path)) {
     if (Status s = children.start(command.name, command.args); !s.is_ok()) return s;
   }
+  for (const VehicleRole& v : process_roles(vehicle_roles(spec.scenario.connected().count(), spec.egos, spec.mode), spec.separate_roles)) {
+    if (v.ego) egos.push_back(child_name(v));
+  }
+  const auto egos_done = [&] {
+    return std::all_of(egos.begin(), egos.end(), [&](const std::string& name) { return children.exit_code(name).has_value(); });
+  };
   FaultRunner faults(spec.process_faults, spec.out_dir);
 
   const auto t0 = Clock::now();
@@ -68,14 +87,14 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
     // The world first: the others may end just before it does.
     if (!world_done && children.exit_code("world") == 0) world_done = true;
     failure = children.check(world_done, now_done >= frames);
-    if (world_done && children.exit_code("ego") == 0) break;
+    if (world_done && egos_done()) break;
   }
   (*watch)->end_line();
   children.stop_all();
   (void)accounting::write_traffic_json((*watch)->bus().meter(), "launcher", spec.out_dir + "/launcher.traffic.json");
   if (!failure.empty()) return Status::io(failure);
 
-  nlohmann::json extra = {{"wall_s", std::chrono::duration<double>(Clock::now() - t0).count()}};
+  nlohmann::json extra = {{"wall_s", std::chrono::duration<double>(Clock::now() - t0).count()}, {"cpu_s", children.cpu_seconds()}};
   if (!spec.process_faults.empty()) extra["process_faults"] = faults.events();
   if (spec.transport.faults.any()) extra["transport_faults"] = spec.transport.faults.to_string();
   return write_run_summary(spec, extra);

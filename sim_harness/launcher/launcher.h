@@ -1,11 +1,13 @@
 #pragma once
-// Runs one scenario in one mode on localhost: the world server, the ego and
-// N - 1 agents as child processes, in lockstep by default. Watches them:
+// Runs one scenario in one mode on localhost: the world server and one
+// process per vehicle (an ego, an agent, or both: vehicle_roles.h) as
+// child processes, in lockstep by default. Watches them:
 // a child that dies early, SIGINT or SIGTERM stops all of them (SIGTERM,
 // then SIGKILL after a grace period). Shows progress (frames done, frames
 // per second, ETA) from the FrameDone topic. Writes into `out_dir`: the
-// scenario used, every process's log, the ego's records and pictures, and
-// summary.json. With a fault schedule, the schedule (fault_schedule.json)
+// scenario used, every process's log, each ego's records and pictures, and
+// summary.json (ego 0's keys, per_ego, the mean over egos, CPU seconds per
+// child). With a fault schedule, the schedule (fault_schedule.json)
 // and the events as they happened (fault_events.jsonl, also in the summary).
 
 #include <atomic>
@@ -28,6 +30,8 @@ namespace actformer::launcher {
 struct RunSpec {
   config::Scenario scenario;  // connected().count() = number of cars, ego included
   config::RunMode mode = config::MODE_ACTIVE;
+  std::vector<uint32_t> egos = {0};  // the vehicles that run an ego (vehicle_roles.h)
+  bool separate_roles = false;       // a vehicle that is ego and agent runs as two processes, not actformer_vehicle
   std::string out_dir;
   std::string bin_dir;  // where actformer_world, actformer_agent, actformer_ego are
   pubsub::TransportConfig transport;

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <fstream>
 
-#include "common/config/record_io.h"
 #include "common/config/vocabulary.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/launcher/run_summary.h"
@@ -23,10 +22,13 @@ Result<std::unique_ptr<ProgressWatch>> ProgressWatch::create(const std::string& 
   if (!bus.is_ok()) return bus.status();
   std::unique_ptr<ProgressWatch> watch(new ProgressWatch(spec, std::move(bus).value()));
   ProgressWatch* self = watch.get();
-  auto subscription = self->bus_->subscribe(pubsub::topics::kFrameDone, [self](const msg::FrameDone&, const pubsub::SampleInfo&) {
+  auto subscription = self->bus_->subscribe(pubsub::topics::kFrameDone, [self](const msg::FrameDone& d, const pubsub::SampleInfo&) {
     {
       std::lock_guard lock(self->mutex_);
-      ++self->done_;
+      auto count = self->done_by_ego_.find(d.ego_id());
+      if (count == self->done_by_ego_.end() && self->done_by_ego_.size() >= kMaxEgos) return;
+      const uint64_t frames = ++self->done_by_ego_[d.ego_id()];
+      self->done_ = std::max<uint64_t>(self->done_, frames);
     }
     self->changed_.notify_all();  // wakes the watch loop at once, so frame-triggered faults fire on time
   });
@@ -59,20 +61,6 @@ void ProgressWatch::show(double elapsed_s) {
 
 void ProgressWatch::end_line() const {
   if (tty_) std::fprintf(stderr, "\n");
-}
-
-Result<nlohmann::json> write_run_summary(const RunSpec& spec, const nlohmann::json& extra) {
-  auto records = config::read_records(spec.out_dir + "/records.pb");
-  if (!records.is_ok()) return records.status();
-  nlohmann::json stats = nlohmann::json::object();
-  if (std::ifstream in(spec.out_dir + "/ego_stats.json"); in) {
-    stats = nlohmann::json::parse(in, nullptr, false);
-    if (stats.is_discarded()) return Status::io(spec.out_dir + "/ego_stats.json: not JSON");
-  }
-  nlohmann::json summary = summarize(*records, stats, spec.scenario.frames());
-  summary.update(extra);
-  std::ofstream(spec.out_dir + "/summary.json") << summary.dump(2) << "\n";
-  return summary;
 }
 
 }  // namespace actformer::launcher

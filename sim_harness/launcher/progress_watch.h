@@ -1,13 +1,14 @@
 #pragma once
 // What the launcher watches while a run goes: FrameDone on the run's domain
-// (frames done, shown as progress with frames per second and ETA), and at
-// the end the ego's files, turned into the run's summary.json.
+// (frames done, shown as progress with frames per second and ETA). With
+// several egos, frames done is the count of the ego furthest on.
 
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
+#include <map>
 #include <mutex>
 #include <optional>
 
@@ -42,15 +43,14 @@ class ProgressWatch {
   std::unique_ptr<pubsub::DdsBus> bus_;
   std::optional<pubsub::Subscription> subscription_;
   std::optional<pubsub::Subscription> world_subscription_;
+  static constexpr std::size_t kMaxEgos = 1024;
   std::atomic<uint64_t> done_{0};
+  std::map<uint32_t, uint64_t> done_by_ego_;  // FrameDones by ego, under mutex_
   std::mutex mutex_;
   std::condition_variable changed_;
   bool tty_;
   uint64_t shown_ = ~0ull;
 };
 
-// Reads <out_dir>/records.pb and ego_stats.json, writes summary.json with
-// `extra` merged in (wall time, faults), and returns it.
-Result<nlohmann::json> write_run_summary(const RunSpec& spec, const nlohmann::json& extra);
 
 }  // namespace actformer::launcher

@@ -63,6 +63,19 @@ Result<std::vector<std::filesystem::path>> run_folders(const std::string& dir) {
   return folders;
 }
 
+// The row under a run of several egos: their mean (AP, queries, bytes in
+// as the response column, out as the request column, latency) and the worst AP.
+std::string egos_mean_row(const nlohmann::json& r) {
+  const nlohmann::json& m = r["egos_mean"];
+  char line[512];
+  std::snprintf(line, sizeof line, "  %-10s %4zu %7s %7.3f %7.3f %8.0f %8.0f %11s %11s %11s %8.1f %8.1f   worst AP@0.5 %.3f\n", "ego mean",
+                r["per_ego"].size(), "", m["ap50"].get<double>(), m["ap70"].get<double>(), m["n_ori_per_frame"].get<double>(),
+                m["n_act_per_frame"].get<double>(), human_bytes(m["bytes_out_per_frame"]).c_str(), human_bytes(m["bytes_in_per_frame"]).c_str(),
+                human_bytes(m["bytes_total_per_frame"]).c_str(), m["latency_ms"]["p50"].get<double>(), m["latency_ms"]["p99"].get<double>(),
+                r["egos_worst_ap50"].get<double>());
+  return line;
+}
+
 }  // namespace
 
 Result<std::vector<nlohmann::json>> read_run_summaries(const std::string& dir) {
@@ -95,6 +108,7 @@ std::string summary_table(const std::vector<nlohmann::json>& runs) {
                   human_bytes(r["bytes_per_frame"]["total"]).c_str(), r["latency_ms"]["p50"].get<double>(),
                   r["latency_ms"]["p99"].get<double>());
     out += line;
+    if (r.contains("per_ego") && r["per_ego"].size() > 1) out += egos_mean_row(r);
   }
   return out + stage_table(runs);
 }

@@ -56,8 +56,12 @@ Status WorldFeed::accept(const msg::WorldState& state) {
   frame->actors.reserve(state.actors().size());
   for (const msg::Actor& a : state.actors()) frame->actors.push_back(from_message(a));
   const WorldHistory::Push pushed = history_->push(frame);
-  if (pushed == WorldHistory::Push::kDuplicate) return Status::ok();
   if (pushed == WorldHistory::Push::kRestarted) spdlog::info("vehicle {}: frame ids went back to {}: the world restarted", vehicle_id_, state.frame_id());
+  // A frame the history already held is new to this feed when another feed
+  // of the process stored it first (a vehicle process: one history, a feed per node).
+  const bool ticked_before = last_ticked_ && last_ticked_->first == state.run_id() && state.frame_id() <= last_ticked_->second;
+  if (pushed == WorldHistory::Push::kDuplicate && ticked_before) return Status::ok();
+  last_ticked_.emplace(state.run_id(), state.frame_id());
   ++accepted_;
   if (sink_) sink_({state.frame_id(), state.sim_time_ns(), state.last_frame(), state.run_id()});
   return Status::ok();

@@ -8,7 +8,9 @@
 // A sample is rejected (counted, logged, not stored, no tick) when it comes
 // from another scenario (digest), lacks this vehicle as a connected actor
 // with its own id, has more actors than max_actors, an actor id that is not
-// its index, an unknown class, or a non-finite or non-positive box.
+// its index, an unknown class, or a non-finite or non-positive box. A frame
+// is ticked once per feed: several feeds may share one history (the nodes
+// of one vehicle process), and each ticks its own node.
 
 #include <atomic>
 #include <functional>
@@ -53,6 +55,7 @@ class WorldFeed {
   std::shared_ptr<WorldHistory> history_;
   Sink sink_;
   std::atomic<uint64_t> accepted_{0}, rejected_{0};
+  std::optional<std::pair<uint64_t, uint64_t>> last_ticked_;  // (run id, frame id) of the last tick; the transport's thread only
   std::optional<pubsub::Subscription> subscription_;  // last: stops callbacks first
 };
 

@@ -41,12 +41,23 @@ Status StartGate::accept(const msg::NodeReady& report, const std::string& source
   return verdict;
 }
 
+std::vector<std::string> StartGate::duplicates(const WorldEnds& world) const {
+  std::vector<std::string> twice;
+  const auto readers = world.find(pubsub::topics::kWorldState.name);
+  if (readers == world.end()) return twice;
+  for (const std::string& node : expected_) {
+    if (std::count(readers->second.begin(), readers->second.end(), node) > 1) twice.push_back(node);
+  }
+  return twice;
+}
+
 std::vector<std::string> StartGate::gaps(const WorldEnds& world) const {
   const auto matched_by_world = [&world](const std::string& topic, const std::string& node) {
     const auto it = world.find(topic);
     return it != world.end() && contains(it->second, node);
   };
   std::vector<std::string> gaps;
+  for (const std::string& node : duplicates(world)) gaps.push_back(node + ": more than one node of this name (one id started twice?)");
   std::lock_guard lock(mutex_);
   for (const std::string& node : expected_) {
     if (!matched_by_world(pubsub::topics::kWorldState.name, node)) {

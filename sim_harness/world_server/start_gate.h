@@ -9,6 +9,7 @@
 //     from both sides because both sides report.
 //   - For each path a report shares with the world (WorldState, FrameDone),
 //     the world's endpoint on that topic has matched the node's.
+//   - No expected name is carried by two nodes (duplicates()).
 // Reports of nodes the world does not wait for are ignored. The others are
 // validated at the boundary: one that names another node than its writer,
 // or exceeds kMaxPaths paths or kMaxName characters a name, is refused and
@@ -44,6 +45,9 @@ class StartGate {
   // What is not matched yet, one line a path ("AgentPose agent_2 -> ego_0:
   // not matched at ego_0"); empty when frame 0 may go.
   std::vector<std::string> gaps(const WorldEnds& world) const;
+  // The expected nodes whose name more than one WorldState reader carries:
+  // two processes started with one id. The world refuses to run with them.
+  std::vector<std::string> duplicates(const WorldEnds& world) const;
   // Checks gaps(world_ends()) every 20 ms until there are none, `stop`
   // says so, or `timeout` has passed; returns the gaps left.
   std::vector<std::string> wait(const std::function<WorldEnds()>& world_ends, std::chrono::duration<double> timeout,

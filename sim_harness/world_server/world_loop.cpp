@@ -20,20 +20,27 @@ void wait_at_gate(StartGate& gate, const std::function<WorldEnds()>& world_ends,
 }
 
 int publish_frames(World& world, const config::Scenario& scenario, pubsub::Publisher<msg::WorldState>& publisher,
-                   DoneTracker& done, const WorldLoopOptions& options) {
+                   DoneTracker& done, const WorldLoopOptions& options, std::string* refused) {
   using Clock = std::chrono::steady_clock;
   const auto stopped = [&options] { return options.stop && options.stop(); };
   const auto period = std::chrono::duration<double>(1.0 / scenario.rate_hz());
   auto next = Clock::now();
   int missed = 0;
+  if (const std::string why = options.refusal ? options.refusal() : ""; !why.empty()) {
+    if (refused != nullptr) *refused = why;
+    return 0;
+  }
   for (int f = 0; f < scenario.frames() && !stopped(); ++f) {
     msg::WorldState state = world.to_message();
     state.run_id(options.run_id);
     if (Status s = publisher.write(state); !s.is_ok()) spdlog::warn("{}", s.to_string());
     if (options.lockstep) {
-      if (!done.wait(world.frame_id(), options.lockstep_timeout_s, options.stop) && !stopped()) {
+      const std::vector<uint32_t> late = done.wait(world.frame_id(), options.lockstep_timeout_s, options.stop);
+      if (!late.empty() && !stopped()) {
         ++missed;
-        spdlog::warn("frame {}: no FrameDone within {} s, moving on", world.frame_id(), options.lockstep_timeout_s);
+        std::vector<std::string> names;
+        for (uint32_t ego : late) names.push_back(pubsub::ego_node_name(ego));
+        spdlog::warn("frame {}: no FrameDone within {} s from {}, moving on", world.frame_id(), options.lockstep_timeout_s, fmt::join(names, ", "));
       }
     } else {
       next += std::chrono::duration_cast<Clock::duration>(period);

@@ -1,6 +1,6 @@
 #pragma once
 // The world server's frames: publish WorldState of every frame of the
-// scenario, at its rate, or in lockstep (the next frame only once the ego
+// scenario, at its rate, or in lockstep (the next frame only once every ego
 // reported this one done, or after lockstep_timeout_s, which is logged and
 // counted). Every frame carries the run id FrameDones are matched against.
 
@@ -20,6 +20,9 @@ struct WorldLoopOptions {
   double lockstep_timeout_s = 10;
   uint64_t run_id = 0;
   std::function<bool()> stop;
+  // Checked before frame 0: non-empty is why the run must not start (two
+  // nodes with one id joined); the loop then publishes nothing.
+  std::function<std::string()> refusal;
 };
 
 // Waits at `gate` until every frame path matched (logged with the time it
@@ -27,8 +30,9 @@ struct WorldLoopOptions {
 void wait_at_gate(StartGate& gate, const std::function<WorldEnds()>& world_ends, double timeout_s,
                   const std::function<bool()>& stop);
 
-// Publishes the frames; the number of lockstep timeouts.
+// Publishes the frames; the number of lockstep timeouts. `refused` (if
+// given) gets the refusal that ended the loop, or stays empty.
 int publish_frames(World& world, const config::Scenario& scenario, pubsub::Publisher<msg::WorldState>& publisher,
-                   DoneTracker& done, const WorldLoopOptions& options);
+                   DoneTracker& done, const WorldLoopOptions& options, std::string* refused = nullptr);
 
 }  // namespace actformer::sim

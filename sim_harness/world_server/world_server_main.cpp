@@ -1,12 +1,14 @@
 // actformer_world: owns the simulated clock. Publishes WorldState at the
-// scenario rate, or in lockstep (a frame advances only when the ego reports
-// it done on FrameDone). Frame 0 waits at the StartGate until every
+// scenario rate, or in lockstep (a frame advances only when every ego of
+// --egos reports it done on FrameDone, or at the lockstep timeout, which
+// names the egos that were late). Frame 0 waits at the StartGate until every
 // expected node's frame paths are matched. Exits after the last frame or on
 // SIGINT/SIGTERM. The frames are world_loop.h; FrameDones, done_tracker.h.
 
 #include <random>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include "common/pubsub/dds/dds_node.h"
@@ -22,15 +24,19 @@ int main(int argc, char** argv) {
   double rate = 0, start_timeout = 30;
   sim::WorldLoopOptions loop;
   std::vector<std::string> wait_for;
+  std::vector<uint32_t> egos;
   pubsub::TransportOptions transport;
   app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
   app.add_option("--frames", frames, "override the scenario's frame count")->check(CLI::NonNegativeNumber);
   app.add_option("--rate", rate, "override the scenario's rate (Hz)")->check(CLI::NonNegativeNumber);
-  app.add_flag("--lockstep", loop.lockstep, "advance only when the ego reports each frame done");
+  app.add_flag("--lockstep", loop.lockstep, "advance only when every ego reports each frame done");
+  app.add_option("--egos", egos, "the ego ids a lockstep frame waits for (default: the ego_K of --wait-for, else 0)")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 1 << 20));
   app.add_option("--lockstep-timeout", loop.lockstep_timeout_s, "seconds to wait for FrameDone before moving on");
   app.add_option("--wait-for", wait_for,
                  "nodes (e.g. ego_0 agent_1) whose frame paths must all be matched before frame 0: their WorldState readers, "
-                 "and for egos and agents every path their NodeReady reports (lockstep default: ego_0)")
+                 "and for egos and agents every path their NodeReady reports (lockstep default: the egos of --egos)")
       ->delimiter(',');
   app.add_option("--start-timeout", start_timeout, "seconds to wait for those paths; then frame 0 goes anyway, and the log names what was missing");
   transport.add_to(app);
@@ -48,14 +54,20 @@ int main(int argc, char** argv) {
   auto publisher = dds->bus->publisher(pubsub::topics::kWorldState);
   loop.run_id = std::random_device{}() * 0x100000000ull + std::random_device{}();
   loop.stop = pubsub::stop_requested;
-  sim::DoneTracker done(loop.run_id);
-  auto done_sub = dds->bus->subscribe(pubsub::topics::kFrameDone,
-                                      [&](const msg::FrameDone& d, const pubsub::SampleInfo&) { done.report(d.frame_id(), d.run_id()); });
-  if (loop.lockstep && wait_for.empty()) wait_for = {pubsub::ego_node_name(0)};
+  if (egos.empty()) egos = sim::egos_named_in(wait_for);
+  if (egos.empty()) egos = {0};
+  if (loop.lockstep && wait_for.empty()) {
+    for (uint32_t ego : egos) wait_for.push_back(pubsub::ego_node_name(ego));
+  }
+  sim::DoneTracker done(loop.run_id, egos);
+  auto done_sub = dds->bus->subscribe(pubsub::topics::kFrameDone, [&](const msg::FrameDone& d, const pubsub::SampleInfo&) {
+    done.report(d.ego_id(), d.frame_id(), d.run_id());
+  });
   sim::StartGate gate(wait_for);
   auto ready_sub = dds->bus->subscribe(pubsub::topics::kNodeReady, [&gate](const msg::NodeReady& r, const pubsub::SampleInfo& info) {
     if (Status s = gate.accept(r, info.source); !s.is_ok() && gate.refused() <= 10) spdlog::warn("{}", s.message());
   });
+  if (done_sub.is_ok()) done.watch_presence([&done_sub] { return done_sub->matched_writer_nodes(); });
   for (const Status* s : {&publisher.status(), &done_sub.status(), &ready_sub.status()}) {
     if (!s->is_ok()) {
       spdlog::error("{}", s->message());
@@ -67,12 +79,24 @@ int main(int argc, char** argv) {
     return sim::WorldEnds{{pubsub::topics::kWorldState.name, publisher->matched_reader_nodes()},
                           {pubsub::topics::kFrameDone.name, done_sub->matched_writer_nodes()}};
   }, start_timeout, pubsub::stop_requested);
+  // Two nodes with one id at the start: the run does not start, and the log
+  // names it. (Later, a restarted node and its old participant, not yet
+  // dropped by DDS, look the same, so only the start is checked.)
+  loop.refusal = [&gate, &publisher] {
+    const std::vector<std::string> twice = gate.duplicates({{pubsub::topics::kWorldState.name, publisher->matched_reader_nodes()}});
+    return twice.empty() ? std::string() : fmt::format("{} joined more than once (two processes with one id)", fmt::join(twice, ", "));
+  };
   spdlog::info("scenario '{}': {} frames at {} Hz, {} actors, {}", scenario->name(), scenario->frames(), scenario->rate_hz(),
                world->actors().size(), loop.lockstep ? "lockstep" : "real time");
-  const int missed = sim::publish_frames(*world, *scenario, *publisher, done, loop);
+  std::string refused;
+  const int missed = sim::publish_frames(*world, *scenario, *publisher, done, loop, &refused);
+  if (!refused.empty()) {
+    spdlog::error("refusing to run: {}", refused);
+    return 2;
+  }
   (void)publisher->wait_for_acknowledgments(std::chrono::seconds(2));
-  spdlog::info("{} after frame {} ({} lockstep timeouts, {} FrameDones of an earlier run ignored)",
-               pubsub::stop_requested() ? "stopped" : "done", world->frame_id(), missed, done.stale());
+  spdlog::info("{} after frame {} ({} lockstep timeouts, {} FrameDones of an earlier run and {} of unknown egos ignored)",
+               pubsub::stop_requested() ? "stopped" : "done", world->frame_id(), missed, done.stale(), done.unexpected());
   dds->write_traffic();
   return 0;
 }

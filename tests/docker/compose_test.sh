@@ -6,7 +6,8 @@
 # same scenario and seed: every partner answers every frame, AP and bytes
 # per frame agree. Then `secure` (the same under DDS-Security, certificates
 # made for the run) on the same image must agree as well, every container
-# authenticated. Uses only the compose network it creates (10.79.0.0/24)
+# authenticated. Then `all-egos` (3 vehicles, each an ego and an agent in
+# one container) must fuse both partners in every frame at every ego. Uses only the compose network it creates (10.79.0.0/24)
 # and loopback; removes its containers, network and image tag, and the
 # engine if it started one, also on failure.
 #   compose_test.sh BUILD_DIR     exit 0 pass, 1 fail, 77 skipped (no engine can run here)
@@ -50,6 +51,17 @@ echo "== secure in containers"
 for log in "$work"/secure/5cars_active/{world,ego,conductor,agent_1,agent_2,agent_3,agent_4}.log; do
   grep -q "DDS-Security on" "$log" || { echo "compose test: $log: not secure"; exit 1; }
 done
+echo "== all-egos in containers"
+"$ACTFORMER_ROOT/scripts/compose" all-egos --modes active --frames 10 --out "$work/all_egos" --image "$tag" --no-build --net 10.79.0
+/usr/bin/python3 - "$work/all_egos/3cars_active/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+egos = s["per_ego"]
+bad = [e for e in egos if e.get("frames_complete") != 10 or e.get("partner_outcomes", {}).get("ok") != 20]
+print(f"all-egos: {len(egos)} egos, frames complete {[e.get('frames_complete') for e in egos]}, "
+      f"partners ok {[e.get('partner_outcomes', {}).get('ok') for e in egos]}")
+sys.exit(1 if len(egos) != 3 or bad else 0)
+PY
 echo "== intersection on localhost"
 ACTFORMER_DOMAIN=79 "$build/sim_harness/actformer_launch" --modes active --frames "$frames" --transport udp --out "$work/local" >"$work/local.log" 2>&1 ||
   { tail -n 20 "$work/local.log"; exit 1; }

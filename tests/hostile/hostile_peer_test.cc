@@ -96,6 +96,11 @@ TEST(HostilePeer, AgentAndEgoSurviveEveryMalformedKindAndHonestFramesComplete) {
   auto world = run.spawn("world", {ACTFORMER_WORLD, "--lockstep", "--frames", "1000000", "--wait-for", "ego_0,agent_1,agent_2"});
   ASSERT_TRUE(agent1.is_ok() && agent2.is_ok() && ego.is_ok() && world.is_ok());
 
+  // The compromised agent joins once the run started: before, the world
+  // would see two nodes named agent_1 and refuse to run (StartGate::duplicates).
+  for (int wait = 0; wait < 600 && slurp(run.dir + "/world.log").find("every frame path matched") == std::string::npos; ++wait) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
   pubsub::TransportConfig transport;
   transport.domain_id = run.domain;
   auto bus = pubsub::DdsBus::create("agent_1", transport);  // a compromised agent 1 (plain DDS: any name can be claimed)

@@ -78,5 +78,16 @@ TEST(StartGate, WaitReturnsOnceOpenOrTheGapsLeftAtTheTimeout) {
   reporter.join();
 }
 
+// Two processes started with one id: two WorldState readers carry the
+// name. The gate names it and never opens; the world refuses to run.
+TEST(StartGate, NamesANodeThatJoinedTwice) {
+  StartGate gate({"ego_1"});
+  ASSERT_TRUE(gate.accept(report_of("ego_1", {}), "ego_1").is_ok());
+  const WorldEnds twice = {{"WorldState", {"ego_1", "agent_2", "ego_1"}}, {"FrameDone", {"ego_1"}}};
+  EXPECT_EQ(gate.duplicates(twice), (std::vector<std::string>{"ego_1"}));
+  EXPECT_EQ(gate.gaps(twice), (std::vector<std::string>{"ego_1: more than one node of this name (one id started twice?)"}));
+  EXPECT_TRUE(gate.duplicates({{"WorldState", {"ego_1"}}}).empty());
+}
+
 }  // namespace
 }  // namespace actformer::sim

@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""Every vehicle an ego, as N grows: lockstep runs with --egos all at
+N = --cars (2,3,5,10) in --modes (single, all_hit, active, feature_map),
+one launcher sweep, then the table. Per run:
+  mean AP / worst AP  AP@0.5 over the egos (each graded in its own BEV range)
+  >= single           egos whose AP@0.5 is at least their own single-mode AP
+  total/f             bytes per frame over every link (the sum of every ego's
+                      poses and responses received and requests sent)
+  per vehicle/f       total/f / N: what a vehicle sends, and receives, on average
+  serve p99           the agents' serving time, p99 over every answer (ms)
+  CPU s/veh-frame     CPU seconds of the vehicle processes (not the world) /
+                      (N x frames), from the launcher's wait4
+Then the vehicle process against two processes per vehicle (--separate-roles)
+at N = --compare-cars in active mode, side by side: CPU per vehicle-frame.
+
+  /usr/bin/python3 bench/all_egos_scale.py build runs/all_egos --cars 2,3,5,10 --frames 10
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+
+def launch(build, out, args):
+    cmd = [os.path.join(build, "sim_harness", "actformer_launch"), "--out", out, "--egos", "all", "--deadline-ms", "30000"] + args
+    print("$", " ".join(cmd), file=sys.stderr, flush=True)
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+
+
+def summaries(out):
+    with open(os.path.join(out, "summary.json")) as f:
+        top = json.load(f)
+    return top.get("runs", [top])
+
+
+def cpu_per_vehicle_frame(run):
+    cpu = sum(s for name, s in run.get("cpu_s", {}).items() if name != "world")
+    return cpu / (run["n_cars"] * run["frames"])
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("build")
+    p.add_argument("out")
+    p.add_argument("--cars", default="2,3,5,10")
+    p.add_argument("--modes", default="single,all_hit,active,feature_map")
+    p.add_argument("--frames", type=int, default=10)
+    p.add_argument("--image-size", type=int, default=400)
+    p.add_argument("--compare-cars", type=int, default=3)
+    a = p.parse_args()
+    common = ["--frames", str(a.frames), "--image-size", str(a.image_size)]
+    sweep = os.path.join(a.out, "sweep")
+    launch(a.build, sweep, ["--sweep-cars", a.cars, "--modes", a.modes] + common)
+    runs = summaries(sweep)
+    single = {r["n_cars"]: {e["ego_id"]: e["ap50"] for e in r["per_ego"] if "ap50" in e} for r in runs if r["mode"] == "single"}
+    print(f"\n{'N':>3} {'mode':<12} {'mean AP':>8} {'worst AP':>8} {'>= single':>9} {'total/f':>12} {'per vehicle/f':>13} "
+          f"{'serve p99':>9} {'CPU s/veh-frame':>15}")
+    for r in runs:
+        egos = [e for e in r["per_ego"] if "ap50" in e]
+        own = single.get(r["n_cars"], {})
+        at_least = sum(1 for e in egos if e["ego_id"] in own and e["ap50"] >= own[e["ego_id"]] - 1e-9)
+        serve = r["all_egos"]["stages_ms"].get("agent_serve", {}).get("p99", 0.0)
+        total = r["all_egos"]["bytes_per_frame"]
+        print(f"{r['n_cars']:>3} {r['mode']:<12} {r['egos_mean']['ap50']:>8.3f} {r['egos_worst_ap50']:>8.3f} "
+              f"{at_least:>4}/{len(egos):<4} {total:>12.0f} {total / r['n_cars']:>13.0f} {serve:>9.2f} {cpu_per_vehicle_frame(r):>15.3f}")
+    ratios = {}
+    for mode in ("all_hit", "feature_map"):
+        for r in runs:
+            if r["mode"] == mode:
+                ratios.setdefault(r["n_cars"], {})[mode] = r["all_egos"]["bytes_per_frame"]
+    print(f"\n{'N':>3} {'active / all_hit':>17} {'active / feature_map':>21}")
+    for r in runs:
+        if r["mode"] == "active" and r["n_cars"] in ratios:
+            base = ratios[r["n_cars"]]
+            act = r["all_egos"]["bytes_per_frame"]
+            print(f"{r['n_cars']:>3} {act / base.get('all_hit', float('nan')):>17.3f} {act / base.get('feature_map', float('nan')):>21.4f}")
+
+    arms = {}
+    for name, extra in (("vehicle", []), ("separate", ["--separate-roles"]), ("vehicle2", []), ("separate2", ["--separate-roles"])):
+        out = os.path.join(a.out, "compare_" + name)
+        launch(a.build, out, ["--cars", str(a.compare_cars), "--modes", "active"] + common + extra)
+        arms.setdefault(name.rstrip("2"), []).append(cpu_per_vehicle_frame(summaries(out)[0]))
+    v, s = (sum(arms[k]) / len(arms[k]) for k in ("vehicle", "separate"))
+    print(f"\nN = {a.compare_cars}, active: CPU s per vehicle-frame, vehicle process {v:.3f}, "
+          f"ego + agent processes {s:.3f}, ratio {v / s:.2f} (two runs each, alternating)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,48 @@
+#include "sim_harness/roles/agent_role.h"
+
+#include <spdlog/spdlog.h>
+
+#include "agent/agent_run.h"
+#include "common/core/whole_file.h"
+#include "common/pubsub/messages.h"
+
+namespace actformer::roles {
+
+AgentRole::~AgentRole() = default;
+
+Result<std::unique_ptr<AgentRole>> AgentRole::create(const agent::AgentFlags& flags, pubsub::DdsNode& dds, const sim::SimulatedVehicle& vehicle,
+                                                     std::shared_ptr<vehicle::SensorSource> sensors) {
+  std::unique_ptr<AgentRole> role(new AgentRole(flags, dds));
+  agent::AgentOptions options = flags.options;
+  auto faults = agent::application_faults(flags);
+  if (!faults.is_ok()) return faults.status();
+  options.threaded = true;
+  options.feature_model = vehicle.model.name();
+  options.feature_model_digest = vehicle.model.digest;
+  auto node = agent::AgentNode::create(*dds.bus, options, agent::with_faults(std::move(sensors), *faults, options.agent_id));
+  if (!node.is_ok()) return node.status();
+  role->node_ = std::move(node).value();
+  agent::AgentNode* agent_node = role->node_.get();
+  auto wiring = sim::wire_world_feed(
+      *dds.bus, vehicle, options.agent_id, [agent_node](const vehicle::FrameTick& tick) { agent_node->on_frame(tick); },
+      [agent_node](pubsub::FramePathReport& report) { agent_node->declare_paths(report); });
+  if (!wiring.is_ok()) return wiring.status();
+  role->wiring_ = std::move(wiring).value();
+  return role;
+}
+
+int AgentRole::serve() {
+  const sim::WorldFeed* feed = wiring_.feed.get();
+  return agent::serve_until_done(*node_, dds_.name,
+                                 {flags_.linger_s, flags_.no_world_exit_s, [feed] { return feed->accepted(); }, pubsub::stop_requested});
+}
+
+std::string AgentRole::finish() const {
+  if (!flags_.stats_path.empty()) {
+    const nlohmann::json stats = agent::agent_stats(*node_);
+    if (Status s = write_whole_file(flags_.stats_path, stats.dump(2) + "\n"); !s.is_ok()) spdlog::error("{}: {}", dds_.name, s.message());
+  }
+  return agent::agent_summary(*node_, wiring_.feed->rejected(), dds_.bus->callback_exceptions());
+}
+
+}  // namespace actformer::roles
