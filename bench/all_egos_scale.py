@@ -10,8 +10,14 @@ one launcher sweep, then the table. Per run:
   serve p99           the agents' serving time, p99 over every answer (ms)
   CPU s/veh-frame     CPU seconds of the vehicle processes (not the world) /
                       (N x frames), from the launcher's wait4
-Then the vehicle process against two processes per vehicle (--separate-roles)
-at N = --compare-cars in active mode, side by side: CPU per vehicle-frame.
+Then, side by side in one invocation:
+  - the vehicle process against two processes per vehicle (--separate-roles)
+    at N = --compare-cars in active mode with --compare-backbone, two runs
+    each, alternating: CPU per vehicle-frame;
+  - the agents' serve p99 at the largest N in active mode with one ego
+    (--egos 0) against every vehicle an ego (from the sweep): how serving
+    grows with the egos asking.
+--skip-sweep reads an earlier sweep from OUT/sweep instead of running it.
 
   /usr/bin/python3 bench/all_egos_scale.py build runs/all_egos --cars 2,3,5,10 --frames 10
 """
@@ -48,10 +54,14 @@ def main():
     p.add_argument("--frames", type=int, default=10)
     p.add_argument("--image-size", type=int, default=400)
     p.add_argument("--compare-cars", type=int, default=3)
+    p.add_argument("--compare-backbone", default="net")
+    p.add_argument("--compare-frames", type=int, default=20)
+    p.add_argument("--skip-sweep", action="store_true")
     a = p.parse_args()
     common = ["--frames", str(a.frames), "--image-size", str(a.image_size)]
     sweep = os.path.join(a.out, "sweep")
-    launch(a.build, sweep, ["--sweep-cars", a.cars, "--modes", a.modes] + common)
+    if not a.skip_sweep:
+        launch(a.build, sweep, ["--sweep-cars", a.cars, "--modes", a.modes] + common)
     runs = summaries(sweep)
     single = {r["n_cars"]: {e["ego_id"]: e["ap50"] for e in r["per_ego"] if "ap50" in e} for r in runs if r["mode"] == "single"}
     print(f"\n{'N':>3} {'mode':<12} {'mean AP':>8} {'worst AP':>8} {'>= single':>9} {'total/f':>12} {'per vehicle/f':>13} "
@@ -77,14 +87,29 @@ def main():
             print(f"{r['n_cars']:>3} {act / base.get('all_hit', float('nan')):>17.3f} {act / base.get('feature_map', float('nan')):>21.4f}")
 
     arms = {}
+    compare = ["--cars", str(a.compare_cars), "--modes", "active", "--frames", str(a.compare_frames), "--image-size", str(a.image_size),
+               "--backbone", a.compare_backbone]
     for name, extra in (("vehicle", []), ("separate", ["--separate-roles"]), ("vehicle2", []), ("separate2", ["--separate-roles"])):
         out = os.path.join(a.out, "compare_" + name)
-        launch(a.build, out, ["--cars", str(a.compare_cars), "--modes", "active"] + common + extra)
+        launch(a.build, out, compare + extra)
         arms.setdefault(name.rstrip("2"), []).append(cpu_per_vehicle_frame(summaries(out)[0]))
     v, s = (sum(arms[k]) / len(arms[k]) for k in ("vehicle", "separate"))
-    print(f"\nN = {a.compare_cars}, active: CPU s per vehicle-frame, vehicle process {v:.3f}, "
-          f"ego + agent processes {s:.3f}, ratio {v / s:.2f} (two runs each, alternating)")
+    print(f"\nN = {a.compare_cars}, active, --backbone {a.compare_backbone}, {a.compare_frames} frames: CPU s per vehicle-frame, "
+          f"vehicle process {v:.3f}, ego + agent processes {s:.3f}, ratio {v / s:.2f} (two runs each, alternating)")
 
+    n = max(int(c) for c in a.cars.split(","))
+    one = os.path.join(a.out, "one_ego")
+    cmd_extra = ["--cars", str(n), "--modes", "active"] + common
+    subprocess.run([os.path.join(a.build, "sim_harness", "actformer_launch"), "--out", one, "--deadline-ms", "30000", "--egos", "0"] + cmd_extra,
+                   check=True, stdout=subprocess.DEVNULL)
+    single_ego = summaries(one)[0]
+    all_egos = next(r for r in runs if r["n_cars"] == n and r["mode"] == "active")
+    print(f"\nN = {n}, active: agent serve p99 / p50 (ms), queue wait p99 (ms)")
+    for label, r in (("1 ego asking", single_ego), (f"{n - 1} egos asking", all_egos)):
+        st = r["all_egos"]["stages_ms"]
+        print(f"  {label:<16} serve {st['agent_serve']['p99']:.2f} / {st['agent_serve']['p50']:.2f}   queue {st['agent_queue']['p99']:.2f}")
+    ratio = all_egos["all_egos"]["stages_ms"]["agent_serve"]["p99"] / single_ego["all_egos"]["stages_ms"]["agent_serve"]["p99"]
+    print(f"  serve p99 ratio {ratio:.2f} (goal <= {n - 1})")
 
 if __name__ == "__main__":
     main()
