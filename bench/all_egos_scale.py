@@ -18,6 +18,7 @@ Then, side by side in one invocation:
     (--egos 0) against every vehicle an ego (from the sweep): how serving
     grows with the egos asking.
 --skip-sweep reads an earlier sweep from OUT/sweep instead of running it.
+The tables are printed and written to OUT/all_egos.md.
 
   /usr/bin/python3 bench/all_egos_scale.py build runs/all_egos --cars 2,3,5,10 --frames 10
 """
@@ -45,6 +46,15 @@ def cpu_per_vehicle_frame(run):
     return cpu / (run["n_cars"] * run["frames"])
 
 
+LINES = []
+
+
+def say(text=""):
+    """Prints a line of the report and keeps it for OUT/all_egos.md."""
+    print(text, flush=True)
+    LINES.extend(text.split("\n"))
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("build")
@@ -64,7 +74,7 @@ def main():
         launch(a.build, sweep, ["--sweep-cars", a.cars, "--modes", a.modes] + common)
     runs = summaries(sweep)
     single = {r["n_cars"]: {e["ego_id"]: e["ap50"] for e in r["per_ego"] if "ap50" in e} for r in runs if r["mode"] == "single"}
-    print(f"\n{'N':>3} {'mode':<12} {'mean AP':>8} {'worst AP':>8} {'>= single':>9} {'total/f':>12} {'per vehicle/f':>13} "
+    say(f"\n{'N':>3} {'mode':<12} {'mean AP':>8} {'worst AP':>8} {'>= single':>9} {'total/f':>12} {'per vehicle/f':>13} "
           f"{'serve p99':>9} {'CPU s/veh-frame':>15}")
     for r in runs:
         egos = [e for e in r["per_ego"] if "ap50" in e]
@@ -72,19 +82,19 @@ def main():
         at_least = sum(1 for e in egos if e["ego_id"] in own and e["ap50"] >= own[e["ego_id"]] - 1e-9)
         serve = r["all_egos"]["stages_ms"].get("agent_serve", {}).get("p99", 0.0)
         total = r["all_egos"]["bytes_per_frame"]
-        print(f"{r['n_cars']:>3} {r['mode']:<12} {r['egos_mean']['ap50']:>8.3f} {r['egos_worst_ap50']:>8.3f} "
+        say(f"{r['n_cars']:>3} {r['mode']:<12} {r['egos_mean']['ap50']:>8.3f} {r['egos_worst_ap50']:>8.3f} "
               f"{at_least:>4}/{len(egos):<4} {total:>12.0f} {total / r['n_cars']:>13.0f} {serve:>9.2f} {cpu_per_vehicle_frame(r):>15.3f}")
     ratios = {}
     for mode in ("all_hit", "feature_map"):
         for r in runs:
             if r["mode"] == mode:
                 ratios.setdefault(r["n_cars"], {})[mode] = r["all_egos"]["bytes_per_frame"]
-    print(f"\n{'N':>3} {'active / all_hit':>17} {'active / feature_map':>21}")
+    say(f"\n{'N':>3} {'active / all_hit':>17} {'active / feature_map':>21}")
     for r in runs:
         if r["mode"] == "active" and r["n_cars"] in ratios:
             base = ratios[r["n_cars"]]
             act = r["all_egos"]["bytes_per_frame"]
-            print(f"{r['n_cars']:>3} {act / base.get('all_hit', float('nan')):>17.3f} {act / base.get('feature_map', float('nan')):>21.4f}")
+            say(f"{r['n_cars']:>3} {act / base.get('all_hit', float('nan')):>17.3f} {act / base.get('feature_map', float('nan')):>21.4f}")
 
     arms = {}
     compare = ["--cars", str(a.compare_cars), "--modes", "active", "--frames", str(a.compare_frames), "--image-size", str(a.image_size),
@@ -94,7 +104,7 @@ def main():
         launch(a.build, out, compare + extra)
         arms.setdefault(name.rstrip("2"), []).append(cpu_per_vehicle_frame(summaries(out)[0]))
     v, s = (sum(arms[k]) / len(arms[k]) for k in ("vehicle", "separate"))
-    print(f"\nN = {a.compare_cars}, active, --backbone {a.compare_backbone}, {a.compare_frames} frames: CPU s per vehicle-frame, "
+    say(f"\nN = {a.compare_cars}, active, --backbone {a.compare_backbone}, {a.compare_frames} frames: CPU s per vehicle-frame, "
           f"vehicle process {v:.3f}, ego + agent processes {s:.3f}, ratio {v / s:.2f} (two runs each, alternating)")
 
     n = max(int(c) for c in a.cars.split(","))
@@ -104,12 +114,14 @@ def main():
                    check=True, stdout=subprocess.DEVNULL)
     single_ego = summaries(one)[0]
     all_egos = next(r for r in runs if r["n_cars"] == n and r["mode"] == "active")
-    print(f"\nN = {n}, active: agent serve p99 / p50 (ms), queue wait p99 (ms)")
+    say(f"\nN = {n}, active: agent serve p99 / p50 (ms), queue wait p99 (ms)")
     for label, r in (("1 ego asking", single_ego), (f"{n - 1} egos asking", all_egos)):
         st = r["all_egos"]["stages_ms"]
-        print(f"  {label:<16} serve {st['agent_serve']['p99']:.2f} / {st['agent_serve']['p50']:.2f}   queue {st['agent_queue']['p99']:.2f}")
+        say(f"  {label:<16} serve {st['agent_serve']['p99']:.2f} / {st['agent_serve']['p50']:.2f}   queue {st['agent_queue']['p99']:.2f}")
     ratio = all_egos["all_egos"]["stages_ms"]["agent_serve"]["p99"] / single_ego["all_egos"]["stages_ms"]["agent_serve"]["p99"]
-    print(f"  serve p99 ratio {ratio:.2f} (goal <= {n - 1})")
+    say(f"  serve p99 ratio {ratio:.2f} (goal <= {n - 1})")
+    with open(os.path.join(a.out, "all_egos.md"), "w") as f:
+        f.write("```\n" + "\n".join(LINES).strip("\n") + "\n```\n")
 
 if __name__ == "__main__":
     main()

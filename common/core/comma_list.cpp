@@ -13,4 +13,10 @@ std::vector<std::string> split_comma_list(const std::string& text) {
   return parts;
 }
 
+std::string join_comma_list(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : ",") + item;
+  return out;
+}
+
 }  // namespace actformer

@@ -8,5 +8,7 @@
 namespace actformer {
 
 std::vector<std::string> split_comma_list(const std::string& text);
+// {"a", "b"} as "a,b": the other way round.
+std::string join_comma_list(const std::vector<std::string>& items);
 
 }  // namespace actformer

@@ -15,6 +15,7 @@
 
 #include "common/codec/codec_names.h"
 #include "common/config/vocabulary.h"
+#include "common/core/comma_list.h"
 #include "common/core/whole_file.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/launcher/child_set.h"
@@ -82,12 +83,6 @@ void place_in_netns(const RunSpec& spec, Command& c, int agents) {
   c.args.insert(c.args.begin(), {find_ip_tool(), "netns", "exec", spec.link_netns + (agent ? "_a" + k : "_ego")});
 }
 
-std::string joined(const std::vector<std::string>& items) {
-  std::string out;
-  for (const std::string& item : items) out += (out.empty() ? "" : ",") + item;
-  return out;
-}
-
 std::vector<VehicleRole> roles_of(const RunSpec& spec) { return vehicle_roles(spec.scenario.connected().count(), spec.egos, spec.mode); }
 
 // What an ego (alone or in a vehicle process) is told: mode, codec, deadlines, its files.
@@ -118,7 +113,7 @@ Command vehicle_command(const RunSpec& spec, const VehicleRole& v) {
   const char* binary = v.ego && v.agent ? "actformer_vehicle" : v.ego ? "actformer_ego" : "actformer_agent";
   std::vector<std::string> args = {find_binary(spec.bin_dir, binary), "--id", std::to_string(v.id), "--backbone", config::name_of(spec.backbone)};
   if (v.agent) {
-    args.insert(args.end(), {"--egos", joined(askers_of(spec, v.id)), "--agent-stats",
+    args.insert(args.end(), {"--egos", join_comma_list(askers_of(spec, v.id)), "--agent-stats",
                              spec.out_dir + "/" + pubsub::agent_node_name(v.id) + "_stats.json"});
     args.insert(args.end(), spec.agent_args.begin(), spec.agent_args.end());
   }
@@ -159,7 +154,7 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
   }
   for (uint32_t e : spec.egos) egos.push_back(std::to_string(e));
   if (!spec.observer.empty()) expected.push_back(spec.observer);
-  std::vector<std::string> world = {find_binary(spec.bin_dir, "actformer_world"), "--egos", joined(egos), "--wait-for", joined(expected),
+  std::vector<std::string> world = {find_binary(spec.bin_dir, "actformer_world"), "--egos", join_comma_list(egos), "--wait-for", join_comma_list(expected),
                                     "--start-timeout", "60"};
   if (spec.lockstep) world.insert(world.end(), {"--lockstep", "--lockstep-timeout", std::to_string(ChildSet::kLockstepTimeoutS)});
   commands.push_back({"world", world});
