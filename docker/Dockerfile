@@ -15,8 +15,8 @@ FROM ${BASE} AS build
 COPY scripts/install-deps scripts/debian-packages.txt /src/scripts/
 RUN /src/scripts/install-deps build && rm -rf /var/lib/apt/lists/*
 COPY . /src
-ARG TARGETS="actformer_launch actformer_world actformer_agent_bin actformer_ego_bin actformer_records actformer_render_frame actformer_link_check"
-ARG BINARIES="actformer_launch actformer_world actformer_agent actformer_ego actformer_records actformer_render_frame actformer_link_check"
+ARG TARGETS="actformer_launch actformer_world actformer_agent_bin actformer_ego_bin actformer_vehicle_bin actformer_records actformer_render_frame actformer_link_check"
+ARG BINARIES="actformer_launch actformer_world actformer_agent actformer_ego actformer_vehicle actformer_records actformer_render_frame actformer_link_check"
 RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release -DACTFORMER_BUILD_TESTS=OFF -DACTFORMER_BUILD_BENCH=OFF \
       -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null \
  && cmake --build /build -j"$(nproc)" --target ${TARGETS} \
