@@ -43,7 +43,7 @@ nlohmann::json launch(const std::string& name, std::vector<std::string> extra, i
 }
 
 TEST(AllEgos, ThreeVehiclesEachFuseBothPartnersEveryFrame) {
-  const nlohmann::json s = launch("all_egos_3", {"--cars", "3", "--frames", "10", "--egos", "all", "--domain", "74", "--deadline-ms", "20000"});
+  const nlohmann::json s = launch("all_egos_3", {"--cars", "3", "--frames", "10", "--egos", "all", "--domain", "91", "--deadline-ms", "20000"});
   ASSERT_TRUE(s.contains("per_ego")) << s.dump();
   ASSERT_EQ(s["per_ego"].size(), 3u);
   for (const nlohmann::json& ego : s["per_ego"]) {
@@ -84,7 +84,7 @@ TEST(AllEgos, OneIdTwiceIsRefusedByTheWorld) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string scenario = std::string(ACTFORMER_SOURCE_DIR) + "/tests/e2e/small_intersection.pbtxt";
-  const std::vector<std::string> common = {"--scenario", scenario, "--domain", "75", "--transport", "udp"};
+  const std::vector<std::string> common = {"--scenario", scenario, "--domain", "92", "--transport", "udp"};
   std::vector<process::ChildProcess> egos;
   for (int i = 0; i < 2; ++i) {
     std::vector<std::string> args = {ACTFORMER_EGO, "--id", "1", "--mode", "single", "--idle-exit", "20"};
@@ -108,7 +108,7 @@ TEST(AllEgos, OneIdTwiceIsRefusedByTheWorld) {
 }
 
 TEST(AllEgos, AKilledEgoDoesNotStopTheOthers) {
-  const nlohmann::json s = launch("all_egos_kill", {"--cars", "5", "--frames", "10", "--egos", "all", "--domain", "76",
+  const nlohmann::json s = launch("all_egos_kill", {"--cars", "5", "--frames", "10", "--egos", "all", "--domain", "93",
                                                    "--image-size", "160", "--fault-schedule", "kill vehicle_3@frame=4"});
   ASSERT_TRUE(s.contains("per_ego")) << s.dump();
   for (const nlohmann::json& ego : s["per_ego"]) {
