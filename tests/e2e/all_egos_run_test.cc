@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -87,19 +86,15 @@ TEST(AllEgos, OneIdTwiceIsRefusedByTheWorld) {
   const std::vector<std::string> common = {"--scenario", scenario, "--domain", "92", "--transport", "udp"};
   std::vector<process::ChildProcess> egos;
   for (int i = 0; i < 2; ++i) {
-    std::vector<std::string> args = {ACTFORMER_EGO, "--id", "1", "--mode", "single", "--idle-exit", "20"};
+    // Active: each waits for partners nobody runs, so the world's gate stays
+    // shut until its start timeout, by when it has seen both egos.
+    std::vector<std::string> args = {ACTFORMER_EGO, "--id", "1", "--mode", "active", "--idle-exit", "30"};
     args.insert(args.end(), common.begin(), common.end());
     auto ego = process::ChildProcess::spawn(args, dir + "/ego_" + std::to_string(i) + ".log");
     ASSERT_TRUE(ego.is_ok());
     egos.push_back(std::move(ego).value());
   }
-  // Both egos are up before the world starts, so both have joined when frame 0 would go.
-  for (int wait = 0; wait < 300; ++wait) {
-    if (text_of(dir + "/ego_0.log").find(" up:") != std::string::npos && text_of(dir + "/ego_1.log").find(" up:") != std::string::npos) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  std::this_thread::sleep_for(std::chrono::seconds(2));
-  std::vector<std::string> args = {ACTFORMER_WORLD, "--lockstep", "--egos", "1", "--wait-for", "ego_1", "--start-timeout", "15", "--frames", "3"};
+  std::vector<std::string> args = {ACTFORMER_WORLD, "--lockstep", "--egos", "1", "--wait-for", "ego_1", "--start-timeout", "10", "--frames", "3"};
   args.insert(args.end(), common.begin(), common.end());
   auto world = process::ChildProcess::spawn(args, dir + "/world.log");
   ASSERT_TRUE(world.is_ok());
