@@ -88,4 +88,12 @@ std::vector<uint32_t> egos_named_in(const std::vector<std::string>& nodes) {
   return egos;
 }
 
+void resolve_waits(std::vector<uint32_t>& egos, std::vector<std::string>& wait_for, bool lockstep) {
+  if (egos.empty()) egos = egos_named_in(wait_for);
+  if (egos.empty()) egos = {0};
+  if (lockstep && wait_for.empty()) {
+    for (uint32_t ego : egos) wait_for.push_back("ego_" + std::to_string(ego));
+  }
+}
+
 }  // namespace actformer::sim

@@ -54,5 +54,8 @@ class DoneTracker {
 
 // The ids K of the names "ego_K" among `nodes`, in order.
 std::vector<uint32_t> egos_named_in(const std::vector<std::string>& nodes);
+// The world's defaults: no --egos means the egos of --wait-for, else ego 0;
+// in lockstep, no --wait-for means those egos.
+void resolve_waits(std::vector<uint32_t>& egos, std::vector<std::string>& wait_for, bool lockstep);
 
 }  // namespace actformer::sim

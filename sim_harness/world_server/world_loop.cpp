@@ -20,16 +20,12 @@ void wait_at_gate(StartGate& gate, const std::function<WorldEnds()>& world_ends,
 }
 
 int publish_frames(World& world, const config::Scenario& scenario, pubsub::Publisher<msg::WorldState>& publisher,
-                   DoneTracker& done, const WorldLoopOptions& options, std::string* refused) {
+                   DoneTracker& done, const WorldLoopOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto stopped = [&options] { return options.stop && options.stop(); };
   const auto period = std::chrono::duration<double>(1.0 / scenario.rate_hz());
   auto next = Clock::now();
   int missed = 0;
-  if (const std::string why = options.refusal ? options.refusal() : ""; !why.empty()) {
-    if (refused != nullptr) *refused = why;
-    return 0;
-  }
   for (int f = 0; f < scenario.frames() && !stopped(); ++f) {
     msg::WorldState state = world.to_message();
     state.run_id(options.run_id);

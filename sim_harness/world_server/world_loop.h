@@ -20,9 +20,6 @@ struct WorldLoopOptions {
   double lockstep_timeout_s = 10;
   uint64_t run_id = 0;
   std::function<bool()> stop;
-  // Checked before frame 0: non-empty is why the run must not start (two
-  // nodes with one id joined); the loop then publishes nothing.
-  std::function<std::string()> refusal;
 };
 
 // Waits at `gate` until every frame path matched (logged with the time it
@@ -30,9 +27,8 @@ struct WorldLoopOptions {
 void wait_at_gate(StartGate& gate, const std::function<WorldEnds()>& world_ends, double timeout_s,
                   const std::function<bool()>& stop);
 
-// Publishes the frames; the number of lockstep timeouts. `refused` (if
-// given) gets the refusal that ended the loop, or stays empty.
+// Publishes the frames; the number of lockstep timeouts.
 int publish_frames(World& world, const config::Scenario& scenario, pubsub::Publisher<msg::WorldState>& publisher,
-                   DoneTracker& done, const WorldLoopOptions& options, std::string* refused = nullptr);
+                   DoneTracker& done, const WorldLoopOptions& options);
 
 }  // namespace actformer::sim

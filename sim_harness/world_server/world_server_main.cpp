@@ -54,11 +54,7 @@ int main(int argc, char** argv) {
   auto publisher = dds->bus->publisher(pubsub::topics::kWorldState);
   loop.run_id = std::random_device{}() * 0x100000000ull + std::random_device{}();
   loop.stop = pubsub::stop_requested;
-  if (egos.empty()) egos = sim::egos_named_in(wait_for);
-  if (egos.empty()) egos = {0};
-  if (loop.lockstep && wait_for.empty()) {
-    for (uint32_t ego : egos) wait_for.push_back(pubsub::ego_node_name(ego));
-  }
+  sim::resolve_waits(egos, wait_for, loop.lockstep);
   sim::DoneTracker done(loop.run_id, egos);
   auto done_sub = dds->bus->subscribe(pubsub::topics::kFrameDone, [&](const msg::FrameDone& d, const pubsub::SampleInfo&) {
     done.report(d.ego_id(), d.frame_id(), d.run_id());
@@ -82,18 +78,13 @@ int main(int argc, char** argv) {
   // Two nodes with one id at the start: the run does not start, and the log
   // names it. (Later, a restarted node and its old participant, not yet
   // dropped by DDS, look the same, so only the start is checked.)
-  loop.refusal = [&gate, &publisher] {
-    const std::vector<std::string> twice = gate.duplicates({{pubsub::topics::kWorldState.name, publisher->matched_reader_nodes()}});
-    return twice.empty() ? std::string() : fmt::format("{} joined more than once (two processes with one id)", fmt::join(twice, ", "));
-  };
-  spdlog::info("scenario '{}': {} frames at {} Hz, {} actors, {}", scenario->name(), scenario->frames(), scenario->rate_hz(),
-               world->actors().size(), loop.lockstep ? "lockstep" : "real time");
-  std::string refused;
-  const int missed = sim::publish_frames(*world, *scenario, *publisher, done, loop, &refused);
-  if (!refused.empty()) {
-    spdlog::error("refusing to run: {}", refused);
+  if (const auto twice = gate.duplicates({{pubsub::topics::kWorldState.name, publisher->matched_reader_nodes()}}); !twice.empty()) {
+    spdlog::error("refusing to run: {} joined more than once (two processes with one id)", fmt::join(twice, ", "));
     return 2;
   }
+  spdlog::info("scenario '{}': {} frames at {} Hz, {} actors, {}", scenario->name(), scenario->frames(), scenario->rate_hz(),
+               world->actors().size(), loop.lockstep ? "lockstep" : "real time");
+  const int missed = sim::publish_frames(*world, *scenario, *publisher, done, loop);
   (void)publisher->wait_for_acknowledgments(std::chrono::seconds(2));
   spdlog::info("{} after frame {} ({} lockstep timeouts, {} FrameDones of an earlier run and {} of unknown egos ignored)",
                pubsub::stop_requested() ? "stopped" : "done", world->frame_id(), missed, done.stale(), done.unexpected());

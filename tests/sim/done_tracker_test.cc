@@ -52,5 +52,17 @@ TEST(DoneTracker, EgoNamesAreReadFromNodeNames) {
   EXPECT_EQ(egos_named_in({"ego_0", "agent_1", "ego_12", "ego_", "ego_x", "watcher"}), (std::vector<uint32_t>{0, 12}));
 }
 
+TEST(DoneTracker, TheWorldsDefaultsFollowEachOther) {
+  std::vector<uint32_t> egos;
+  std::vector<std::string> wait_for = {"ego_2", "agent_1"};
+  resolve_waits(egos, wait_for, true);
+  EXPECT_EQ(egos, (std::vector<uint32_t>{2}));
+  egos.clear();
+  wait_for.clear();
+  resolve_waits(egos, wait_for, true);
+  EXPECT_EQ(egos, (std::vector<uint32_t>{0}));
+  EXPECT_EQ(wait_for, (std::vector<std::string>{"ego_0"}));
+}
+
 }  // namespace
 }  // namespace actformer::sim
