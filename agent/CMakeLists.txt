@@ -6,4 +6,4 @@ actformer_layer(actformer_agent OWNS agent
 
 actformer_program(actformer_agent_bin OUTPUT_NAME actformer_agent OWNS agent/agent_main.cpp
   SOURCES agent_main.cpp
-  USES actformer_roles actformer_agent actformer_sim_sensors actformer_pubsub_dds EXTERNAL CLI11 spdlog)
+  USES actformer_roles actformer_agent actformer_replay actformer_pubsub_dds EXTERNAL CLI11 spdlog)

@@ -12,6 +12,7 @@
 #include "common/pubsub/dds/dds_node.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/roles/agent_role.h"
+#include "sim_harness/replay/replay_vehicle.h"
 
 namespace {
 
@@ -28,13 +29,14 @@ int main(int argc, char** argv) {
   CLI::App app{"ActFormer-DDS partner agent"};
   agent::AgentFlags flags;
   sim::VehicleFlags vehicle_flags;
+  replay::DatasetFlags dataset;
   pubsub::TransportOptions transport;
-  sim::add_vehicle_flags(app, vehicle_flags);
+  replay::add_vehicle_source_flags(app, vehicle_flags, dataset);
   agent::add_agent_flags(app, flags);
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
 
-  auto vehicle = sim::simulated_vehicle(vehicle_flags, flags.options.agent_id);
+  auto vehicle = replay::vehicle_for(vehicle_flags, dataset, flags.options.agent_id);
   if (!vehicle.is_ok()) return refuse(vehicle.status());
   auto dds = pubsub::open_dds_node(pubsub::agent_node_name(flags.options.agent_id), transport);
   if (!dds.is_ok()) return refuse(dds.status());

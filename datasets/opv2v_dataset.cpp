@@ -156,16 +156,28 @@ std::vector<RecordedBox> Opv2vDataset::boxes_of(const std::vector<const Opv2vCav
   return boxes;
 }
 
-Result<vehicle::CameraFrame> Opv2vDataset::camera_frame(std::size_t scene, std::size_t frame, uint32_t agent) const {
+Result<const Opv2vCavFrame*> Opv2vDataset::cav_frame_of(std::size_t scene, std::size_t frame, uint32_t agent) const {
   if (scene >= data_.size()) return Status::not_found("scene " + std::to_string(scene) + " is not in the dataset");
   if (frame >= scenes_[scene].frame_count) return Status::not_found("frame " + std::to_string(frame) + " is not in scenario '" + scenes_[scene].name + "'");
   const auto it = data_[scene].frames.find(agent);
   if (it == data_[scene].frames.end()) return Status::not_found("cav " + std::to_string(agent) + " is not in scenario '" + scenes_[scene].name + "'");
-  auto out = camera_frame_of(it->second[frame], data_[scene].cav_folders.at(agent), scenes_[scene].file_indices[frame]);
+  return &it->second[frame];
+}
+
+Result<vehicle::CameraFrame> Opv2vDataset::camera_frame(std::size_t scene, std::size_t frame, uint32_t agent) const {
+  auto parsed = cav_frame_of(scene, frame, agent);
+  if (!parsed.is_ok()) return parsed.status();
+  auto out = camera_frame_of(**parsed, data_[scene].cav_folders.at(agent), scenes_[scene].file_indices[frame]);
   if (!out.is_ok()) return out;
   out->frame_id = frame;
   out->capture_stamp_ns = frame * period_ns_;
   return out;
+}
+
+Result<geometry::Mat4> Opv2vDataset::vehicle_pose(std::size_t scene, std::size_t frame, uint32_t agent) const {
+  auto parsed = cav_frame_of(scene, frame, agent);
+  if (!parsed.is_ok()) return parsed.status();
+  return project_of_carla(carla_x_to_world((*parsed)->true_ego_pos));
 }
 
 Result<std::vector<RecordedBox>> Opv2vDataset::annotations(std::size_t scene, std::size_t frame) const {

@@ -37,10 +37,12 @@ class Opv2vDataset final : public RecordedDataset {
 
   const std::vector<RecordedScene>& scenes() const override { return scenes_; }
   Result<vehicle::CameraFrame> camera_frame(std::size_t scene, std::size_t frame, uint32_t agent) const override;
+  Result<geometry::Mat4> vehicle_pose(std::size_t scene, std::size_t frame, uint32_t agent) const override;
   Result<std::vector<RecordedBox>> annotations(std::size_t scene, std::size_t frame) const override;
   uint64_t frame_period_ns() const override { return period_ns_; }
 
   // The camera frame a parsed file gives (images read from `cav_folder`), for tests and tools.
+  Result<const Opv2vCavFrame*> cav_frame_of(std::size_t scene, std::size_t frame, uint32_t agent) const;
   static Result<vehicle::CameraFrame> camera_frame_of(const Opv2vCavFrame& parsed, const std::string& cav_folder, uint64_t file_index);
   // The boxes of several cavs' files, by vehicle id.
   static std::vector<RecordedBox> boxes_of(const std::vector<const Opv2vCavFrame*>& cavs);

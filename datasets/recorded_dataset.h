@@ -49,6 +49,9 @@ class RecordedDataset {
   // into scenes() and its frames); the images are read and decoded here.
   // Errors name the file and the field.
   virtual Result<vehicle::CameraFrame> camera_frame(std::size_t scene, std::size_t frame, uint32_t agent) const = 0;
+  // The vehicle's pose alone (world_T_vehicle of camera_frame()), without
+  // reading its images: for a dataset clock that publishes every pose.
+  virtual Result<geometry::Mat4> vehicle_pose(std::size_t scene, std::size_t frame, uint32_t agent) const = 0;
   // Every annotated box of the frame, world frame.
   virtual Result<std::vector<RecordedBox>> annotations(std::size_t scene, std::size_t frame) const = 0;
   // The time between frames the format records at (stamps of camera frames

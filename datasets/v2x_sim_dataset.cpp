@@ -39,14 +39,26 @@ Result<const V2xSimFrame*> V2xSimDataset::frame_of(std::size_t scene, std::size_
   return &index_[scene].frames[frame];
 }
 
-Result<vehicle::CameraFrame> V2xSimDataset::camera_frame(std::size_t scene, std::size_t frame, uint32_t agent) const {
+Result<const V2xSimAgentFrame*> V2xSimDataset::agent_frame_of(std::size_t scene, std::size_t frame, uint32_t agent) const {
   auto found = frame_of(scene, frame);
   if (!found.is_ok()) return found.status();
-  const V2xSimAgentFrame* agent_frame = nullptr;
   for (const V2xSimAgentFrame& a : (*found)->agents) {
-    if (a.agent == agent) agent_frame = &a;
+    if (a.agent == agent) return &a;
   }
-  if (agent_frame == nullptr) return Status::not_found("agent " + std::to_string(agent) + " has no cameras in scene '" + index_[scene].scene.name + "'");
+  return Status::not_found("agent " + std::to_string(agent) + " has no cameras in scene '" + index_[scene].scene.name + "'");
+}
+
+Result<geometry::Mat4> V2xSimDataset::vehicle_pose(std::size_t scene, std::size_t frame, uint32_t agent) const {
+  auto agent_frame = agent_frame_of(scene, frame, agent);
+  if (!agent_frame.is_ok()) return agent_frame.status();
+  const std::string& first_pose = tables_.sample_data[(*agent_frame)->cameras.front()].ego_pose_token;
+  return tables_.ego_poses[tables_.ego_pose_by_token.at(first_pose)].global_T_ego;
+}
+
+Result<vehicle::CameraFrame> V2xSimDataset::camera_frame(std::size_t scene, std::size_t frame, uint32_t agent) const {
+  auto found = agent_frame_of(scene, frame, agent);
+  if (!found.is_ok()) return found.status();
+  const V2xSimAgentFrame* agent_frame = *found;
   vehicle::CameraFrame out;
   out.frame_id = frame;
   out.capture_stamp_ns = frame * period_ns_;

@@ -32,12 +32,14 @@ class V2xSimDataset final : public RecordedDataset {
 
   const std::vector<RecordedScene>& scenes() const override { return scenes_; }
   Result<vehicle::CameraFrame> camera_frame(std::size_t scene, std::size_t frame, uint32_t agent) const override;
+  Result<geometry::Mat4> vehicle_pose(std::size_t scene, std::size_t frame, uint32_t agent) const override;
   Result<std::vector<RecordedBox>> annotations(std::size_t scene, std::size_t frame) const override;
   uint64_t frame_period_ns() const override { return period_ns_; }
 
  private:
   V2xSimDataset() = default;
   Result<const V2xSimFrame*> frame_of(std::size_t scene, std::size_t frame) const;
+  Result<const V2xSimAgentFrame*> agent_frame_of(std::size_t scene, std::size_t frame, uint32_t agent) const;
 
   std::string root_, folder_;
   uint64_t period_ns_ = kV2xSimFramePeriodNs;

@@ -10,7 +10,7 @@ actformer_layer(actformer_ego OWNS ego
 
 actformer_program(actformer_ego_bin OUTPUT_NAME actformer_ego OWNS ego/ego_main.cpp
   SOURCES ego_main.cpp
-  USES actformer_roles actformer_ego actformer_sim_sensors actformer_pubsub_dds actformer_config EXTERNAL CLI11 spdlog)
+  USES actformer_roles actformer_ego actformer_replay actformer_pubsub_dds actformer_config EXTERNAL CLI11 spdlog)
 
 actformer_program(actformer_records OWNS ego/records_main.cpp
   SOURCES records_main.cpp

@@ -15,6 +15,7 @@
 #include "common/pubsub/dds/dds_node.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/roles/ego_role.h"
+#include "sim_harness/replay/replay_vehicle.h"
 
 namespace {
 
@@ -31,8 +32,9 @@ int main(int argc, char** argv) {
   CLI::App app{"ActFormer-DDS ego"};
   roles::EgoRoleFlags flags;
   sim::VehicleFlags vehicle_flags;
+  replay::DatasetFlags dataset;
   pubsub::TransportOptions transport;
-  sim::add_vehicle_flags(app, vehicle_flags, /*with_model=*/false);
+  replay::add_vehicle_source_flags(app, vehicle_flags, dataset, /*with_model=*/false);
   roles::add_ego_role_flags(app, flags);
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
   if (!backbone.is_ok()) return refuse(backbone.status());
   auto options = ego::resolve_ego_options(flags.ego, *backbone);
   if (!options.is_ok()) return refuse(options.status());
-  auto vehicle = sim::simulated_vehicle(vehicle_flags, options->ego_id, &options->model);
+  auto vehicle = replay::vehicle_for(vehicle_flags, dataset, options->ego_id, &options->model);
   if (!vehicle.is_ok()) return refuse(vehicle.status());
   auto dds = pubsub::open_dds_node(pubsub::ego_node_name(options->ego_id), transport);
   if (!dds.is_ok()) return refuse(dds.status());

@@ -34,6 +34,13 @@ actformer_layer(actformer_grading OWNS sim_harness/grading
   SOURCES grading/evaluation.cpp grading/grader.cpp
   USES actformer_sim_sensors actformer_ego EXTERNAL nlohmann_json)
 
+# Recorded datasets as the simulator's stand-in (issue 25): a scene's frames
+# for the world server, an agent's recorded cameras for a vehicle process.
+actformer_layer(actformer_replay OWNS sim_harness/replay
+  SOURCES replay/dataset_flags.cpp replay/dataset_scene.cpp replay/replay_vehicle.cpp replay/scenario_loader.cpp
+  USES actformer_datasets actformer_sim_sensors actformer_sim_world actformer_scenarios actformer_config actformer_vehicle
+  EXTERNAL CLI11 spdlog)
+
 # The simulator wired to a vehicle's nodes: the ego role and the agent role
 # that actformer_ego, actformer_agent and actformer_vehicle run.
 actformer_layer(actformer_roles OWNS sim_harness/roles
@@ -42,11 +49,11 @@ actformer_layer(actformer_roles OWNS sim_harness/roles
   EXTERNAL CLI11 nlohmann_json spdlog)
 actformer_program(actformer_vehicle_bin OUTPUT_NAME actformer_vehicle OWNS sim_harness/roles/vehicle_main.cpp
   SOURCES roles/vehicle_main.cpp
-  USES actformer_roles actformer_vehicle actformer_sim_sensors actformer_pubsub_dds actformer_config EXTERNAL CLI11 spdlog)
+  USES actformer_roles actformer_vehicle actformer_replay actformer_pubsub_dds actformer_config EXTERNAL CLI11 spdlog)
 
 actformer_layer(actformer_world_server OWNS sim_harness/world_server
-  SOURCES world_server/start_gate.cpp world_server/done_tracker.cpp world_server/world_loop.cpp
-  USES actformer_pubsub actformer_sim_world)
+  SOURCES world_server/start_gate.cpp world_server/done_tracker.cpp world_server/world_loop.cpp world_server/world_frames.cpp
+  USES actformer_pubsub actformer_sim_world actformer_replay actformer_scenarios)
 actformer_program(actformer_world OWNS sim_harness/world_server/world_server_main.cpp
   SOURCES world_server/world_server_main.cpp
   USES actformer_world_server actformer_scenarios actformer_pubsub_dds EXTERNAL CLI11)
@@ -73,8 +80,8 @@ actformer_layer(actformer_launcher OWNS sim_harness/launcher
           launcher/child_set.cpp launcher/fault_schedule.cpp launcher/fault_runner.cpp launcher/fault_report.cpp
           launcher/run_summary.cpp launcher/sweep_report.cpp launcher/stage_breakdown.cpp launcher/run_folder.cpp
           launcher/launch_plan.cpp launcher/plan_runner.cpp launcher/vehicle_roles.cpp launcher/summary_files.cpp
-  USES actformer_scenarios actformer_process actformer_pubsub_dds actformer_config actformer_codec EXTERNAL nlohmann_json CLI11)
+  USES actformer_scenarios actformer_process actformer_pubsub_dds actformer_config actformer_codec actformer_replay EXTERNAL nlohmann_json CLI11)
 actformer_program(actformer_launch OWNS sim_harness/launcher/launcher_main.cpp
   SOURCES launcher/launcher_main.cpp
-  USES actformer_launcher EXTERNAL CLI11)
+  USES actformer_launcher actformer_replay EXTERNAL CLI11)
 add_dependencies(actformer_launch actformer_world actformer_agent_bin actformer_ego_bin actformer_vehicle_bin)

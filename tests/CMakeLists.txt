@@ -102,11 +102,12 @@ set_tests_properties(Recording.NodeReaderChecksOurMcapFiles Recording.SchemasMat
 # End to end: the launcher over real Fast DDS, alone on the machine.
 actformer_test(actformer_e2e_tests
   SOURCES e2e/end_to_end_test.cc e2e/hosts_of_their_own_test.cc e2e/secure_run_test.cc e2e/onnx_run_test.cc e2e/start_gate_test.cc
-          e2e/recording_run_test.cc e2e/all_egos_run_test.cc
+          e2e/recording_run_test.cc e2e/all_egos_run_test.cc e2e/dataset_replay_test.cc
   LIBS actformer_launcher
   DEFINES ACTFORMER_LAUNCH="$<TARGET_FILE:actformer_launch>" ACTFORMER_RECORDS="$<TARGET_FILE:actformer_records>"
           ACTFORMER_EGO="$<TARGET_FILE:actformer_ego_bin>" ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
-  DEPENDS actformer_launch actformer_records
+          ACTFORMER_EXPORT="$<TARGET_FILE:actformer_export>"
+  DEPENDS actformer_launch actformer_records actformer_export
   TIMEOUT 400 SERIAL)
 
 # Interop with Cyclone DDS over UDP: a foreign-vendor ego against a real run.

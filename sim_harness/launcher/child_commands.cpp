@@ -141,8 +141,8 @@ Status check_identities(const RunSpec& spec, const std::string& watcher) {
 
 std::vector<Command> child_commands(const RunSpec& spec, const std::string& scenario_path) {
   const std::vector<VehicleRole> roles = roles_of(spec);
-  std::vector<std::string> common = {"--scenario", scenario_path, "--domain", std::to_string(spec.transport.domain_id),
-                                     "--transport", pubsub::transport_kind_name(spec.transport.kind)};
+  std::vector<std::string> common = spec.dataset_args.empty() ? std::vector<std::string>{"--scenario", scenario_path} : spec.dataset_args;
+  common.insert(common.end(), {"--domain", std::to_string(spec.transport.domain_id), "--transport", pubsub::transport_kind_name(spec.transport.kind)});
   if (!spec.transport.security_dir.empty()) common.insert(common.end(), {"--security", spec.transport.security_dir});
   std::vector<Command> commands;
   std::map<std::string, std::string> fault_node = {{"world", pubsub::kWorldNodeName}};

@@ -52,7 +52,7 @@ std::string timestamp() {
 }
 
 void prepare(config::Scenario& s, const LaunchFlags& flags) {
-  s.set_frames(flags.frames);
+  s.set_frames(flags.dataset.enabled() ? std::min(flags.frames, s.frames()) : flags.frames);
   if (flags.seed > 0) s.set_seed(flags.seed);
   if (flags.image_width > 0) {
     s.mutable_rig()->set_image_height(flags.image_width * s.rig().image_height() / s.rig().image_width());
@@ -67,6 +67,29 @@ Status add_child_args(const std::vector<std::string>& items, RunSpec& spec) {
     spec.child_args[item.substr(0, equals)].push_back(item.substr(equals + 1));
   }
   return Status::ok();
+}
+
+// A recorded scene is what it is: the flags that would change it are refused.
+Status check_dataset_flags(const LaunchFlags& flags, const config::Scenario& scene) {
+  if (!flags.dataset.enabled()) return Status::ok();
+  if (flags.backbone == config::name_of(config::BACKBONE_SIM)) {
+    return Status::invalid_argument("--dataset needs an image backbone (--backbone net or onnx): sim builds features from the simulator's "
+                                    "ground truth, which a recording does not have");
+  }
+  const auto refuse = [](const std::string& flag) { return Status::invalid_argument(flag + " does not apply to --dataset: the recorded scene fixes it"); };
+  if (flags.cars > 0 && flags.cars != scene.connected().count()) {
+    return Status::invalid_argument("--cars " + std::to_string(flags.cars) + ": the scene has " + std::to_string(scene.connected().count()) + " vehicles");
+  }
+  if (flags.image_width > 0) return refuse("--image-size");
+  if (flags.seed > 0) return refuse("--seed");
+  if (!flags.sweep_cars.empty()) return refuse("--sweep-cars");
+  return Status::ok();
+}
+
+std::vector<std::string> dataset_args(replay::DatasetFlags dataset) {
+  if (!dataset.enabled()) return {};
+  dataset.dir = std::filesystem::absolute(dataset.dir).lexically_normal().string();
+  return dataset.to_args();
 }
 
 // Everything every run shares: transport, faults, deadlines, pass-through arguments.
@@ -108,6 +131,7 @@ Result<RunSpec> base_spec(const LaunchFlags& flags) {
   spec.mcap = flags.mcap;
   spec.foxglove_ws_port = flags.foxglove_ws_port;
   spec.bin_dir = default_bin_dir();
+  spec.dataset_args = dataset_args(flags.dataset);
   if (Status s = add_child_args(flags.child_args, spec); !s.is_ok()) return s;
   return spec;
 }
@@ -139,9 +163,11 @@ void add_launch_flags(CLI::App& app, LaunchFlags& f) {
   app.add_option("--scenario", f.scenario, "built-in name or .pbtxt path")->envname("ACTFORMER_SCENARIO");
   app.add_option("--modes", f.modes, "comma-separated: " + config::run_mode_names())
       ->check(config::name_check(parse_modes))->envname("ACTFORMER_MODES");
-  app.add_option("--egos", f.egos, "which vehicles run an ego: all, none or ids like 0,2 (default 0); a vehicle that is an ego and is asked "
-                 "by another runs as one process, actformer_vehicle")
-      ->envname("ACTFORMER_EGOS");
+  auto* egos = app.add_option("--egos", f.egos, "which vehicles run an ego: all, none or ids like 0,2 (default 0); a vehicle that is an ego and is "
+                              "asked by another runs as one process, actformer_vehicle")
+                   ->envname("ACTFORMER_EGOS");
+  app.add_option("--ego", f.egos, "the one vehicle that runs an ego (--egos K)")->excludes(egos);
+  replay::add_dataset_flags(app, f.dataset);
   app.add_flag("--separate-roles", f.separate_roles, "run a vehicle that is ego and agent as two processes (the baseline actformer_vehicle saves)");
   app.add_option("--cars", f.cars, "connected vehicles, ego included (default: the scenario's)")->check(CLI::Range(1, 64))->envname("ACTFORMER_CARS");
   app.add_option("--frames", f.frames, "frames per run")->check(CLI::Range(1, 1000000))->envname("ACTFORMER_FRAMES");
@@ -193,6 +219,7 @@ Result<LaunchPlan> plan_launch(const LaunchFlags& flags, const ScenarioLoader& l
   for (const Status* s : {&modes.status(), &sweep.status(), &eps_points.status(), &scenario.status(), &base.status()}) {
     if (!s->is_ok()) return *s;
   }
+  if (Status s = check_dataset_flags(flags, *scenario); !s.is_ok()) return s;
   prepare(*scenario, flags);
   const bool hosts_of_their_own = !flags.only.empty() || flags.attach;
   if (hosts_of_their_own && flags.out.empty()) {

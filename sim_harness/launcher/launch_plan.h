@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/config/vocabulary.h"
+#include "sim_harness/replay/dataset_flags.h"
 #include "sim_harness/launcher/launcher.h"
 #include "sim_harness/launcher/run_folder.h"
 
@@ -46,6 +47,7 @@ struct LaunchFlags {
   bool attach = false;
   bool mcap = false;                   // every run's ego records <run>/run.mcap
   std::optional<int> foxglove_ws_port;  // every run's ego serves a live view here (runs take turns)
+  replay::DatasetFlags dataset;  // enabled: every run replays this scene (the loader gives its scenario)
 };
 
 // Adds the launcher's flags (with their ACTFORMER_* environment names).
@@ -64,7 +66,10 @@ struct LaunchPlan {
 
 using ScenarioLoader = std::function<Result<config::Scenario>(const std::string&)>;
 
-// The plan; an error names the flag. `load` reads a scenario by name or path.
+// The plan; an error names the flag. `load` reads a scenario by name or
+// path; with --dataset it gives the scene's scenario (replay::DatasetScene),
+// and flags that change the scene (--cars, --image-size, --seed, --sweep-cars,
+// --backbone sim) are refused.
 Result<LaunchPlan> plan_launch(const LaunchFlags& flags, const ScenarioLoader& load);
 
 // The transport the run needs: --transport if given; else UDP when a run

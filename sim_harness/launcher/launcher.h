@@ -54,6 +54,9 @@ struct RunSpec {
   std::string observer;
   bool mcap = false;                    // the ego writes <out_dir>/run.mcap
   std::optional<int> foxglove_ws_port;  // the ego serves its channels live here
+  // Non-empty: the world and every vehicle replay this recorded scene
+  // (--dataset DIR --format F ...) instead of --scenario.
+  std::vector<std::string> dataset_args;
 };
 
 // The scenario with `cars` connected vehicles (spawns beyond that dropped).

@@ -11,6 +11,7 @@
 //   actformer_launch --modes active --only agent_auto   (one host of a compose scenario; see docker/)
 //   actformer_launch --modes active --attach            (that scenario's conductor)
 //   actformer_launch --report runs/x                    (the tables of the runs in a folder)
+//   actformer_launch --dataset data/v2x-sim --format v2x-sim --backbone net   (replay a recorded scene)
 //
 // The run's settings also come from ACTFORMER_SCENARIO, ACTFORMER_MODES,
 // ACTFORMER_CARS, ACTFORMER_FRAMES, ACTFORMER_IMAGE_SIZE, ACTFORMER_OUT and
@@ -26,7 +27,7 @@
 #include "sim_harness/launcher/attached_run.h"
 #include "sim_harness/launcher/plan_runner.h"
 #include "sim_harness/launcher/sweep_report.h"
-#include "sim_harness/scenarios/builtin_scenarios.h"
+#include "sim_harness/replay/scenario_loader.h"
 
 namespace {
 
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
   launcher::add_launch_flags(app, flags);
   CLI11_PARSE(app, argc, argv);
   if (!flags.report.empty()) return print_report(flags.report);
-  auto plan = launcher::plan_launch(flags, sim::load_scenario);
+  auto plan = launcher::plan_launch(flags, replay::scenario_loader(flags.dataset));
   if (!plan.is_ok()) return fail(plan.status().message(), 2);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

@@ -21,6 +21,7 @@
 #include "common/vehicle/shared_capture.h"
 #include "sim_harness/roles/agent_role.h"
 #include "sim_harness/roles/ego_role.h"
+#include "sim_harness/replay/replay_vehicle.h"
 
 namespace {
 
@@ -43,8 +44,9 @@ int main(int argc, char** argv) {
   roles::EgoRoleFlags ego_flags;
   agent::AgentFlags agent_flags;
   sim::VehicleFlags vehicle_flags;
+  replay::DatasetFlags dataset;
   pubsub::TransportOptions transport;
-  sim::add_vehicle_flags(app, vehicle_flags, /*with_model=*/false);
+  replay::add_vehicle_source_flags(app, vehicle_flags, dataset, /*with_model=*/false);
   roles::add_ego_role_flags(app, ego_flags);
   agent::add_agent_flags(app, agent_flags, /*with_id=*/false);
   transport.add_to(app);
@@ -56,7 +58,7 @@ int main(int argc, char** argv) {
   if (!options.is_ok()) return refuse(options.status());
   const uint32_t id = options->ego_id;
   agent_flags.options.agent_id = id;
-  auto vehicle = sim::simulated_vehicle(vehicle_flags, id, &options->model);
+  auto vehicle = replay::vehicle_for(vehicle_flags, dataset, id, &options->model);
   if (!vehicle.is_ok()) return refuse(vehicle.status());
   auto shared = std::make_shared<vehicle::SharedCapture>(vehicle->sensors, agent_flags.options.ring_frames + 2);
   auto agent_dds = pubsub::open_dds_node(pubsub::agent_node_name(id), transport);

@@ -19,31 +19,35 @@ void wait_at_gate(StartGate& gate, const std::function<WorldEnds()>& world_ends,
   }
 }
 
-int publish_frames(World& world, const config::Scenario& scenario, pubsub::Publisher<msg::WorldState>& publisher,
-                   DoneTracker& done, const WorldLoopOptions& options) {
+int publish_frames(const FrameMaker& make, int frames, double rate_hz, pubsub::Publisher<msg::WorldState>& publisher, DoneTracker& done,
+                   const WorldLoopOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto stopped = [&options] { return options.stop && options.stop(); };
-  const auto period = std::chrono::duration<double>(1.0 / scenario.rate_hz());
+  const auto period = std::chrono::duration<double>(1.0 / rate_hz);
   auto next = Clock::now();
   int missed = 0;
-  for (int f = 0; f < scenario.frames() && !stopped(); ++f) {
-    msg::WorldState state = world.to_message();
-    state.run_id(options.run_id);
-    if (Status s = publisher.write(state); !s.is_ok()) spdlog::warn("{}", s.to_string());
+  for (int f = 0; f < frames && !stopped(); ++f) {
+    auto state = make(static_cast<uint64_t>(f));
+    if (!state.is_ok()) {
+      spdlog::error("frame {}: {}; the run ends here", f, state.status().message());
+      break;
+    }
+    state->run_id(options.run_id);
+    state->last_frame(f + 1 >= frames);
+    if (Status s = publisher.write(*state); !s.is_ok()) spdlog::warn("{}", s.to_string());
     if (options.lockstep) {
-      const std::vector<uint32_t> late = done.wait(world.frame_id(), options.lockstep_timeout_s, options.stop);
+      const std::vector<uint32_t> late = done.wait(state->frame_id(), options.lockstep_timeout_s, options.stop);
       if (!late.empty() && !stopped()) {
         ++missed;
         std::vector<std::string> names;
         for (uint32_t ego : late) names.push_back(pubsub::ego_node_name(ego));
-        spdlog::warn("frame {}: no FrameDone within {} s from {}, moving on", world.frame_id(), options.lockstep_timeout_s, fmt::join(names, ", "));
+        spdlog::warn("frame {}: no FrameDone within {} s from {}, moving on", state->frame_id(), options.lockstep_timeout_s, fmt::join(names, ", "));
       }
     } else {
       next += std::chrono::duration_cast<Clock::duration>(period);
       std::this_thread::sleep_until(next);
     }
-    if ((f + 1) % 10 == 0) spdlog::info("frame {}/{}", f + 1, scenario.frames());
-    world.step();
+    if ((f + 1) % 10 == 0) spdlog::info("frame {}/{}", f + 1, frames);
   }
   return missed;
 }

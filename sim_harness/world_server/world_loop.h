@@ -9,7 +9,6 @@
 
 #include "common/pubsub/bus.h"
 #include "common/pubsub/messages.h"
-#include "sim_harness/world/world.h"
 #include "sim_harness/world_server/done_tracker.h"
 #include "sim_harness/world_server/start_gate.h"
 
@@ -27,8 +26,13 @@ struct WorldLoopOptions {
 void wait_at_gate(StartGate& gate, const std::function<WorldEnds()>& world_ends, double timeout_s,
                   const std::function<bool()>& stop);
 
-// Publishes the frames; the number of lockstep timeouts.
-int publish_frames(World& world, const config::Scenario& scenario, pubsub::Publisher<msg::WorldState>& publisher,
-                   DoneTracker& done, const WorldLoopOptions& options);
+// Frame `frame` of the run (0, 1, ... in order), without run id and last_frame.
+using FrameMaker = std::function<Result<msg::WorldState>(uint64_t frame)>;
+
+// Publishes frames 0..frames-1 at rate_hz (or in lockstep), each with the
+// run id and last_frame set; a frame the maker fails on ends the run
+// early (logged). The number of lockstep timeouts.
+int publish_frames(const FrameMaker& make, int frames, double rate_hz, pubsub::Publisher<msg::WorldState>& publisher, DoneTracker& done,
+                   const WorldLoopOptions& options);
 
 }  // namespace actformer::sim

@@ -1,7 +1,8 @@
-// actformer_world: owns the simulated clock. Publishes WorldState at the
-// scenario rate, or in lockstep (a frame advances only when every ego of
-// --egos reports it done on FrameDone, or at the lockstep timeout, which
-// names the egos that were late). Frame 0 waits at the StartGate until every
+// actformer_world: owns the clock. Publishes WorldState (the simulated
+// world's, or with --dataset a recorded scene's: world_frames.h) at the
+// rate, or in lockstep (a frame advances only when every ego of --egos
+// reports it done on FrameDone, or at the lockstep timeout, which names the
+// egos that were late). Frame 0 waits at the StartGate until every
 // expected node's frame paths are matched. Exits after the last frame or on
 // SIGINT/SIGTERM. The frames are world_loop.h; FrameDones, done_tracker.h.
 
@@ -14,21 +15,21 @@
 #include "common/pubsub/dds/dds_node.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
-#include "sim_harness/world_server/world_loop.h"
+#include "sim_harness/world_server/world_frames.h"
 
 int main(int argc, char** argv) {
   using namespace actformer;
   CLI::App app{"Simulated world server: publishes WorldState frames"};
-  std::string scenario_name = sim::kDefaultScenario;
-  int frames = 0;
-  double rate = 0, start_timeout = 30;
+  sim::WorldFrameFlags source{sim::kDefaultScenario};
+  double start_timeout = 30;
   sim::WorldLoopOptions loop;
   std::vector<std::string> wait_for;
   std::vector<uint32_t> egos;
   pubsub::TransportOptions transport;
-  app.add_option("--scenario", scenario_name, "built-in name or .pbtxt path");
-  app.add_option("--frames", frames, "override the scenario's frame count")->check(CLI::NonNegativeNumber);
-  app.add_option("--rate", rate, "override the scenario's rate (Hz)")->check(CLI::NonNegativeNumber);
+  app.add_option("--scenario", source.scenario, "built-in name or .pbtxt path");
+  replay::add_dataset_flags(app, source.dataset);
+  app.add_option("--frames", source.frames, "override the scenario's frame count (a dataset's: at most its scene's)")->check(CLI::NonNegativeNumber);
+  app.add_option("--rate", source.rate_hz, "override the scenario's (the dataset's) rate (Hz)")->check(CLI::NonNegativeNumber);
   app.add_flag("--lockstep", loop.lockstep, "advance only when every ego reports each frame done");
   app.add_option("--egos", egos, "the ego ids a lockstep frame waits for (default: the ego_K of --wait-for, else 0)")
       ->delimiter(',')
@@ -42,11 +43,8 @@ int main(int argc, char** argv) {
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
 
-  auto scenario = sim::load_scenario(scenario_name);
-  if (scenario.is_ok() && frames > 0) scenario->set_frames(frames);
-  if (scenario.is_ok() && rate > 0) scenario->set_rate_hz(rate);
-  auto world = scenario.is_ok() ? sim::World::create(*scenario) : scenario.status();
-  auto dds = world.is_ok() ? pubsub::open_dds_node(pubsub::kWorldNodeName, transport) : world.status();
+  auto frames = sim::world_frames(source);
+  auto dds = frames.is_ok() ? pubsub::open_dds_node(pubsub::kWorldNodeName, transport) : frames.status();
   if (!dds.is_ok()) {
     spdlog::error("{}", dds.status().message());
     return 2;
@@ -82,12 +80,11 @@ int main(int argc, char** argv) {
     spdlog::error("refusing to run: {} joined more than once (two processes with one id)", fmt::join(twice, ", "));
     return 2;
   }
-  spdlog::info("scenario '{}': {} frames at {} Hz, {} actors, {}", scenario->name(), scenario->frames(), scenario->rate_hz(),
-               world->actors().size(), loop.lockstep ? "lockstep" : "real time");
-  const int missed = sim::publish_frames(*world, *scenario, *publisher, done, loop);
+  spdlog::info("{}, {}", frames->description, loop.lockstep ? "lockstep" : "real time");
+  const int missed = sim::publish_frames(frames->make, frames->frames, frames->rate_hz, *publisher, done, loop);
   (void)publisher->wait_for_acknowledgments(std::chrono::seconds(2));
-  spdlog::info("{} after frame {} ({} lockstep timeouts, {} FrameDones of an earlier run and {} of unknown egos ignored)",
-               pubsub::stop_requested() ? "stopped" : "done", world->frame_id(), missed, done.stale(), done.unexpected());
+  spdlog::info("{} ({} lockstep timeouts, {} FrameDones of an earlier run and {} of unknown egos ignored)",
+               pubsub::stop_requested() ? "stopped" : "done", missed, done.stale(), done.unexpected());
   dds->write_traffic();
   return 0;
 }
