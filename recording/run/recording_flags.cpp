@@ -41,17 +41,20 @@ Result<std::unique_ptr<RunRecording>> RunRecording::open(const RecordingFlags& f
     sinks.push_back(recording->server_);
   }
   recording->wants_images_ = !sinks.empty();
-  recording->recorder_ = std::make_shared<RunRecorder>(ego_id, std::move(sinks), flags.images);
+  recording->recorder_ = std::make_shared<RunRecorder>(ego_id, std::move(sinks), RunRecorderOptions{flags.images, /*background=*/true});
   return recording;
 }
 
 RunRecording::~RunRecording() { (void)finish(); }
 
-Status RunRecording::finish() { return mcap_ ? mcap_->close() : Status::ok(); }
+Status RunRecording::finish() {
+  recorder_->flush();
+  return mcap_ ? mcap_->close() : Status::ok();
+}
 
 nlohmann::json RunRecording::stats() const {
-  const RunRecorderCounters& r = recorder_->counters();
-  nlohmann::json out = {{"frames", r.frames}, {"messages", r.messages}, {"write_errors", r.write_errors}};
+  const RunRecorderCounters r = recorder_->counters();
+  nlohmann::json out = {{"frames", r.frames}, {"messages", r.messages}, {"write_errors", r.write_errors}, {"frames_dropped", r.frames_dropped}};
   if (mcap_) {
     const McapWriterCounters& m = mcap_->counters();
     out["mcap"] = {{"messages", m.messages}, {"chunks", m.chunks}, {"bytes", m.bytes_written}};

@@ -1,5 +1,7 @@
 #include "recording/run/run_recorder.h"
 
+#include <future>
+
 #include <spdlog/spdlog.h>
 
 #include "common/protocol/messages_io.h"
@@ -19,13 +21,28 @@ std::vector<ChannelSink*> borrowed(const std::vector<std::shared_ptr<ChannelSink
   return out;
 }
 
+template <class Message>
+std::shared_ptr<google::protobuf::Message> shared(Message&& message) {
+  return std::make_shared<std::decay_t<Message>>(std::forward<Message>(message));
+}
+
 }  // namespace
 
-RunRecorder::RunRecorder(uint32_t ego_id, std::vector<std::shared_ptr<ChannelSink>> sinks, ImageEncoding images)
-    : ego_id_(ego_id), sinks_(std::move(sinks)), channels_(borrowed(sinks_)), images_(images) {}
+RunRecorder::RunRecorder(uint32_t ego_id, std::vector<std::shared_ptr<ChannelSink>> sinks, RunRecorderOptions options)
+    : ego_id_(ego_id), sinks_(std::move(sinks)), channels_(borrowed(sinks_)), options_(options) {
+  if (options_.background) worker_ = std::make_unique<Worker>();
+}
 
-RunRecorderCounters RunRecorder::counters() const {
-  return {frames_, channels_.counters().messages, channels_.counters().write_errors + image_errors_};
+RunRecorder::~RunRecorder() { flush(); }
+
+RunRecorderCounters RunRecorder::counters() const { return {frames_, messages_, write_errors_ + image_errors_, dropped_}; }
+
+void RunRecorder::flush() {
+  if (!worker_) return;
+  std::promise<void> drained;
+  std::future<void> done = drained.get_future();
+  worker_->post([&drained] { drained.set_value(); });
+  done.wait();
 }
 
 void RunRecorder::publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns) {
@@ -36,56 +53,83 @@ void RunRecorder::publish(const std::string& topic, const google::protobuf::Mess
   }
 }
 
-void RunRecorder::publish_transforms(const ego::FrameResult& result, uint64_t stamp_ns) {
+void RunRecorder::add_transforms(const ego::FrameResult& result, Frame& frame) const {
   foxglove::FrameTransforms tf;
   const std::string ego = ego_frame(ego_id_);
-  add_transform(kWorldFrame, ego, result.frame.world_T_ego, stamp_ns, tf);
+  add_transform(kWorldFrame, ego, result.frame.world_T_ego, frame.stamp_ns, tf);
   for (const vehicle::CameraFeatures& cam : result.frame.own.cameras) {
-    add_transform(ego, camera_frame(ego, cam.name), cam.camera.vehicle_T_camera, stamp_ns, tf);
+    add_transform(ego, camera_frame(ego, cam.name), cam.camera.vehicle_T_camera, frame.stamp_ns, tf);
   }
   for (const auto& [agent, pose] : result.frame.poses) {
     const std::string vehicle = agent_frame(agent);
-    add_transform(kWorldFrame, vehicle, protocol::from_msg(pose.world_T_vehicle()), stamp_ns, tf);
+    add_transform(kWorldFrame, vehicle, protocol::from_msg(pose.world_T_vehicle()), frame.stamp_ns, tf);
     for (const msg::CameraInfo& info : pose.cameras()) {
-      add_transform(vehicle, camera_frame(vehicle, info.name()), protocol::camera_of(info).vehicle_T_camera, stamp_ns, tf);
+      add_transform(vehicle, camera_frame(vehicle, info.name()), protocol::camera_of(info).vehicle_T_camera, frame.stamp_ns, tf);
     }
   }
-  publish(kTransformsTopic, tf, stamp_ns);
+  frame.items.push_back({kTransformsTopic, shared(std::move(tf)), {}, {}});
 }
 
-void RunRecorder::publish_images(const ego::FrameResult& result, uint64_t stamp_ns) {
+void RunRecorder::add_images(const ego::FrameResult& result, Frame& frame) const {
   const std::string ego = ego_frame(ego_id_);
   for (const vehicle::CameraFeatures& cam : result.frame.own.cameras) {
-    if (cam.image.empty()) continue;
-    auto image = jpeg_image(cam.image, images_, camera_frame(ego, cam.name), stamp_ns);
-    if (!image.is_ok()) {
-      ++image_errors_;
-      continue;
-    }
-    publish(ego_topic(ego_id_, "camera/" + cam.name), *image, stamp_ns);
+    if (!cam.image.empty()) frame.items.push_back({ego_topic(ego_id_, "camera/" + cam.name), nullptr, cam.image, camera_frame(ego, cam.name)});
   }
 }
 
-void RunRecorder::publish_interest(const ego::FrameResult& result, uint64_t stamp_ns) {
+void RunRecorder::add_interest(const ego::FrameResult& result, Frame& frame) const {
   std::map<uint32_t, std::vector<const ego::CameraSelection*>> by_agent;
   for (const ego::CameraSelection& s : result.selections) by_agent[s.camera.agent_id].push_back(&s);
   for (const auto& [agent, cameras] : by_agent) {
-    publish(ego_topic(ego_id_, "interest/" + agent_frame(agent)), interest_grid(result.grid, cameras, ego_frame(ego_id_), stamp_ns),
-            stamp_ns);
+    frame.items.push_back({ego_topic(ego_id_, "interest/" + agent_frame(agent)),
+                           shared(interest_grid(result.grid, cameras, ego_frame(ego_id_), frame.stamp_ns)), {}, {}});
   }
 }
 
-void RunRecorder::on_frame(const ego::FrameResult& result, config::FrameRecord& record) {
-  const uint64_t stamp_ns = result.frame.tick.stamp_ns;
+RunRecorder::Frame RunRecorder::compose(const ego::FrameResult& result, const config::FrameRecord& record) const {
+  Frame frame;
+  frame.stamp_ns = result.frame.tick.stamp_ns;
   const std::string ego = ego_frame(ego_id_);
-  publish_transforms(result, stamp_ns);
-  publish_images(result, stamp_ns);
-  publish(ego_topic(ego_id_, "detections"), box_scene(record, BoxKind::kDetection, ego, stamp_ns), stamp_ns);
-  publish(ego_topic(ego_id_, "ground_truth"), box_scene(record, BoxKind::kGroundTruth, ego, stamp_ns), stamp_ns);
-  publish(ego_topic(ego_id_, "fused_bev"), fused_grid(result.grid, result.fused, ego, stamp_ns), stamp_ns);
-  publish_interest(result, stamp_ns);
-  publish(ego_topic(ego_id_, "stats"), frame_stats(record, ego_id_, stamp_ns), stamp_ns);
+  add_transforms(result, frame);
+  add_images(result, frame);
+  frame.items.push_back({ego_topic(ego_id_, "detections"), shared(box_scene(record, BoxKind::kDetection, ego, frame.stamp_ns)), {}, {}});
+  frame.items.push_back({ego_topic(ego_id_, "ground_truth"), shared(box_scene(record, BoxKind::kGroundTruth, ego, frame.stamp_ns)), {}, {}});
+  frame.items.push_back({ego_topic(ego_id_, "fused_bev"), shared(fused_grid(result.grid, result.fused, ego, frame.stamp_ns)), {}, {}});
+  add_interest(result, frame);
+  frame.items.push_back({ego_topic(ego_id_, "stats"), shared(frame_stats(record, ego_id_, frame.stamp_ns)), {}, {}});
+  return frame;
+}
+
+void RunRecorder::write(const Frame& frame) {
+  for (const Item& item : frame.items) {
+    if (item.message) {
+      publish(item.topic, *item.message, frame.stamp_ns);
+      continue;
+    }
+    auto image = jpeg_image(item.image, options_.images, item.image_frame, frame.stamp_ns);
+    if (image.is_ok()) {
+      publish(item.topic, *image, frame.stamp_ns);
+    } else {
+      ++image_errors_;
+    }
+  }
+  messages_ = channels_.counters().messages;
+  write_errors_ = channels_.counters().write_errors;
   ++frames_;
+}
+
+void RunRecorder::on_frame(const ego::FrameResult& result, config::FrameRecord& record) {
+  auto frame = std::make_shared<Frame>(compose(result, record));
+  if (!worker_) return write(*frame);
+  if (pending_.load() >= options_.max_pending) {
+    ++dropped_;
+    return;
+  }
+  ++pending_;
+  worker_->post([this, frame] {
+    write(*frame);
+    --pending_;
+  });
 }
 
 }  // namespace actformer::recording

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <mutex>
 
 #include <google/protobuf/descriptor.pb.h>
 #include <google/protobuf/dynamic_message.h>
@@ -241,7 +242,7 @@ TEST(RunRecorder, GridsHoldTheCellsRowMajorFromTheGridCorner) {
 
 TEST(RunRecorder, ImagesAreDownscaledJpegsAndBoxesAndBytesAsRecorded) {
   auto sink = std::make_shared<CapturingSink>();
-  RunRecorder recorder(0, {sink}, ImageEncoding{160, 80});
+  RunRecorder recorder(0, {sink}, RunRecorderOptions{ImageEncoding{160, 80}});
   Fixture f;
   recorder.on_frame(f.result(), f.record);
   const Captured& cam = *sink->find("/ego_0/camera/CAM_FRONT");
@@ -289,6 +290,50 @@ TEST(RunRecorder, ASinkThatRefusesAChannelCostsOnlyThatSink) {
   EXPECT_EQ(good->channels.size(), 7u);
   EXPECT_EQ(recorder.counters().frames, 1u);
   EXPECT_EQ(recorder.counters().messages, 7u);
+}
+
+// In the background, the same messages arrive in the same order, once flushed.
+TEST(RunRecorder, InTheBackgroundWritesWhatItWouldHaveWrittenInOrder) {
+  auto direct = std::make_shared<CapturingSink>(), background = std::make_shared<CapturingSink>();
+  Fixture f;
+  {
+    RunRecorder now(0, {direct});
+    RunRecorder later(0, {background}, RunRecorderOptions{ImageEncoding{}, /*background=*/true, /*max_pending=*/8});
+    for (int i = 0; i < 3; ++i) {
+      now.on_frame(f.result(), f.record);
+      later.on_frame(f.result(), f.record);
+    }
+    later.flush();
+    EXPECT_EQ(later.counters().frames, 3u);
+    EXPECT_EQ(later.counters().frames_dropped, 0u);
+  }
+  ASSERT_EQ(background->channels.size(), direct->channels.size());
+  for (std::size_t c = 0; c < direct->channels.size(); ++c) {
+    EXPECT_EQ(background->channels[c].channel.topic, direct->channels[c].channel.topic);
+    EXPECT_EQ(background->channels[c].messages, direct->channels[c].messages) << direct->channels[c].channel.topic;
+  }
+}
+
+// A sink that stalls holds at most max_pending frames back; the rest are
+// dropped and counted, and the caller never waits.
+TEST(RunRecorder, AStalledSinkCostsDroppedFramesNotTheCaller) {
+  struct Stalled final : ChannelSink {
+    std::mutex gate;
+    Result<uint16_t> add_channel(const Channel&) override { return static_cast<uint16_t>(0); }
+    Status write(uint16_t, uint64_t, std::string_view) override {
+      std::lock_guard lock(gate);
+      return Status::ok();
+    }
+  };
+  auto stalled = std::make_shared<Stalled>();
+  std::unique_lock hold(stalled->gate);
+  RunRecorder recorder(0, {stalled}, RunRecorderOptions{ImageEncoding{}, /*background=*/true, /*max_pending=*/2});
+  Fixture f;
+  for (int i = 0; i < 10; ++i) recorder.on_frame(f.result(), f.record);  // returns although nothing is written
+  EXPECT_EQ(recorder.counters().frames_dropped, 8u);
+  hold.unlock();
+  recorder.flush();
+  EXPECT_EQ(recorder.counters().frames, 2u);
 }
 
 }  // namespace
