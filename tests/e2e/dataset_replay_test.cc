@@ -4,8 +4,9 @@
 // the agents with the shipped network. Every frame's detections, selection
 // counts and request/response bytes equal the live run's on the same
 // scenario with the same backbone, but for the float rounding of poses
-// read back from the files. And what a recorded scene fixes is
-// refused by the launcher, naming the flag.
+// read back from the files. Three four-camera OPV2V cars, all egos, fuse
+// each other. And what a recorded scene fixes is refused by the launcher,
+// naming the flag.
 
 #include <gtest/gtest.h>
 
@@ -125,6 +126,34 @@ TEST_F(DatasetReplay, V2xSimReplayEqualsTheLiveRun) {
 
 TEST_F(DatasetReplay, Opv2vReplayEqualsTheLiveRun) {
   expect_same_frames(live_, launch("opv2v", "96", {"--dataset", dir_of("export_opv2v"), "--format", "opv2v"}));
+}
+
+// Three OPV2V cars with four cameras each, every vehicle an ego: each ego's
+// rig is what its recorded frames hold, and each fuses both partners in
+// every frame.
+TEST_F(DatasetReplay, FourCameraCarsAllEgos) {
+  const std::string scenario = std::string(ACTFORMER_SOURCE_DIR) + "/tests/e2e/four_cameras_three_cars.pbtxt";
+  const std::string data = dir_of("export_four_cameras"), out = dir_of("four_cameras");
+  std::filesystem::remove_all(data);
+  std::filesystem::remove_all(out);
+  ASSERT_EQ(run_tool({ACTFORMER_EXPORT, "--format", "opv2v", "--scenario", scenario, "--frames", std::to_string(kFrames), "--out", data}, data + ".log"), 0)
+      << testing::tail(data + ".log", 10);
+  const int code = run_tool({ACTFORMER_LAUNCH, "--dataset", data, "--format", "opv2v", "--modes", "active", "--egos", "all", "--backbone", "net",
+                             "--domain", "97", "--out", out},
+                            out + ".log");
+  ASSERT_EQ(code, 0) << testing::tail(out + ".log", 15);
+  for (const std::string ego : {"", "/ego_1", "/ego_2"}) {
+    auto records = config::read_records(out + "/3cars_active" + ego + "/records.pb");
+    ASSERT_TRUE(records.is_ok()) << ego << ": " << records.status().message();
+    ASSERT_EQ(records->size(), static_cast<std::size_t>(kFrames)) << ego;
+    for (const config::FrameRecord& r : *records) {
+      ASSERT_EQ(r.partners_size(), 2) << ego << " frame " << r.frame_id();
+      for (const auto& p : r.partners()) EXPECT_EQ(p.outcome(), "ok") << ego << " frame " << r.frame_id() << " partner " << p.agent_id();
+      EXPECT_GT(r.n_act_partners(), 0u) << ego << " frame " << r.frame_id();
+    }
+  }
+  const std::string log = testing::slurp(out + "/3cars_active/vehicle_0.log");
+  EXPECT_NE(log.find("opv2v scene"), std::string::npos) << log.substr(0, 2000);
 }
 
 TEST_F(DatasetReplay, TheLauncherRefusesWhatTheSceneFixes) {
