@@ -27,7 +27,9 @@ void add_agent_flags(CLI::App& app, AgentFlags& flags, bool with_id) {
   app.add_option("--pose-noise-seed", f.seed, "seed of the pose noise (mixed with the agent id)");
   app.add_option("--answer-delay-frames", f.delay_frames, "application fault: answer frame f with the frame captured k frames earlier")
       ->check(CLI::Range(0, 10));
-  app.add_option("--clock-skew-ms", f.clock_skew_ms, "application fault: shift published capture stamps by this much");
+  app.add_option("--clock-skew-ms", f.clock_skew_ms,
+                 "application fault: this agent's clock runs this much ahead (capture stamps and clock-exchange stamps)");
+  app.add_option("--clock-drift-ppm", f.clock_drift_ppm, "application fault: and gains this many parts per million from the start");
 }
 
 Result<vehicle::ApplicationFaults> application_faults(const AgentFlags& flags) {
@@ -39,12 +41,14 @@ Result<vehicle::ApplicationFaults> application_faults(const AgentFlags& flags) {
 }
 
 std::shared_ptr<vehicle::SensorSource> with_faults(std::shared_ptr<vehicle::SensorSource> sensors,
-                                                   const vehicle::ApplicationFaults& faults, uint32_t agent_id) {
+                                                   const vehicle::ApplicationFaults& faults, uint32_t agent_id,
+                                                   std::shared_ptr<const vehicle::VehicleClock> clock) {
   if (!faults.any()) return sensors;
-  spdlog::warn("agent_{}: application faults: pose noise {} m / {} deg ({}), answer delay {} frames, clock skew {} ms", agent_id,
-               faults.position_std_m, faults.yaw_std_deg, faults.noise == vehicle::ApplicationFaults::Noise::kLaplace ? "laplace" : "gauss",
-               faults.delay_frames, faults.clock_skew_ms);
-  return std::make_shared<vehicle::FaultySensorSource>(std::move(sensors), faults);
+  spdlog::warn("agent_{}: application faults: pose noise {} m / {} deg ({}), answer delay {} frames, clock skew {} ms, drift {} ppm",
+               agent_id, faults.position_std_m, faults.yaw_std_deg,
+               faults.noise == vehicle::ApplicationFaults::Noise::kLaplace ? "laplace" : "gauss", faults.delay_frames, faults.clock_skew_ms,
+               faults.clock_drift_ppm);
+  return std::make_shared<vehicle::FaultySensorSource>(std::move(sensors), faults, std::move(clock));
 }
 
 }  // namespace actformer::agent

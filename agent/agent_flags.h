@@ -31,8 +31,11 @@ void add_agent_flags(CLI::App& app, AgentFlags& flags, bool with_id = true);
 // error if they are out of range.
 Result<vehicle::ApplicationFaults> application_faults(const AgentFlags& flags);
 
-// `sensors` wrapped in a FaultySensorSource if any fault is asked for (logged).
+// `sensors` wrapped in a FaultySensorSource if any fault is asked for
+// (logged). `clock`: the agent's clock, whose error shifts the capture
+// stamps; give the node the same one (AgentOptions::clock_ns).
 std::shared_ptr<vehicle::SensorSource> with_faults(std::shared_ptr<vehicle::SensorSource> sensors,
-                                                   const vehicle::ApplicationFaults& faults, uint32_t agent_id);
+                                                   const vehicle::ApplicationFaults& faults, uint32_t agent_id,
+                                                   std::shared_ptr<const vehicle::VehicleClock> clock = nullptr);
 
 }  // namespace actformer::agent

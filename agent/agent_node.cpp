@@ -6,11 +6,14 @@
 
 #include "common/core/guarded.h"
 #include "common/protocol/messages_io.h"
+#include "common/vehicle/vehicle_clock.h"
 
 namespace actformer::agent {
 
 AgentNode::AgentNode(pubsub::Bus& bus, AgentOptions options, std::shared_ptr<vehicle::SensorSource> sensors)
-    : bus_(bus), options_(std::move(options)), sensors_(std::move(sensors)), ring_(options_.ring_frames), server_(options_.agent_id) {}
+    : bus_(bus), options_(std::move(options)), sensors_(std::move(sensors)), ring_(options_.ring_frames), server_(options_.agent_id) {
+  if (!options_.clock_ns) options_.clock_ns = vehicle::system_clock_ns;
+}
 
 AgentNode::~AgentNode() {
   request_sub_.reset();  // no request arrives any more
@@ -61,12 +64,15 @@ void AgentNode::on_frame(const vehicle::FrameTick& tick) {
 
 void AgentNode::on_request(const msg::QueryRequest& request) {
   const Stopwatch received;
+  const int64_t received_stamp_ns = options_.clock_ns();  // t1
   {
     std::lock_guard lock(serving_mutex_);
     if (EgoServing* ego = serving_of(request.ego_id())) ++ego->requests;
   }
-  if (!serving_thread_.joinable()) return serve(request, received);
-  if (const auto dropped = queue_.push(request, received)) {
+  if (!serving_thread_.joinable()) {
+    return serve(request, received, received_stamp_ns, RequestQueue::deadline_of(request, RequestQueue::Clock::now()));
+  }
+  if (const auto dropped = queue_.push(request, received, RequestQueue::Clock::now(), received_stamp_ns)) {
     std::lock_guard lock(serving_mutex_);
     if (EgoServing* ego = serving_of(dropped->request.ego_id())) ++ego->dropped_full;
   }
@@ -92,7 +98,7 @@ void AgentNode::serve_queue() {
                    item->request.request_id(), item->request.ego_id(), item->request.frame_id(), waited, item->request.answer_within_ms());
       continue;
     }
-    serve(item->request, item->received);
+    serve(item->request, item->received, item->received_stamp_ns, item->deadline);
   }
 }
 
@@ -125,7 +131,8 @@ void AgentNode::perceive(const vehicle::FrameTick& tick) {
   });
 }
 
-void AgentNode::serve(const msg::QueryRequest& request, Stopwatch since_received) {
+void AgentNode::serve(const msg::QueryRequest& request, Stopwatch since_received, int64_t received_stamp_ns,
+                      RequestQueue::Clock::time_point deadline) {
   guarded("agent request", counters_.handler_exceptions, [&] {
     const double queue_ms = since_received.lap();
     ++counters_.requests;
@@ -138,12 +145,30 @@ void AgentNode::serve(const msg::QueryRequest& request, Stopwatch since_received
     }
     msg::FeatureResponse response = server_.serve(request, ring_);
     response.timing(timing_of(request.frame_id(), queue_ms, since_received.elapsed()));
-    pubsub::Publisher<msg::FeatureResponse>* writer = response_writer(request.ego_id());
+    if (RequestQueue::Clock::now() > deadline) return note_expired(request);  // its ego has given up
+    pubsub::Publisher<msg::FeatureResponse>* writer = response_writer(request.ego_id(), request.answer_within_ms());
     if (writer == nullptr) return;
+    response.request_sent_stamp_ns(request.sent_stamp_ns());
+    response.request_received_stamp_ns(received_stamp_ns);
+    response.sent_stamp_ns(options_.clock_ns());  // t2: as late as the write allows
     if (Status s = writer->write(response); !s.is_ok()) spdlog::warn("agent {}: {}", options_.agent_id, s.message());
     std::lock_guard lock(serving_mutex_);
     if (EgoServing* ego = serving_of(request.ego_id())) ++ego->served;
   });
+}
+
+void AgentNode::note_expired(const msg::QueryRequest& request) {
+  uint64_t before = 0;
+  {
+    std::lock_guard lock(serving_mutex_);
+    EgoServing* ego = serving_of(request.ego_id());
+    if (ego == nullptr) return;
+    before = ego->expired_unsent++;
+  }
+  if (before < 3) {
+    spdlog::info("agent {}: request {} of ego {} for frame {} was served past its {} ms: not written", options_.agent_id,
+                 request.request_id(), request.ego_id(), request.frame_id(), request.answer_within_ms());
+  }
 }
 
 msg::AgentTiming AgentNode::timing_of(uint64_t frame_id, double queue_ms, double serve_ms) const {
@@ -193,6 +218,19 @@ msg::AgentPose AgentNode::pose_message(const vehicle::FrameFeatures& frame) cons
   pose.feature_model(options_.feature_model);
   pose.feature_model_digest(options_.feature_model_digest);
   return pose;
+}
+
+pubsub::Publisher<msg::FeatureResponse>* AgentNode::response_writer(uint32_t ego_id, uint32_t lifespan_ms) {
+  pubsub::Publisher<msg::FeatureResponse>* writer = response_writer(ego_id);
+  if (writer == nullptr) return nullptr;
+  std::lock_guard lock(response_mutex_);
+  const auto known = response_lifespan_ms_.try_emplace(ego_id, 0).first;
+  if (known->second == lifespan_ms) return writer;
+  if (Status s = writer->set_lifespan(std::chrono::milliseconds(lifespan_ms)); !s.is_ok()) {
+    spdlog::warn("agent {}: responses to ego {} keep their lifespan: {}", options_.agent_id, ego_id, s.message());
+  }
+  known->second = lifespan_ms;  // tried once per change, not per request
+  return writer;
 }
 
 pubsub::Publisher<msg::FeatureResponse>* AgentNode::response_writer(uint32_t ego_id) {

@@ -14,6 +14,18 @@
 // blocks the transport or the other. A handler that throws is counted and logged; the
 // node keeps serving.
 //
+// Every response carries the clock exchange's stamps (docs/WIRE.md,
+// "Clocks"): the request's sent_stamp_ns echoed, the agent's clock
+// (options.clock_ns) when the request arrived and when the response was
+// written, so the ego can estimate this agent's clock.
+//
+// No stale traffic (docs/WIRE.md): a request is never answered past its
+// deadline (arrival + answer_within_ms): dropped when its turn comes late,
+// and an answer whose serving ended late is not written. Each ego's
+// response writer has that deadline as its Lifespan, so an answer still
+// queued or unacknowledged when the ego has given up is dropped by the
+// writer.
+//
 // A request is answered only for a frame this node announced since it
 // started (or since the frames last went back, a world restart): an ego asks
 // only after it saw the pose. Anything else is a stale replay, for example
@@ -21,6 +33,7 @@
 // dropped and counted, never answered.
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -47,13 +60,19 @@ struct AgentOptions {
   // The feature model this agent's features follow, advertised in AgentPose.
   std::string feature_model = "simulated";
   uint64_t feature_model_digest = 0;
+  // The agent's clock (ns since the Unix epoch) for the clock exchange; the
+  // one its capture stamps are on (vehicle::VehicleClock). Default: the
+  // system clock.
+  std::function<int64_t()> clock_ns;
 };
 
 // What one ego got from this agent: requests received, answered, dropped
 // (past their deadline when their turn came, or pushed out of a full
-// queue), and how long they waited in the queue before serving started.
+// queue), served but not written because serving ended past the deadline
+// (expired_unsent), and how long they waited in the queue before serving
+// started.
 struct EgoServing {
-  uint64_t requests = 0, served = 0, dropped_late = 0, dropped_full = 0;
+  uint64_t requests = 0, served = 0, dropped_late = 0, dropped_full = 0, expired_unsent = 0;
   double wait_ms_total = 0, wait_ms_max = 0;
 };
 
@@ -92,7 +111,12 @@ class AgentNode {
   AgentNode(pubsub::Bus& bus, AgentOptions options, std::shared_ptr<vehicle::SensorSource> sensors);
   Status open();
   void perceive(const vehicle::FrameTick& tick);
-  void serve(const msg::QueryRequest& request, Stopwatch since_received);
+  // `received_stamp_ns`: the agent's clock when the request arrived (t1);
+  // `deadline`: when its ego stops waiting (RequestQueue::deadline_of).
+  void serve(const msg::QueryRequest& request, Stopwatch since_received, int64_t received_stamp_ns,
+             RequestQueue::Clock::time_point deadline);
+  // Under serving_mutex_: counts an answer not written because serving ended past its deadline.
+  void note_expired(const msg::QueryRequest& request);
   void serve_queue();  // the serving thread
   // Under serving_mutex_: the ego's entry, or null past max_egos.
   EgoServing* serving_of(uint32_t ego_id);
@@ -103,6 +127,8 @@ class AgentNode {
   void announce(uint64_t frame_id);
   bool announced(uint64_t frame_id) const;
   pubsub::Publisher<msg::FeatureResponse>* response_writer(uint32_t ego_id);
+  // The ego's writer with its lifespan set to `lifespan_ms` (0: none), if it changed.
+  pubsub::Publisher<msg::FeatureResponse>* response_writer(uint32_t ego_id, uint32_t lifespan_ms);
 
   pubsub::Bus& bus_;
   AgentOptions options_;
@@ -119,6 +145,7 @@ class AgentNode {
   std::optional<pubsub::Publisher<msg::AgentPose>> pose_writer_;
   std::mutex response_mutex_;
   std::map<uint32_t, std::unique_ptr<pubsub::Publisher<msg::FeatureResponse>>> response_writers_;
+  std::map<uint32_t, uint32_t> response_lifespan_ms_;  // per ego, the lifespan its writer has
   std::unique_ptr<Worker> perception_;
   RequestQueue queue_;
   std::thread serving_thread_;

@@ -35,7 +35,7 @@ nlohmann::json agent_stats(const AgentNode& node) {
   nlohmann::json per_ego = nlohmann::json::object();
   for (const auto& [ego, e] : node.serving_by_ego()) {
     per_ego[std::to_string(ego)] = {{"requests", e.requests},         {"served", e.served},
-                                    {"dropped_late", e.dropped_late}, {"dropped_full", e.dropped_full},
+                                    {"dropped_late", e.dropped_late}, {"dropped_full", e.dropped_full}, {"expired_unsent", e.expired_unsent},
                                     {"wait_ms_max", e.wait_ms_max},   {"wait_ms_mean", e.served + e.dropped_late > 0 ? e.wait_ms_total / static_cast<double>(e.served + e.dropped_late) : 0.0}};
   }
   return {{"frames", c.frames.load()},

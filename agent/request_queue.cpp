@@ -7,9 +7,10 @@ RequestQueue::Clock::time_point RequestQueue::deadline_of(const msg::QueryReques
   return arrival + std::chrono::milliseconds(request.answer_within_ms());
 }
 
-std::optional<RequestQueue::Item> RequestQueue::push(msg::QueryRequest request, Stopwatch received, Clock::time_point arrival) {
+std::optional<RequestQueue::Item> RequestQueue::push(msg::QueryRequest request, Stopwatch received, Clock::time_point arrival,
+                                                     int64_t received_stamp_ns) {
   std::lock_guard lock(mutex_);
-  Item item{std::move(request), received, Clock::time_point::max(), next_order_++};
+  Item item{std::move(request), received, Clock::time_point::max(), next_order_++, received_stamp_ns};
   item.deadline = deadline_of(item.request, arrival);
   items_.insert(std::move(item));
   std::optional<Item> dropped;

@@ -27,6 +27,7 @@ class RequestQueue {
     Stopwatch received;  // since arrival
     Clock::time_point deadline = Clock::time_point::max();
     uint64_t order = 0;  // arrival order
+    int64_t received_stamp_ns = 0;  // the agent's clock at arrival (the clock exchange's t1)
   };
   // The deadline of a request that arrived at `arrival`.
   static Clock::time_point deadline_of(const msg::QueryRequest& request, Clock::time_point arrival);
@@ -34,7 +35,8 @@ class RequestQueue {
   explicit RequestQueue(std::size_t capacity = 256) : capacity_(capacity == 0 ? 1 : capacity) {}
 
   // Queues the request; the one dropped to make room, if any.
-  std::optional<Item> push(msg::QueryRequest request, Stopwatch received, Clock::time_point arrival = Clock::now());
+  std::optional<Item> push(msg::QueryRequest request, Stopwatch received, Clock::time_point arrival = Clock::now(),
+                           int64_t received_stamp_ns = 0);
   // The next request (earliest deadline), waiting for one; nullopt once stopped.
   std::optional<Item> pop();
   void stop();

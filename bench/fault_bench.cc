@@ -110,7 +110,8 @@ void basic_section(Bench& bench, int cars, std::ostream& md, json& out) {
       {"partition of agent_2 (frames 5-10)", "", "partition agent_2@frame=5; heal agent_2@frame=10", "", 0, 2},
       {"world server restarted (frame 8)", "", "restart world@frame=8", ""},
       {"agent_2 clock 100 ms ahead", "", "", "", 0, 0, "agent_2=--clock-skew-ms=100"},
-      {"agent_2 clock 500 ms ahead (past the 250 ms age gate)", "", "", "", 0, 0, "agent_2=--clock-skew-ms=500"},
+      {"agent_2 clock 500 ms ahead (raw stamps past the 250 ms age gate; estimated)", "", "", "", 0, 0, "agent_2=--clock-skew-ms=500"},
+      {"agent_2 clock 2000 ms ahead (estimated)", "", "", "", 0, 0, "agent_2=--clock-skew-ms=2000"},
   };
   md << "| fault | frames complete | partner outcomes | recovery s | longest outage s | worst frame ms (after the fault) | "
         "AP@0.5 (pts vs fault-free) | AP@0.7 | bytes/frame | detections identical to fault-free |\n"

@@ -87,8 +87,11 @@ void add_ego_flags(CLI::App& app, EgoFlags& flags) {
   app.add_option("--selector-weights", flags.weights_path, "learned: SelectorWeights (binary Protobuf) instead of the shipped ones");
   app.add_option("--pose-deadline-ms", o.pose_deadline_ms, "wait this long for partners' poses");
   app.add_option("--max-partner-age-ms", o.max_partner_age_ms,
-                 "do not ask a partner whose capture is this much older or newer than the ego's (needs synchronized clocks)")
+                 "do not ask a partner whose capture is this much older or newer than the ego's (in ego time, by the partner's clock estimate)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--max-clock-offset-ms", o.max_clock_offset_ms,
+                 "until a partner's clock is estimated, widen its age gate by this much (0: gate the raw stamps)")
+      ->check(CLI::Range(0.0, 86'400'000.0));
   app.add_option("--frame-deadline-ms", o.frame_deadline_ms, "wait this long for responses after the requests");
 }
 

@@ -9,6 +9,7 @@
 #include "common/codec/feature_codec.h"
 #include "common/core/guarded.h"
 #include "common/protocol/messages_io.h"
+#include "common/vehicle/vehicle_clock.h"
 #include "ego/detection_head.h"
 #include "ego/frame_outputs.h"
 #include "ego/response_decoder.h"
@@ -31,8 +32,10 @@ EgoNode::EgoNode(pubsub::Bus& bus, EgoOptions options, SelectorChoice selector, 
       selector_(std::move(selector)),
       sensors_(std::move(sensors)),
       poses_(options_.pose_window_frames),
-      budget_(options_.budget, options_.frame_deadline_ms) {
+      budget_(options_.budget, options_.frame_deadline_ms),
+      age_gate_(options_.max_partner_age_ms, options_.max_clock_offset_ms) {
   if (!options_.now_ns) options_.now_ns = steady_now;
+  if (!options_.clock_ns) options_.clock_ns = vehicle::system_clock_ns;
   if (!options_.dispatch) options_.dispatch = [](std::function<void()> f) { f(); };
   if (selector_.head) query_terms_.emplace(*selector_.head, options_.grid, query_embedding());
 }
@@ -73,7 +76,8 @@ Status EgoNode::open() {
   });
   auto responses = bus_.subscribe(pubsub::topics::feature_response_for(options_.ego_id),
                                   [this, dispatch](const msg::FeatureResponse& r, const pubsub::SampleInfo& info) {
-                                    if (written_by(r.agent_id(), info, "response")) dispatch([this, r] { on_response(r); });
+                                    const int64_t arrived = options_.clock_ns();  // t3, before any queueing
+                                    if (written_by(r.agent_id(), info, "response")) dispatch([this, r, arrived] { on_response(r, arrived); });
                                   });
   for (auto* sub : {&poses, &responses}) {
     if (!sub->is_ok()) return sub->status();
@@ -126,6 +130,9 @@ pubsub::Publisher<msg::QueryRequest>* EgoNode::request_writer(uint32_t agent) {
     auto opened = bus_.publisher(pubsub::topics::query_request_for(agent));
     if (!opened.is_ok()) return nullptr;
     writer = std::make_unique<pubsub::Publisher<msg::QueryRequest>>(std::move(opened).value());
+    // A request nobody waits for after the frame deadline expires with it (docs/WIRE.md, "No stale traffic").
+    const auto lifespan = std::chrono::milliseconds(static_cast<int64_t>(std::ceil(std::max(0.0, options_.frame_deadline_ms))));
+    if (Status s = writer->set_lifespan(lifespan); !s.is_ok()) spdlog::warn("ego: requests to agent {} keep no lifespan: {}", agent, s.message());
   }
   return writer.get();
 }
@@ -253,9 +260,8 @@ void EgoNode::select_and_request() {
       continue;
     }
     frames_without_pose_[agent] = 0;
-    const double age_ms = (static_cast<double>(f.tick.stamp_ns) - static_cast<double>(pose->capture_stamp_ns())) * 1e-6;
-    if (std::abs(age_ms) > options_.max_partner_age_ms) {
-      f.outcome[agent] = {age_ms > 0 ? config::OUTCOME_STALE_POSE : config::OUTCOME_FUTURE_POSE};
+    if (const auto refused = age_gate_.check(agent, f.tick.stamp_ns, pose->capture_stamp_ns(), clocks_)) {
+      f.outcome[agent] = {*refused};
       continue;
     }
     f.poses[agent] = *pose;
@@ -309,17 +315,24 @@ void EgoNode::send_request(uint32_t agent, FrameState& f) {
   h.whole_maps = pending.whole_maps;
   h.answer_within_ms = static_cast<uint32_t>(std::max(0.0, std::min(options_.frame_deadline_ms, 3.6e6)));
   pending.request_id = h.request_id;
-  const msg::QueryRequest request = protocol::make_query_request(h, options_.grid, pending.whole_maps ? decltype(cells){} : cells);
+  msg::QueryRequest request = protocol::make_query_request(h, options_.grid, pending.whole_maps ? decltype(cells){} : cells);
   pending.sent_ns = now();
   f.pending[agent] = std::move(pending);
+  request.sent_stamp_ns(options_.clock_ns());  // t0: as late as the write allows
+  clocks_.sent(agent, request.request_id(), request.sent_stamp_ns());
   if (Status s = request_writer(agent)->write(request); !s.is_ok()) f.outcome[agent] = {config::OUTCOME_SEND_FAILED};
 }
 
-void EgoNode::on_response(const msg::FeatureResponse& response) {
-  guard("response", [&] { accept_response(response); });
+void EgoNode::on_response(const msg::FeatureResponse& response) { on_response(response, options_.clock_ns()); }
+
+void EgoNode::on_response(const msg::FeatureResponse& response, int64_t arrived_ns) {
+  guard("response", [&] { accept_response(response, arrived_ns); });
 }
 
-void EgoNode::accept_response(const msg::FeatureResponse& response) {
+void EgoNode::accept_response(const msg::FeatureResponse& response, int64_t arrived_ns) {
+  // Any answer to a request of this run is a clock exchange, late ones too.
+  clocks_.answered(response.agent_id(), response.request_id(), response.request_sent_stamp_ns(), response.request_received_stamp_ns(),
+                   response.sent_stamp_ns(), arrived_ns);
   if (!frame_ || frame_->stage != FrameState::Stage::kWaitResponses) {
     ++counters_.stray_responses;
     return;
@@ -363,6 +376,7 @@ void EgoNode::finish() {
     f.outcome[agent] = {config::OUTCOME_TIMEOUT};
     budget_.on_timeout(agent);
   }
+  f.clocks = clocks_.estimates();
   const int64_t t_fuse = now();
   PsaFusion fusion(options_.grid, options_.fusion);
   for (const CameraSamples& s : f.own_samples) fusion.add(s);

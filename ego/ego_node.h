@@ -20,9 +20,22 @@
 // arrives within that wait.
 //
 // A partner whose pose was captured more than max_partner_age_ms before the
-// ego's own frame ("stale_pose") or after it ("future_pose": its clock runs
-// ahead) is not asked: fusing old features of moving objects costs more AP
-// than it adds. This gate needs clocks synchronized to well within it.
+// ego's own frame ("stale_pose") or after it ("future_pose") is not asked:
+// fusing old features of moving objects costs more AP than it adds. Clocks
+// are estimated, not assumed (clock_estimator.h): every request carries
+// its send stamp, every response the agent's receive and send stamps, and
+// the gate converts the pose's capture stamp into ego time with the
+// partner's estimated offset before it measures the age. A partner without
+// an estimate yet (its first frames) is gated on the raw stamps with the
+// bound widened by max_clock_offset_ms, so its first exchange measures its
+// clock; from then on the gate is max_partner_age_ms on the converted
+// stamp. An estimate under which the gate refused the partner
+// AgeGate::kForgetAfterRefused frames in a row is dropped (its clock may
+// have stepped), so the next frame measures it again (age_gate.h).
+//
+// No stale traffic: each request writer's Lifespan is the frame deadline,
+// so a request still queued or unacknowledged when the ego has given up on
+// its frame is dropped by the writer (docs/WIRE.md).
 //
 // The node is a state machine driven by on_* events and tick(); all calls
 // must come from one thread (a worker, or a test). Time comes from the
@@ -44,7 +57,9 @@
 #include "common/pubsub/messages.h"
 #include "common/vehicle/sensor_source.h"
 #include "ego/frame_observer.h"
+#include "ego/age_gate.h"
 #include "ego/byte_budget.h"
+#include "ego/clock_estimator.h"
 #include "ego/frame_state.h"
 #include "ego/mode.h"
 #include "ego/pose_table.h"
@@ -72,10 +87,14 @@ struct EgoOptions {
   FusionOptions fusion;  // how cars' evidence combines (psa_fusion.h)
   uint64_t pose_window_frames = 8;       // poses further than this from the current frame are refused
   double max_partner_age_ms = 250;        // a partner's capture this much older (or newer) than the ego's is not asked
+  double max_clock_offset_ms = 5000;      // without a clock estimate, the age gate's bound is widened by this much
   int absent_after_frames = 3;           // consecutive frames without a pose that make a partner absent
   double absent_wait_fraction = 0.1;     // of pose_deadline_ms, how long to wait for an absent partner's pose
   std::vector<std::shared_ptr<FrameObserver>> observers;  // run in order on every finished frame
   std::function<int64_t()> now_ns;  // default: steady clock
+  // The ego's clock (ns since the Unix epoch) for the clock exchange: the
+  // one its capture stamps are on. Default: the system clock.
+  std::function<int64_t()> clock_ns;
   // Runs a bus event on the node's thread; default: inline (tests).
   std::function<void(std::function<void()>)> dispatch;
 };
@@ -109,6 +128,8 @@ class EgoNode {
   void on_frame(const vehicle::FrameTick& tick);
   void on_pose(const msg::AgentPose& pose);
   void on_response(const msg::FeatureResponse& response);
+  // `arrived_ns`: the ego's clock (options.clock_ns) when it arrived (t3).
+  void on_response(const msg::FeatureResponse& response, int64_t arrived_ns);
   void tick();
 
   bool idle() const { return !frame_; }
@@ -116,6 +137,8 @@ class EgoNode {
   const EgoCounters& counters() const { return counters_; }
   // The record of the last completed frame (after the observers).
   const config::FrameRecord& last_record() const { return last_record_; }
+  // The partners' clock estimates and the exchanges they rest on.
+  const PartnerClocks& clocks() const { return clocks_; }
   // Waits until the last FrameDone written was acknowledged by its readers.
   Status flush(std::chrono::milliseconds timeout);
   // Declares the paths every frame uses: from each partner its poses and
@@ -133,7 +156,7 @@ class EgoNode {
   std::unique_ptr<Selector> make_selector(FrameState& f) const;
   void apply_budgets(FrameState& f);
   void send_request(uint32_t agent, FrameState& f);
-  void accept_response(const msg::FeatureResponse& response);
+  void accept_response(const msg::FeatureResponse& response, int64_t arrived_ns);
   void finish();
   void guard(const char* what, const std::function<void()>& handler);
   // True iff the sample naming `agent` came from that agent's node; counts and logs a forgery.
@@ -152,6 +175,8 @@ class EgoNode {
   std::unique_ptr<FrameState> frame_;
   uint64_t next_request_id_ = 1;
   std::map<uint32_t, int> frames_without_pose_;  // per partner, consecutive
+  PartnerClocks clocks_;
+  AgeGate age_gate_;
   std::set<std::pair<uint32_t, uint64_t>> warned_models_;  // (agent, digest) refusals logged once, at most 256
   EgoCounters counters_;
   config::FrameRecord last_record_;

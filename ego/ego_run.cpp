@@ -38,6 +38,18 @@ void run_until_done(EgoNode& ego, Worker& worker, const RunLimits& limits) {
   if (Status s = ego.flush(std::chrono::seconds(5)); !s.is_ok()) spdlog::warn("ego: {}", s.message());
 }
 
+nlohmann::json clock_stats(const PartnerClocks& clocks) {
+  nlohmann::json partners = nlohmann::json::object();
+  for (const auto& [agent, e] : clocks.estimates()) {
+    partners[std::to_string(agent)] = {{"offset_ms", e.offset_ms}, {"uncertainty_ms", e.uncertainty_ms}, {"delay_ms", e.delay_ms},
+                                       {"exchanges", e.exchanges}};
+  }
+  const ClockCounters& c = clocks.counters();
+  return {{"partners", partners},
+          {"exchanges", {{"used", c.used}, {"unstamped", c.unstamped}, {"out_of_range", c.out_of_range}, {"not_causal", c.not_causal},
+                         {"unknown_request", c.unknown_request}, {"too_many_agents", c.too_many_agents}}}};
+}
+
 nlohmann::json ego_stats(const EgoNode& ego) {
   const EgoCounters& c = ego.counters();
   std::map<std::string, uint64_t> both = c.frame_outcomes;
@@ -49,7 +61,8 @@ nlohmann::json ego_stats(const EgoNode& ego) {
           {"stray_responses", c.stray_responses},
           {"bad_agent_timing", c.bad_agent_timing},
           {"forged_samples", c.forged_samples.load()},
-          {"handler_exceptions", c.handler_exceptions.load()}};
+          {"handler_exceptions", c.handler_exceptions.load()},
+          {"clocks", clock_stats(ego.clocks())}};
 }
 
 }  // namespace actformer::ego

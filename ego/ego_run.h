@@ -24,7 +24,12 @@ void run_until_done(EgoNode& ego, Worker& worker, const RunLimits& limits);
 // frames, frame_outcomes (per frame and partner), pose_rejections (per
 // pose), partner_outcomes (both together: the old key, kept for one
 // release), stray_responses, bad_agent_timing, forged_samples,
-// handler_exceptions.
+// handler_exceptions, clocks (clock_stats).
 nlohmann::json ego_stats(const EgoNode& ego);
+
+// The partners' clock estimates, {"partners": {"<agent>": {offset_ms,
+// uncertainty_ms, delay_ms, exchanges}}, "exchanges": {used, unstamped,
+// out_of_range, not_causal, unknown_request, too_many_agents}}.
+nlohmann::json clock_stats(const PartnerClocks& clocks);
 
 }  // namespace actformer::ego

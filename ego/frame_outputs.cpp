@@ -68,6 +68,11 @@ namespace {
 void add_stage_times(const FrameState& f, uint32_t agent, config::PartnerOutcome& p) {
   if (const auto it = f.budget_bytes.find(agent); it != f.budget_bytes.end()) p.set_budget_bytes(it->second);
   if (const auto it = f.decode_ms.find(agent); it != f.decode_ms.end()) p.set_decode_ms(it->second);
+  if (const auto it = f.clocks.find(agent); it != f.clocks.end()) {
+    p.set_clock_offset_ms(it->second.offset_ms);
+    p.set_clock_uncertainty_ms(it->second.uncertainty_ms);
+    p.set_clock_samples(static_cast<uint32_t>(it->second.exchanges));
+  }
   const auto it = f.agent_timing.find(agent);
   if (it == f.agent_timing.end()) return;
   const msg::AgentTiming& t = it->second;

@@ -11,6 +11,7 @@
 #include "common/pubsub/messages.h"
 #include "common/vehicle/camera_features.h"
 #include "common/vehicle/sensor_source.h"
+#include "ego/clock_estimator.h"
 #include "ego/mode.h"
 #include "ego/psa_fusion.h"
 #include "ego/selection.h"
@@ -54,6 +55,7 @@ struct FrameState {
   std::map<uint32_t, std::size_t> budget_bytes;      // the byte budget applied, by agent (none: unlimited)
   std::vector<CameraSamples> samples;                // accepted partner samples
   std::vector<CameraSamples> own_samples;            // the ego's own cameras at every own hit
+  std::map<uint32_t, ClockEstimate> clocks;          // the partners' clock estimates when the frame finished
 };
 
 }  // namespace actformer::ego

@@ -97,6 +97,8 @@ static void make_request(actformer_msg_QueryRequest* rq, const actformer_msg_Age
   rq->bev.n_ref = 4;
   rq->codec = actformer_msg_CODEC_FP32;
   rq->whole_maps = false;
+  rq->answer_within_ms = 0; /* no deadline */
+  rq->sent_stamp_ns = 0;    /* t0 not stamped: this peer keeps no clock estimate (docs/WIRE.md, "Clocks") */
   memset(mask, 0, mask_len);
   for (uint32_t h = 22; h < 28; ++h) {
     for (uint32_t w = 27; w < 40; ++w) {

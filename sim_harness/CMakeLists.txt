@@ -53,6 +53,7 @@ actformer_program(actformer_vehicle_bin OUTPUT_NAME actformer_vehicle OWNS sim_h
 
 actformer_layer(actformer_world_server OWNS sim_harness/world_server
   SOURCES world_server/start_gate.cpp world_server/done_tracker.cpp world_server/world_loop.cpp world_server/world_frames.cpp
+          world_server/world_progress.cpp
   USES actformer_pubsub actformer_sim_world actformer_replay actformer_scenarios)
 actformer_program(actformer_world OWNS sim_harness/world_server/world_server_main.cpp
   SOURCES world_server/world_server_main.cpp

@@ -48,7 +48,7 @@ actformer_test(actformer_dds_tests
 actformer_test(actformer_sim_tests
   SOURCES sim/scenario_config_test.cc sim/world_test.cc sim/render_test.cc sim/world_server_test.cc sim/evaluation_test.cc
           sim/fault_schedule_test.cc sim/run_folder_test.cc sim/launch_plan_test.cc sim/stage_breakdown_test.cc sim/fit_projection_test.cc sim/start_gate_test.cc
-          sim/appearance_test.cc sim/vehicle_roles_test.cc sim/done_tracker_test.cc sim/world_feed_test.cc
+          sim/appearance_test.cc sim/vehicle_roles_test.cc sim/done_tracker_test.cc sim/world_feed_test.cc sim/world_progress_test.cc
   LIBS actformer_grading actformer_launcher actformer_world_server actformer_pubsub_inproc
   DEFINES ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>" ACTFORMER_FIT_PROJECTION="$<TARGET_FILE:actformer_fit_projection>"
   DEPENDS actformer_world actformer_fit_projection)
@@ -69,6 +69,7 @@ actformer_test(actformer_agent_process_tests
 # fake sensors (no simulator, no Fast DDS linked).
 actformer_test(actformer_ego_tests
   SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/projected_exchange_test.cc ego/frame_paths_test.cc ego/pose_table_test.cc ego/ego_flags_test.cc
+          ego/clock_estimator_test.cc ego/clock_gate_test.cc ego/first_result_per_frame_test.cc ego/age_gate_test.cc
   LIBS actformer_ego actformer_agent actformer_pubsub_inproc)
 
 # Recordings and the live view: the MCAP writer against a parser written
@@ -124,7 +125,7 @@ endif()
 # restart in the middle of a run.
 actformer_test(actformer_hostile_tests
   SOURCES hostile/hostile_peer_test.cc hostile/hostile_messages.cc
-  LIBS actformer_config actformer_pubsub_dds actformer_process actformer_protocol
+  LIBS actformer_config actformer_pubsub_dds actformer_process actformer_protocol actformer_world_server
   DEFINES ACTFORMER_AGENT="$<TARGET_FILE:actformer_agent_bin>" ACTFORMER_EGO="$<TARGET_FILE:actformer_ego_bin>"
           ACTFORMER_WORLD="$<TARGET_FILE:actformer_world>"
   DEPENDS actformer_agent_bin actformer_ego_bin actformer_world

@@ -46,6 +46,11 @@ class RawWriter {
   virtual std::vector<std::string> matched_reader_nodes() const = 0;
   // Waits until every matched reliable reader acknowledged what was written.
   virtual Status wait_for_acknowledgments(std::chrono::milliseconds timeout) = 0;
+  // Samples written from now on expire `lifespan` after their write (0:
+  // never): the writer drops them from its history, sent or not, repaired
+  // no more and never replayed to a late joiner (DDS Lifespan QoS,
+  // docs/WIRE.md "No stale traffic").
+  virtual Status set_lifespan(std::chrono::milliseconds lifespan) = 0;
 };
 
 // Backend side of a subscription; destroying it stops the callbacks.
@@ -85,6 +90,8 @@ class Publisher {
   Status wait_for_acknowledgments(std::chrono::milliseconds timeout) {
     return writer_->raw().wait_for_acknowledgments(timeout);
   }
+  // See RawWriter::set_lifespan.
+  Status set_lifespan(std::chrono::milliseconds lifespan) { return writer_->raw().set_lifespan(lifespan); }
 
  private:
   std::unique_ptr<CountingWriter> writer_;

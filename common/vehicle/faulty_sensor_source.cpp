@@ -10,13 +10,15 @@ Status ApplicationFaults::validate() const {
   for (double v : {position_std_m, yaw_std_deg}) {
     if (!std::isfinite(v) || v < 0) return Status::invalid_argument("pose noise deviations must be finite and >= 0");
   }
-  if (!std::isfinite(clock_skew_ms)) return Status::invalid_argument("clock skew must be finite");
   if (delay_frames > 10) return Status::invalid_argument("answer delay must be at most 10 frames");
-  return Status::ok();
+  return clock().validate();
 }
 
-FaultySensorSource::FaultySensorSource(std::shared_ptr<SensorSource> inner, ApplicationFaults faults)
-    : inner_(std::move(inner)), faults_(faults), random_(faults.seed) {}
+FaultySensorSource::FaultySensorSource(std::shared_ptr<SensorSource> inner, ApplicationFaults faults, std::shared_ptr<const VehicleClock> clock)
+    : inner_(std::move(inner)),
+      faults_(faults),
+      clock_(clock ? std::move(clock) : std::make_shared<const VehicleClock>(faults.clock())),
+      random_(faults.seed) {}
 
 double FaultySensorSource::draw(double std_dev) {
   if (std_dev <= 0) return 0;
@@ -51,9 +53,8 @@ Result<FrameFeatures> FaultySensorSource::capture(const FrameTick& tick) {
     frame = captured_.front();  // k ticks old once k + 1 are held
   }
   frame.frame_id = tick.frame_id;
-  if (faults_.clock_skew_ms != 0) {
-    frame.capture_stamp_ns = static_cast<uint64_t>(static_cast<int64_t>(frame.capture_stamp_ns) +
-                                                   static_cast<int64_t>(faults_.clock_skew_ms * 1e6));
+  if (const int64_t error = clock_->error_now_ns(); error != 0) {
+    frame.capture_stamp_ns = static_cast<uint64_t>(static_cast<int64_t>(frame.capture_stamp_ns) + error);
   }
   if (faults_.position_std_m > 0 || faults_.yaw_std_deg > 0) perturb_pose(frame);
   return frame;

@@ -9,7 +9,10 @@
 //     does;
 //   - time delay: frame f is answered with the frame captured k ticks
 //     earlier (its features, pose and capture stamp), labelled f;
-//   - clock skew: capture stamps are shifted by skew_ms.
+//   - clock error: capture stamps are shifted by the vehicle clock's error
+//     at capture (a skew, and a drift that grows; vehicle_clock.h). The
+//     node stamps the clock exchange with the same VehicleClock, so the
+//     ego's estimate sees the error the stamps carry.
 // Off (all zero) it returns the inner source's frames unchanged.
 
 #include <cstdint>
@@ -19,6 +22,7 @@
 #include <random>
 
 #include "common/vehicle/sensor_source.h"
+#include "common/vehicle/vehicle_clock.h"
 
 namespace actformer::vehicle {
 
@@ -30,15 +34,20 @@ struct ApplicationFaults {
   uint64_t seed = 1;
   uint32_t delay_frames = 0;  // at most 10 (each held frame costs a frame of feature maps)
   double clock_skew_ms = 0;
+  double clock_drift_ppm = 0;
 
-  bool any() const { return position_std_m > 0 || yaw_std_deg > 0 || delay_frames > 0 || clock_skew_ms != 0; }
-  // Ok iff the deviations are finite and non-negative and delay_frames <= 10.
+  ClockFault clock() const { return {clock_skew_ms, clock_drift_ppm}; }
+  bool any() const { return position_std_m > 0 || yaw_std_deg > 0 || delay_frames > 0 || clock().any(); }
+  // Ok iff the deviations are finite and non-negative, delay_frames <= 10
+  // and the clock fault is valid (ClockFault::validate).
   Status validate() const;
 };
 
 class FaultySensorSource final : public SensorSource {
  public:
-  FaultySensorSource(std::shared_ptr<SensorSource> inner, ApplicationFaults faults);
+  // `clock`: the vehicle's clock, whose error shifts the capture stamps;
+  // null: one of the faults' clock() of its own.
+  FaultySensorSource(std::shared_ptr<SensorSource> inner, ApplicationFaults faults, std::shared_ptr<const VehicleClock> clock = nullptr);
   Result<FrameFeatures> capture(const FrameTick& tick) override;
   void keep_images(bool keep) override { inner_->keep_images(keep); }
 
@@ -48,6 +57,7 @@ class FaultySensorSource final : public SensorSource {
 
   std::shared_ptr<SensorSource> inner_;
   const ApplicationFaults faults_;
+  const std::shared_ptr<const VehicleClock> clock_;
   std::mutex mutex_;
   std::mt19937_64 random_;
   std::deque<FrameFeatures> captured_;  // with a delay: the last delay_frames + 1 frames, oldest first

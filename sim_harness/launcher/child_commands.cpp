@@ -155,7 +155,7 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
   for (uint32_t e : spec.egos) egos.push_back(std::to_string(e));
   if (!spec.observer.empty()) expected.push_back(spec.observer);
   std::vector<std::string> world = {find_binary(spec.bin_dir, "actformer_world"), "--egos", join_comma_list(egos), "--wait-for", join_comma_list(expected),
-                                    "--start-timeout", "60"};
+                                    "--start-timeout", "60", "--progress", world_progress_path(spec)};
   if (spec.lockstep) world.insert(world.end(), {"--lockstep", "--lockstep-timeout", std::to_string(ChildSet::kLockstepTimeoutS)});
   commands.push_back({"world", world});
 
@@ -171,6 +171,8 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
   }
   return commands;
 }
+
+std::string world_progress_path(const RunSpec& spec) { return spec.out_dir + "/world.progress"; }
 
 Result<std::string> write_scenario(const RunSpec& spec) {
   std::error_code error;

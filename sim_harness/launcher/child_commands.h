@@ -25,6 +25,10 @@ std::vector<Command> child_commands(const RunSpec& spec, const std::string& scen
 // launcher or conductor); else the error names the first file missing.
 Status check_identities(const RunSpec& spec, const std::string& watcher);
 
+// <out_dir>/world.progress: where the world keeps its progress, so that a
+// restarted world resumes the run (world_progress.h).
+std::string world_progress_path(const RunSpec& spec);
+
 // Writes the run's scenario to <out_dir>/scenario.pbtxt, whole (processes
 // of one run write it concurrently and read it at once); its path, or why
 // it could not be written.

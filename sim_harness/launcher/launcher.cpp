@@ -22,6 +22,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr const char* kLauncherWatch = "launcher";
+
 }  // namespace
 
 std::string default_bin_dir() {
@@ -36,7 +38,11 @@ config::Scenario with_cars(config::Scenario scenario, int cars) {
   return scenario;
 }
 
-Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
+Result<nlohmann::json> run(const RunSpec& given, const std::atomic<bool>& stop) {
+  RunSpec spec = given;
+  // Process faults are keyed on the frames the watch sees: the world waits
+  // for the watch before frame 0, or a fast run could end before it saw one.
+  if (!spec.process_faults.empty() && spec.observer.empty()) spec.observer = kLauncherWatch;
   if (Status s = spec.transport.validate(); !s.is_ok()) return s;
   if (!spec.link_netns.empty() && spec.transport.kind != pubsub::TransportConfig::Kind::kUdp) {
     return Status::invalid_argument("network-namespace links need the UDP transport");
@@ -45,7 +51,7 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
     return Status::invalid_argument("network-namespace links hold one ego, vehicle 0 (--egos 0)");
   }
   if (spec.egos.empty()) return Status::invalid_argument("--egos none: no vehicle runs an ego, so nothing asks, fuses or is graded");
-  if (Status s = check_identities(spec, "launcher"); !s.is_ok()) return s;
+  if (Status s = check_identities(spec, kLauncherWatch); !s.is_ok()) return s;
   for (uint32_t ego : spec.egos) {
     std::error_code error;
     fs::create_directories(ego_output_dir(spec.out_dir, ego), error);
@@ -53,8 +59,12 @@ Result<nlohmann::json> run(const RunSpec& spec, const std::atomic<bool>& stop) {
   }
   auto scenario_path = write_scenario(spec);
   if (!scenario_path.is_ok()) return scenario_path.status();
+  // A fresh run: a progress file left in the folder by an earlier one must
+  // not be resumed (a world restarted during this run resumes this run's).
+  std::error_code removed;
+  fs::remove(world_progress_path(spec), removed);
   const auto frames = static_cast<uint64_t>(spec.scenario.frames());
-  auto watch = ProgressWatch::create("launcher", spec);
+  auto watch = ProgressWatch::create(kLauncherWatch, spec, /*read_world=*/!spec.observer.empty());
   if (!watch.is_ok()) return watch.status();
 
   ChildSet children(spec.out_dir);

@@ -19,7 +19,10 @@ Result<std::unique_ptr<AgentRole>> AgentRole::create(const agent::AgentFlags& fl
   options.threaded = true;
   options.feature_model = vehicle.model.name();
   options.feature_model_digest = vehicle.model.digest;
-  auto node = agent::AgentNode::create(*dds.bus, options, agent::with_faults(std::move(sensors), *faults, options.agent_id));
+  // One clock for the capture stamps and the clock exchange: a clock fault is the whole agent's.
+  auto clock = std::make_shared<const vehicle::VehicleClock>(faults->clock());
+  options.clock_ns = [clock] { return clock->now_ns(); };
+  auto node = agent::AgentNode::create(*dds.bus, options, agent::with_faults(std::move(sensors), *faults, options.agent_id, clock));
   if (!node.is_ok()) return node.status();
   role->node_ = std::move(node).value();
   agent::AgentNode* agent_node = role->node_.get();

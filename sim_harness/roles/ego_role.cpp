@@ -29,14 +29,16 @@ Result<std::unique_ptr<EgoRole>> EgoRole::create(const EgoRoleFlags& flags, ego:
   auto recorder = ego::FrameRecorder::create(flags.recorder);
   if (!recorder.is_ok()) return recorder.status();
   role->grader_ = std::make_shared<grading::Grader>(vehicle.scenario, options.ego_id, vehicle.history);
-  options.observers = {role->grader_, std::shared_ptr<ego::FrameObserver>(std::move(recorder).value())};
+  std::vector<std::shared_ptr<ego::FrameObserver>> observers = {role->grader_, std::shared_ptr<ego::FrameObserver>(std::move(recorder).value())};
   if (flags.recording.enabled()) {
     auto opened = recording::RunRecording::open(flags.recording, options.ego_id);
     if (!opened.is_ok()) return opened.status();
     role->recording_ = std::move(opened).value();
     sensors->keep_images(role->recording_->wants_images());
-    options.observers.push_back(role->recording_->observer());
+    observers.push_back(role->recording_->observer());
   }
+  role->once_ = std::make_shared<ego::FirstResultPerFrame>(std::move(observers));
+  options.observers = {role->once_};
   role->worker_ = std::make_shared<Worker>();
   options.dispatch = [worker = role->worker_](std::function<void()> f) { worker->post(std::move(f)); };
   const uint32_t id = role->ego_id_ = options.ego_id;
@@ -60,6 +62,7 @@ nlohmann::json EgoRole::finish(const nlohmann::json& extra) {
   stats.update({{"ego_id", ego_id_},
                 {"mode", flags_.ego.mode},
                 {"bad_world_states", wiring_.feed->rejected()},
+                {"repeated_frames", once_->repeated()},
                 {"callback_exceptions", dds_.bus->callback_exceptions()},
                 {"malformed_samples", pubsub::malformed_samples_total()},
                 {"corrupt_samples", pubsub::corrupt_samples_total()}});

@@ -2,8 +2,8 @@
 // The ego role of a vehicle process, wired to the simulator: an EgoNode on
 // a DDS node over the vehicle's sensors, ticked by a world feed of its own,
 // observed by the Grader (ground truth, AP), the FrameRecorder (records,
-// pictures) and, with --mcap or --foxglove-ws, a RunRecorder. actformer_ego
-// runs one alone; actformer_vehicle runs one beside an AgentRole over the
+// pictures) and, with --mcap or --foxglove-ws, a RunRecorder, each seeing
+// a frame id once (ego::FirstResultPerFrame). actformer_ego runs one alone; actformer_vehicle runs one beside an AgentRole over the
 // same (shared) sensors.
 //
 // Lifetime: create(), run() until the world's last frame is done, then
@@ -19,6 +19,7 @@
 #include "common/core/worker.h"
 #include "common/pubsub/dds/dds_node.h"
 #include "ego/ego_flags.h"
+#include "ego/first_result_per_frame.h"
 #include "ego/frame_recorder.h"
 #include "recording/run/recording_flags.h"
 #include "sim_harness/grading/grader.h"
@@ -58,6 +59,7 @@ class EgoRole {
   pubsub::DdsNode& dds_;
   uint32_t ego_id_ = 0;
   std::shared_ptr<grading::Grader> grader_;
+  std::shared_ptr<ego::FirstResultPerFrame> once_;  // in front of the grader, the recorder and the recording
   std::unique_ptr<recording::RunRecording> recording_;
   std::shared_ptr<Worker> worker_;  // every event and tick: the node is single-threaded
   std::unique_ptr<ego::EgoNode> node_;

@@ -6,6 +6,8 @@
 #include <spdlog/fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
+#include "sim_harness/world_server/world_progress.h"
+
 namespace actformer::sim {
 
 void wait_at_gate(StartGate& gate, const std::function<WorldEnds()>& world_ends, double timeout_s,
@@ -26,7 +28,7 @@ int publish_frames(const FrameMaker& make, int frames, double rate_hz, pubsub::P
   const auto period = std::chrono::duration<double>(1.0 / rate_hz);
   auto next = Clock::now();
   int missed = 0;
-  for (int f = 0; f < frames && !stopped(); ++f) {
+  for (int f = static_cast<int>(options.start_frame); f < frames && !stopped(); ++f) {
     auto state = make(static_cast<uint64_t>(f));
     if (!state.is_ok()) {
       spdlog::error("frame {}: {}; the run ends here", f, state.status().message());
@@ -46,6 +48,11 @@ int publish_frames(const FrameMaker& make, int frames, double rate_hz, pubsub::P
     } else {
       next += std::chrono::duration_cast<Clock::duration>(period);
       std::this_thread::sleep_until(next);
+    }
+    if (!options.progress_path.empty() && !stopped()) {
+      if (Status s = write_world_progress(options.progress_path, {options.run_id, static_cast<uint64_t>(f) + 1}); !s.is_ok()) {
+        spdlog::warn("{}", s.message());
+      }
     }
     if ((f + 1) % 10 == 0) spdlog::info("frame {}/{}", f + 1, frames);
   }

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "common/pubsub/bus.h"
 #include "common/pubsub/messages.h"
@@ -18,6 +19,8 @@ struct WorldLoopOptions {
   bool lockstep = false;
   double lockstep_timeout_s = 10;
   uint64_t run_id = 0;
+  uint64_t start_frame = 0;   // the first frame to publish (a resumed run's next one)
+  std::string progress_path;  // non-empty: the progress is written here after every frame (world_progress.h)
   std::function<bool()> stop;
 };
 
@@ -29,7 +32,7 @@ void wait_at_gate(StartGate& gate, const std::function<WorldEnds()>& world_ends,
 // Frame `frame` of the run (0, 1, ... in order), without run id and last_frame.
 using FrameMaker = std::function<Result<msg::WorldState>(uint64_t frame)>;
 
-// Publishes frames 0..frames-1 at rate_hz (or in lockstep), each with the
+// Publishes frames start_frame..frames-1 at rate_hz (or in lockstep), each with the
 // run id and last_frame set; a frame the maker fails on ends the run
 // early (logged). The number of lockstep timeouts.
 int publish_frames(const FrameMaker& make, int frames, double rate_hz, pubsub::Publisher<msg::WorldState>& publisher, DoneTracker& done,

@@ -4,8 +4,10 @@
 // reports it done on FrameDone, or at the lockstep timeout, which names the
 // egos that were late). Frame 0 waits at the StartGate until every
 // expected node's frame paths are matched. Exits after the last frame or on
-// SIGINT/SIGTERM. The frames are world_loop.h; FrameDones, done_tracker.h.
+// SIGINT/SIGTERM. The frames are world_loop.h; FrameDones, done_tracker.h;
+// resuming a run after a restart (--progress), world_progress.h.
 
+#include <optional>
 #include <random>
 
 #include <CLI/CLI.hpp>
@@ -16,12 +18,14 @@
 #include "common/pubsub/messages.h"
 #include "sim_harness/scenarios/builtin_scenarios.h"
 #include "sim_harness/world_server/world_frames.h"
+#include "sim_harness/world_server/world_progress.h"
 
 int main(int argc, char** argv) {
   using namespace actformer;
   CLI::App app{"Simulated world server: publishes WorldState frames"};
   sim::WorldFrameFlags source{sim::kDefaultScenario};
   double start_timeout = 30;
+  std::optional<uint64_t> start_frame;
   sim::WorldLoopOptions loop;
   std::vector<std::string> wait_for;
   std::vector<uint32_t> egos;
@@ -39,6 +43,8 @@ int main(int argc, char** argv) {
                  "nodes (e.g. ego_0 agent_1) whose frame paths must all be matched before frame 0: their WorldState readers, "
                  "and for egos and agents every path their NodeReady reports (lockstep default: the egos of --egos)")
       ->delimiter(',');
+  app.add_option("--progress", loop.progress_path, "write the run's progress here after every frame, and resume the run it holds if it exists");
+  app.add_option("--start-frame", start_frame, "the first frame to publish (default 0, or the --progress file's next frame)");
   app.add_option("--start-timeout", start_timeout, "seconds to wait for those paths; then frame 0 goes anyway, and the log names what was missing");
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
@@ -50,7 +56,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   auto publisher = dds->bus->publisher(pubsub::topics::kWorldState);
-  loop.run_id = std::random_device{}() * 0x100000000ull + std::random_device{}();
+  auto start = sim::world_start(loop.progress_path, start_frame, std::random_device{}() * 0x100000000ull + std::random_device{}());
+  if (!start.is_ok()) {
+    spdlog::error("{}", start.status().message());
+    return 2;
+  }
+  loop.run_id = start->run_id;
+  loop.start_frame = start->next_frame;
+  if (loop.start_frame > 0) spdlog::info("run {:016x} resumes at frame {}", loop.run_id, loop.start_frame);
   loop.stop = pubsub::stop_requested;
   sim::resolve_waits(egos, wait_for, loop.lockstep);
   sim::DoneTracker done(loop.run_id, egos);

@@ -1,11 +1,12 @@
 // Application faults against what they must do to a frame, computed here
 // from the inner source's frames: delay returns the frame k ticks old under
-// the new id, skew shifts stamps, pose noise has the asked deviation and
+// the new id, skew and drift shift stamps (by the shared clock's error), pose noise has the asked deviation and
 // shape (Gaussian or Laplace) and leaves the features alone.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "common/vehicle/faulty_sensor_source.h"
 
@@ -69,6 +70,34 @@ TEST(FaultySensorSource, ClockSkewShiftsStampsOnly) {
   EXPECT_EQ(frame->cameras[0].camera_id, 7u);
 }
 
+// The clock's error grows with drift on its base clock, and a source sharing
+// that clock shifts each capture by the error at capture time.
+TEST(FaultySensorSource, ClockDriftShiftsStampsByTheSharedClocksError) {
+  int64_t base = 5'000'000'000;
+  ApplicationFaults faults;
+  faults.clock_skew_ms = 40;
+  faults.clock_drift_ppm = 100;
+  auto clock = std::make_shared<const VehicleClock>(faults.clock(), [&base] { return base; });
+  FaultySensorSource source(std::make_shared<CountingSource>(), faults, clock);
+  EXPECT_EQ(clock->now_ns(), base + 40'000'000);
+  auto first = source.capture(tick(1));
+  ASSERT_TRUE(first.is_ok());
+  EXPECT_EQ(static_cast<int64_t>(first->capture_stamp_ns), 1000 + 40'000'000);
+  base += 10'000'000'000;  // 10 s later: 100 ppm of it is 1 ms more
+  EXPECT_EQ(clock->now_ns(), base + 41'000'000);
+  auto later = source.capture(tick(2));
+  ASSERT_TRUE(later.is_ok());
+  EXPECT_EQ(static_cast<int64_t>(later->capture_stamp_ns), 2000 + 41'000'000);
+}
+
+TEST(VehicleClock, WithoutAFaultIsItsBaseClock) {
+  int64_t base = 123;
+  const VehicleClock clock({}, [&base] { return base; });
+  base = 456'000'000'000;
+  EXPECT_EQ(clock.now_ns(), base);
+  EXPECT_EQ(clock.error_now_ns(), 0);
+}
+
 struct Moments {
   double mean = 0, std = 0, excess_kurtosis = 0;
 };
@@ -125,6 +154,14 @@ TEST(FaultySensorSource, OutOfRangeFaultsAreRefused) {
   EXPECT_FALSE(faults.validate().is_ok());
   faults.position_std_m = std::nan("");
   EXPECT_FALSE(faults.validate().is_ok());
+  faults.position_std_m = 0;
+  faults.clock_drift_ppm = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(faults.validate().is_ok());
+  faults.clock_drift_ppm = 0;
+  faults.clock_skew_ms = std::nan("");
+  EXPECT_FALSE(faults.validate().is_ok());
+  faults.clock_skew_ms = 2000;
+  EXPECT_TRUE(faults.validate().is_ok());
 }
 
 }  // namespace

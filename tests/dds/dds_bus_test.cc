@@ -61,6 +61,50 @@ TEST(DdsBus, LateReaderGetsLastPosePerAgentWithPeerNames) {
   EXPECT_EQ((*agent)->meter().snapshot().sum(accounting::Direction::kSent, "AgentPose").samples, 3u);
 }
 
+// No stale traffic: a response writer with a lifespan drops what expired
+// from its history, so a late reader never gets it; one without keeps its
+// transient-local history (keep-last 4) for the late reader. A changed
+// lifespan applies to what is written after the change.
+TEST(DdsBus, ExpiredResponsesAreNotReplayedToALateReader) {
+  auto agent = DdsBus::create("agent_1", config(48));
+  ASSERT_TRUE(agent.is_ok()) << agent.status().to_string();
+  auto lasting = (*agent)->publisher(topics::feature_response_for(0));
+  auto expiring = (*agent)->publisher(topics::feature_response_for(0));
+  ASSERT_TRUE(lasting.is_ok() && expiring.is_ok());
+  ASSERT_TRUE(expiring->set_lifespan(std::chrono::milliseconds(100)).is_ok());
+  EXPECT_FALSE(expiring->set_lifespan(std::chrono::milliseconds(-1)).is_ok());
+  const auto response = [](uint64_t id) {
+    msg::FeatureResponse r;
+    r.request_id(id);
+    r.agent_id(1);
+    return r;
+  };
+  ASSERT_TRUE(lasting->write(response(1)).is_ok());
+  ASSERT_TRUE(expiring->write(response(101)).is_ok());
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));  // 101 expires
+  ASSERT_TRUE(expiring->set_lifespan(std::chrono::milliseconds(0)).is_ok());  // none again, so 102 waits for the late reader
+  ASSERT_TRUE(lasting->write(response(2)).is_ok());
+  ASSERT_TRUE(expiring->write(response(102)).is_ok());
+
+  auto ego = DdsBus::create("ego_0", config(48));
+  ASSERT_TRUE(ego.is_ok());
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::set<uint64_t> seen;
+  auto sub = (*ego)->subscribe(topics::feature_response_for(0), [&](const msg::FeatureResponse& r, const SampleInfo&) {
+    std::lock_guard lock(mutex);
+    seen.insert(r.request_id());
+    cv.notify_all();
+  });
+  ASSERT_TRUE(sub.is_ok());
+  std::unique_lock lock(mutex);
+  EXPECT_TRUE(cv.wait_for(lock, std::chrono::seconds(20), [&] { return seen.count(1) && seen.count(2) && seen.count(102); }));
+  lock.unlock();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  lock.lock();
+  EXPECT_EQ(seen, (std::set<uint64_t>{1, 2, 102})) << "the expired response 101 reached a late reader";
+}
+
 // A late reader gets the last pose of every agent of a fleet: each agent has
 // its own writer (AgentPose is not keyed; once, with a keyed topic, Fast DDS's
 // default of 10 instances per reader lost agents past the tenth).

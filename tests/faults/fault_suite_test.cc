@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -97,11 +99,12 @@ TEST(Faults, RestartedPartnerContributesAgainAndNoStaleRequestIsAnswered) {
   ASSERT_EQ(recovery.size(), 1u);
   EXPECT_GT(recovery[0].seconds, 0) << "agent_2 never contributed again";
   EXPECT_EQ(outcome_of(run.records.back(), 2), "ok");
-  // The restarted agent heard the transient-local requests of its earlier
-  // life and answered none of them: the ego got no stray response.
+  // The restarted agent answered none of the requests of its earlier life:
+  // their lifespan (the frame deadline) drops them from the ego's
+  // transient-local history before the new agent matches, and one that
+  // still reaches it is stale to it (not announced, unit-tested in
+  // tests/agent): the ego got no stray response.
   EXPECT_EQ(run.ego_stats["stray_responses"], 0);
-  const std::string log = slurp(run.dir + "/agent_2.log");
-  EXPECT_NE(log.find("is stale"), std::string::npos) << "no replayed request reached the restarted agent's node";
 }
 
 TEST(Faults, FrozenPartnerIsBackAtOnceWithoutABacklog) {
@@ -145,29 +148,53 @@ TEST(Faults, PartitionedPartnerIsLeftOutThenHeardAgain) {
   EXPECT_NE(slurp(run.dir + "/agent_2.log").find("partition heals"), std::string::npos);
 }
 
-TEST(Faults, RestartedWorldIsFollowedByEveryone) {
+// The world is killed at frame 5 and started again: it resumes its run
+// from the progress file (same run id, the next frame), so the records hold
+// every frame id once, in order, and every partner is back.
+TEST(Faults, RestartedWorldResumesItsRun) {
   const FaultRun run = launch("world", 118, {"--fault-schedule", "restart world@frame=5"});
-  ASSERT_GT(run.records.size(), static_cast<std::size_t>(kFrames));  // the world ran its frames again from 0
+  ASSERT_EQ(run.records.size(), static_cast<std::size_t>(kFrames)) << "a frame id recorded twice, or one missing";
+  for (std::size_t f = 0; f < run.records.size(); ++f) EXPECT_EQ(run.records[f].frame_id(), f);
   const auto recovery = launcher::recoveries(run.summary["process_faults"], run.records);
   ASSERT_EQ(recovery.size(), 1u);
   EXPECT_GT(recovery[0].seconds, 0) << "no frame with every partner after the restart";
   EXPECT_TRUE(launcher::frame_complete(run.records.back()));
+  const std::string world_log = slurp(run.dir + "/world.log");
+  EXPECT_NE(world_log.find("resumes at frame"), std::string::npos) << tail(run.dir + "/world.log", 10);
 }
 
 // Pose noise everywhere; agent 1 answers one frame (200 ms) late, within the
-// ego's 250 ms age gate, and is used; agent 2's clock runs 1 s ahead, so its
-// captures look like the future and it is not asked.
-TEST(Faults, ApplicationFaultsAreAppliedAndTheAgeGateHolds) {
+// ego's 250 ms age gate, and its clock runs 500 ms ahead; agent 2's runs
+// 2000 ms ahead and drifts 50 ppm. Raw stamps would gate both out
+// (future_pose); the ego estimates their clocks from the exchanges, so both
+// are fused every frame, and after 10 frames each estimate is within 5 ms of
+// the true offset (the drift adds under 1 ms in a run).
+TEST(Faults, ApplicationFaultsAreAppliedAndSkewedClocksAreEstimated) {
   const FaultRun run = launch("application", 119, {"--agent-arg=--pose-noise-m=0.4", "--agent-arg=--pose-noise-deg=0.4",
                                                    "--child-arg", "agent_1=--answer-delay-frames=1", "--child-arg",
-                                                   "agent_2=--clock-skew-ms=1000"});
+                                                   "agent_1=--clock-skew-ms=500", "--child-arg", "agent_2=--clock-skew-ms=2000",
+                                                   "--child-arg", "agent_2=--clock-drift-ppm=50"});
   ASSERT_EQ(run.records.size(), static_cast<std::size_t>(kFrames));
+  const std::map<uint32_t, double> skew_ms = {{1, 500.0}, {2, 2000.0}};
   for (const config::FrameRecord& r : run.records) {
-    EXPECT_EQ(outcome_of(r, 1), "ok") << "frame " << r.frame_id();
-    EXPECT_EQ(outcome_of(r, 2), "future_pose") << "frame " << r.frame_id();
+    for (const config::PartnerOutcome& p : r.partners()) {
+      EXPECT_EQ(p.outcome(), "ok") << "agent " << p.agent_id() << ", frame " << r.frame_id();
+      if (r.frame_id() < 10) continue;
+      ASSERT_TRUE(p.has_clock_offset_ms()) << "agent " << p.agent_id() << ", frame " << r.frame_id();
+      EXPECT_NEAR(p.clock_offset_ms(), skew_ms.at(p.agent_id()), 5.0) << "agent " << p.agent_id() << ", frame " << r.frame_id();
+      EXPECT_LT(p.clock_uncertainty_ms(), 50.0);
+    }
   }
+  for (const auto& [agent, skew] : skew_ms) {
+    const nlohmann::json& estimate = run.ego_stats["clocks"]["partners"][std::to_string(agent)];
+    ASSERT_TRUE(estimate.is_object()) << run.ego_stats.dump();
+    EXPECT_NEAR(estimate["offset_ms"].get<double>(), skew, 5.0) << "agent " << agent;
+    std::printf("agent %u: clock skew %.0f ms, estimated %.3f ms +- %.3f ms\n", agent, skew, estimate["offset_ms"].get<double>(),
+                estimate["uncertainty_ms"].get<double>());
+  }
+  EXPECT_EQ(run.ego_stats["frame_outcomes"].value("future_pose", 0), 0);
   EXPECT_NE(slurp(run.dir + "/agent_1.log").find("answer delay 1 frames"), std::string::npos);
-  EXPECT_NE(slurp(run.dir + "/agent_2.log").find("clock skew 1000 ms"), std::string::npos);
+  EXPECT_NE(slurp(run.dir + "/agent_2.log").find("clock skew 2000 ms, drift 50 ppm"), std::string::npos);
 }
 
 }  // namespace

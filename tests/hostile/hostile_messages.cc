@@ -122,6 +122,11 @@ Named<msg::FeatureResponse> hostile_responses(uint64_t frame) {
   add("megabyte_payload", [](msg::FeatureResponse&, msg::CameraFeatures& c) { c.payload(std::vector<uint8_t>(1 << 20, 0xff)); });
   add("many_cameras", [](msg::FeatureResponse& r, msg::CameraFeatures& c) { r.cameras(std::vector<msg::CameraFeatures>(2000, c)); });
   add("int8_without_scales", [](msg::FeatureResponse&, msg::CameraFeatures& c) { c.codec(msg::CODEC_INT8); });
+  add("absurd_clock_stamps", [](msg::FeatureResponse& r, msg::CameraFeatures&) {
+    r.request_sent_stamp_ns(std::numeric_limits<int64_t>::min());
+    r.request_received_stamp_ns(std::numeric_limits<int64_t>::max());
+    r.sent_stamp_ns(-1);
+  });
   return out;
 }
 

@@ -7,9 +7,10 @@
 // attack all complete with both partners. The attacker is an insider: its
 // participant is named agent_1, so the ego reads what it writes in agent
 // 1's name (and must validate it) and drops what it writes in others'
-// names as forged. A second test restarts the world
-// in the middle of a real-time run and counts the frames until the
-// partners contribute again.
+// names as forged. A second test restarts the world in the middle of a
+// real-time run: it resumes the run from its progress file, the records
+// hold every frame id once, and it counts the frames until the partners
+// contribute again.
 
 #include <gtest/gtest.h>
 
@@ -28,6 +29,7 @@
 #include "tests/hostile/raw_writer.h"
 #include "tests/support/inbox.h"
 #include "tests/support/slurp.h"
+#include "sim_harness/world_server/world_progress.h"
 
 namespace actformer {
 namespace {
@@ -191,12 +193,17 @@ TEST(HostilePeer, PartnersContributeAgainSoonAfterAWorldRestart) {
   auto agent2 = run.spawn("agent_2", {ACTFORMER_AGENT, "--id", "2"});
   auto ego = run.spawn("ego", {ACTFORMER_EGO, "--mode", "active", "--pose-deadline-ms", "150", "--frame-deadline-ms", "150",
                                "--records", run.dir + "/records.pb"});
-  const std::vector<std::string> world_args = {ACTFORMER_WORLD, "--frames", "1000", "--wait-for", "ego_0,agent_1,agent_2"};
+  const std::string progress = run.dir + "/world.progress";
+  std::filesystem::remove(progress);
+  const std::vector<std::string> world_args = {ACTFORMER_WORLD, "--frames", "1000", "--wait-for", "ego_0,agent_1,agent_2", "--progress", progress};
   auto world = run.spawn("world", world_args);
   ASSERT_TRUE(agent1.is_ok() && agent2.is_ok() && ego.is_ok() && world.is_ok());
   std::this_thread::sleep_for(std::chrono::seconds(8));
   world->signal(SIGTERM);
   EXPECT_EQ(world->wait_for(std::chrono::seconds(10)), 0);
+  auto stopped_at = sim::read_world_progress(progress);
+  ASSERT_TRUE(stopped_at.is_ok() && stopped_at->has_value()) << "the world left no progress";
+  const uint64_t resume = (*stopped_at)->next_frame;
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   auto restarted = run.spawn("world_restarted", world_args);
   ASSERT_TRUE(restarted.is_ok());
@@ -206,11 +213,13 @@ TEST(HostilePeer, PartnersContributeAgainSoonAfterAWorldRestart) {
 
   auto records = config::read_records(run.dir + "/records.pb");
   ASSERT_TRUE(records.is_ok()) << records.status().message();
+  // The restarted world resumed the run: every frame id once, in order.
   std::size_t restart = 0;
   for (std::size_t i = 1; i < records->size(); ++i) {
-    if ((*records)[i].frame_id() < (*records)[i - 1].frame_id()) restart = i;
+    EXPECT_GT((*records)[i].frame_id(), (*records)[i - 1].frame_id()) << "record " << i;
+    if ((*records)[i].frame_id() >= resume && restart == 0) restart = i;
   }
-  ASSERT_GT(restart, 0u) << "no restart in the records";
+  ASSERT_GT(restart, 0u) << "no frame recorded after the restart (it resumed at " << resume << ")";
   std::optional<uint64_t> recovered;
   for (std::size_t i = restart; i < records->size() && !recovered; ++i) {
     int ok = 0;
@@ -223,9 +232,10 @@ TEST(HostilePeer, PartnersContributeAgainSoonAfterAWorldRestart) {
     for (const auto& p : (*records)[i].partners()) outcomes += " " + p.outcome();
   }
   ASSERT_TRUE(recovered.has_value()) << "partners never contributed again after the restart" << outcomes;
-  std::printf("world restart: first frame with both partners is frame %llu of the new run (%.1f s at 5 Hz)\n",
-              static_cast<unsigned long long>(*recovered), (*recovered + 1) * 0.2);
-  EXPECT_LT(*recovered, 10u) << "more than 2 s (10 frames at 5 Hz) without partners" << outcomes;
+  const uint64_t frames_after = *recovered - resume;
+  std::printf("world restart: resumed at frame %llu; the first frame with both partners is %llu frames later (%.1f s at 5 Hz)\n",
+              static_cast<unsigned long long>(resume), static_cast<unsigned long long>(frames_after), (frames_after + 1) * 0.2);
+  EXPECT_LT(frames_after, 10u) << "more than 2 s (10 frames at 5 Hz) without partners" << outcomes;
 }
 
 }  // namespace

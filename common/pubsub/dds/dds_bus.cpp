@@ -177,6 +177,13 @@ class DdsWriter final : public RawWriter, public dds::DataWriterListener {
     if (writer_->wait_for_acknowledgments(duration) == ReturnCode_t::RETCODE_OK) return Status::ok();
     return Status::timeout("samples on " + writer_->get_topic()->get_name() + " not acknowledged in time");
   }
+  Status set_lifespan(std::chrono::milliseconds lifespan) override {
+    if (lifespan.count() < 0) return Status::invalid_argument("a lifespan cannot be negative");
+    dds::DataWriterQos qos = writer_->get_qos();
+    dds_profiles::set_lifespan(lifespan, qos);
+    if (writer_->set_qos(qos) == ReturnCode_t::RETCODE_OK) return Status::ok();
+    return Status::transport("Fast DDS refused a lifespan of " + std::to_string(lifespan.count()) + " ms on " + writer_->get_topic()->get_name());
+  }
 
  private:
   std::shared_ptr<DdsParticipant> owner_;

@@ -176,6 +176,12 @@ dds::DataWriterQos writer_qos(TopicQos profile, const TransportConfig& config) {
   return qos;
 }
 
+void set_lifespan(std::chrono::milliseconds lifespan, dds::DataWriterQos& qos) {
+  const auto ms = lifespan.count();
+  qos.lifespan().duration = ms <= 0 ? eprosima::fastrtps::c_TimeInfinite
+                                    : eprosima::fastrtps::Duration_t(static_cast<int32_t>(ms / 1000), static_cast<uint32_t>((ms % 1000) * 1'000'000));
+}
+
 dds::DataReaderQos reader_qos(TopicQos profile) {
   dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
   Profile p = profile_of(profile);

@@ -2,6 +2,8 @@
 // Fast DDS QoS for participants and for each TopicQos profile. Together
 // with TransportConfig this is the only place DDS settings are made.
 
+#include <chrono>
+
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
@@ -18,6 +20,11 @@ eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& 
 // rate; the small topics stay synchronous.
 eprosima::fastdds::dds::DataWriterQos writer_qos(TopicQos profile, const TransportConfig& config = {});
 eprosima::fastdds::dds::DataReaderQos reader_qos(TopicQos profile);
+// The writer's Lifespan QoS: samples expire `lifespan` after their write
+// (0: never, the default of every profile). Readers keep the default
+// (infinite): Fast DDS readers would measure a sample's age against the
+// writer's source timestamp, which needs synchronized clocks.
+void set_lifespan(std::chrono::milliseconds lifespan, eprosima::fastdds::dds::DataWriterQos& qos);
 // What one sample costs on this transport (for the bandwidth meter).
 accounting::WireModel wire_model(const TransportConfig& config);
 

@@ -120,6 +120,12 @@ class InProcessWriter final : public RawWriter {
   std::size_t matched_readers() const override { return hub_->readers_on(spec_.name); }
   std::vector<std::string> matched_reader_nodes() const override { return hub_->reader_nodes_on(spec_.name); }
   Status wait_for_acknowledgments(std::chrono::milliseconds) override { return Status::ok(); }
+  // The hub delivers every sample at the next drain and keeps no clock, so
+  // no sample outlives a lifespan: only checked.
+  Status set_lifespan(std::chrono::milliseconds lifespan) override {
+    if (lifespan.count() < 0) return Status::invalid_argument("a lifespan cannot be negative");
+    return Status::ok();
+  }
 
  private:
   std::shared_ptr<InProcessHub> hub_;
