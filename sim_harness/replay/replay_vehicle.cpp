@@ -29,13 +29,9 @@ Result<sim::SimulatedVehicle> vehicle_for(const sim::VehicleFlags& flags, const 
   if (!cameras.is_ok()) return cameras.status();
   sim::SimulatedVehicle vehicle;
   vehicle.scenario = (*scene)->scenario();
-  if (model != nullptr) {
-    vehicle.model = *model;
-  } else {
-    auto loaded = vehicle::feature_model_for(*backbone, flags.model_path);
-    if (!loaded.is_ok()) return loaded.status();
-    vehicle.model = std::move(loaded).value();
-  }
+  auto chosen = sim::vehicle_model(flags, *backbone, model);
+  if (!chosen.is_ok()) return chosen.status();
+  vehicle.model = std::move(chosen).value();
   auto network = vehicle::network_for(*backbone, flags.onnx_path, vehicle.model);
   if (!network.is_ok()) return network.status();
   vehicle.history = std::make_shared<sim::WorldHistory>();

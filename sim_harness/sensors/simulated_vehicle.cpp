@@ -19,6 +19,11 @@ void add_vehicle_flags(CLI::App& app, VehicleFlags& flags, bool with_model) {
   app.add_option("--onnx", flags.onnx_path, "ONNX network for --backbone onnx (its features follow --model)");
 }
 
+Result<features::FeatureModel> vehicle_model(const VehicleFlags& flags, config::BackboneKind backbone, const features::FeatureModel* given) {
+  if (given != nullptr) return *given;
+  return vehicle::feature_model_for(backbone, flags.model_path);
+}
+
 Result<SimulatedVehicle> simulated_vehicle(const VehicleFlags& flags, uint32_t vehicle_id, const features::FeatureModel* model) {
   SimulatedVehicle vehicle;
   auto scenario = load_scenario(flags.scenario.empty() ? kDefaultScenario : flags.scenario);
@@ -30,13 +35,9 @@ Result<SimulatedVehicle> simulated_vehicle(const VehicleFlags& flags, uint32_t v
   }
   auto backbone = config::parse_backbone_kind(flags.backbone);
   if (!backbone.is_ok()) return backbone.status();
-  if (model != nullptr) {
-    vehicle.model = *model;
-  } else {
-    auto loaded = vehicle::feature_model_for(*backbone, flags.model_path);
-    if (!loaded.is_ok()) return loaded.status();
-    vehicle.model = std::move(loaded).value();
-  }
+  auto chosen = vehicle_model(flags, *backbone, model);
+  if (!chosen.is_ok()) return chosen.status();
+  vehicle.model = std::move(chosen).value();
   vehicle.history = std::make_shared<WorldHistory>();
   auto sensors = make_vehicle_sensors(*backbone, flags.onnx_path, vehicle.scenario, vehicle_id, vehicle.history, vehicle.model);
   if (!sensors.is_ok()) return sensors.status();

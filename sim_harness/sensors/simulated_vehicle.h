@@ -35,6 +35,10 @@ struct SimulatedVehicle {
   std::shared_ptr<WorldHistory> history;
   std::shared_ptr<vehicle::SensorSource> sensors;
 };
+// The features' model: `given` when there is one, else the backbone's
+// (vehicle::feature_model_for, with the flags' --model).
+Result<features::FeatureModel> vehicle_model(const VehicleFlags& flags, config::BackboneKind backbone, const features::FeatureModel* given);
+
 // The vehicle `vehicle_id` of the scenario; `model` when given, else the flags' model.
 Result<SimulatedVehicle> simulated_vehicle(const VehicleFlags& flags, uint32_t vehicle_id,
                                            const features::FeatureModel* model = nullptr);
