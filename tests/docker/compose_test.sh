@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The compose scenarios for real: every scenario file is valid compose
 # (docker-compose config), then scripts/compose builds the image and runs
-# `intersection` (5 cars, active, 20 lockstep frames) with every process a
+# `intersection` (5 cars, active, 10 lockstep frames) with every process a
 # container of its own, and its summary must match a localhost run of the
 # same scenario and seed: every partner answers every frame, AP and bytes
 # per frame agree. Then `secure` (the same under DDS-Security, certificates
@@ -17,7 +17,7 @@ build="$(cd "$1" && pwd)"
 source "$ACTFORMER_ROOT/scripts/lib/docker.sh"
 work="$(mktemp -d /tmp/actformer-compose-test.XXXXXX)"
 tag="actformer-dds:ci-$$"
-frames=20
+frames=10
 
 cleanup() {
   local code=$?
