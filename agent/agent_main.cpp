@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/core/frame_allocator.h"
 #include "common/pubsub/dds/dds_node.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/roles/agent_role.h"
@@ -26,6 +27,7 @@ int refuse(const actformer::Status& status) {
 
 int main(int argc, char** argv) {
   using namespace actformer;
+  keep_frame_buffers_in_heap();
   CLI::App app{"ActFormer-DDS partner agent"};
   agent::AgentFlags flags;
   sim::VehicleFlags vehicle_flags;

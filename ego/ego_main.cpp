@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/core/frame_allocator.h"
 #include "common/config/vocabulary.h"
 #include "common/pubsub/dds/dds_node.h"
 #include "common/pubsub/messages.h"
@@ -29,6 +30,7 @@ int refuse(const actformer::Status& status) {
 
 int main(int argc, char** argv) {
   using namespace actformer;
+  keep_frame_buffers_in_heap();
   CLI::App app{"ActFormer-DDS ego"};
   roles::EgoRoleFlags flags;
   sim::VehicleFlags vehicle_flags;

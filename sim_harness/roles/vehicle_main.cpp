@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/core/frame_allocator.h"
 #include "common/config/vocabulary.h"
 #include "common/pubsub/dds/dds_node.h"
 #include "common/pubsub/messages.h"
@@ -40,6 +41,7 @@ void put_traffic_beside(actformer::pubsub::DdsNode& node, const std::string& giv
 
 int main(int argc, char** argv) {
   using namespace actformer;
+  keep_frame_buffers_in_heap();
   CLI::App app{"ActFormer-DDS vehicle: an agent and an ego over one sensor source"};
   roles::EgoRoleFlags ego_flags;
   agent::AgentFlags agent_flags;
