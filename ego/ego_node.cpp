@@ -98,17 +98,6 @@ void EgoNode::declare_paths(pubsub::FramePathReport& report) const {
   report.writes(pubsub::topics::kFrameDone.name, pubsub::kWorldNodeName, pubsub::readers_of(*done_writer_));
 }
 
-const features::FeatureModel* EgoNode::model_of(const msg::AgentPose& pose) const {
-  const auto matches = [&pose](const features::FeatureModel& m) {
-    return m.digest == pose.feature_model_digest() && m.name() == pose.feature_model();
-  };
-  if (matches(options_.model)) return &options_.model;
-  for (const features::FeatureModel& m : options_.partner_models) {
-    if (matches(m)) return &m;
-  }
-  return nullptr;
-}
-
 bool EgoNode::written_by(uint32_t agent, const pubsub::SampleInfo& info, const char* what) {
   if (info.source == pubsub::agent_node_name(agent)) return true;
   const uint64_t forged = ++counters_.forged_samples;
@@ -322,8 +311,6 @@ void EgoNode::send_request(uint32_t agent, FrameState& f) {
   clocks_.sent(agent, request.request_id(), request.sent_stamp_ns());
   if (Status s = request_writer(agent)->write(request); !s.is_ok()) f.outcome[agent] = {config::OUTCOME_SEND_FAILED};
 }
-
-void EgoNode::on_response(const msg::FeatureResponse& response) { on_response(response, options_.clock_ns()); }
 
 void EgoNode::on_response(const msg::FeatureResponse& response, int64_t arrived_ns) {
   guard("response", [&] { accept_response(response, arrived_ns); });

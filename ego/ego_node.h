@@ -56,6 +56,7 @@
 #include "common/pubsub/frame_path_report.h"
 #include "common/pubsub/messages.h"
 #include "common/vehicle/sensor_source.h"
+#include "ego/advertised_model.h"
 #include "ego/frame_observer.h"
 #include "ego/age_gate.h"
 #include "ego/byte_budget.h"
@@ -127,7 +128,6 @@ class EgoNode {
 
   void on_frame(const vehicle::FrameTick& tick);
   void on_pose(const msg::AgentPose& pose);
-  void on_response(const msg::FeatureResponse& response);
   // `arrived_ns`: the ego's clock (options.clock_ns) when it arrived (t3).
   void on_response(const msg::FeatureResponse& response, int64_t arrived_ns);
   void tick();
@@ -162,7 +162,9 @@ class EgoNode {
   // True iff the sample naming `agent` came from that agent's node; counts and logs a forgery.
   bool written_by(uint32_t agent, const pubsub::SampleInfo& info, const char* what);
   // The model a pose advertises, if the ego knows it.
-  const features::FeatureModel* model_of(const msg::AgentPose& pose) const;
+  const features::FeatureModel* model_of(const msg::AgentPose& pose) const {
+    return advertised_model(pose, options_.model, options_.partner_models);
+  }
   pubsub::Publisher<msg::QueryRequest>* request_writer(uint32_t agent);
 
   pubsub::Bus& bus_;

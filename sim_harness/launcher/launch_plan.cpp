@@ -72,7 +72,7 @@ Status add_child_args(const std::vector<std::string>& items, RunSpec& spec) {
 // A recorded scene is what it is: the flags that would change it are refused.
 Status check_dataset_flags(const LaunchFlags& flags, const config::Scenario& scene) {
   if (!flags.dataset.enabled()) return Status::ok();
-  if (flags.backbone == config::name_of(config::BACKBONE_SIM)) {
+  if (auto backbone = config::parse_backbone_kind(flags.backbone); backbone.is_ok() && *backbone == config::BACKBONE_SIM) {
     return Status::invalid_argument("--dataset needs an image backbone (--backbone net or onnx): sim builds features from the simulator's "
                                     "ground truth, which a recording does not have");
   }
