@@ -95,6 +95,6 @@ embed_bytes(SHIPPED_NETWORK_CPP ${PROJECT_SOURCE_DIR}/models/backbone.onnx actfo
 embed_bytes(SHIPPED_NETWORK_MODEL_CPP ${PROJECT_SOURCE_DIR}/models/backbone.pbtxt actformer::vehicle shipped_network_model)
 actformer_layer(actformer_vehicle OWNS common/vehicle
   SOURCES vehicle/camera_features.cpp vehicle/frame_ring.cpp vehicle/backbone_sensor_source.cpp
-          vehicle/faulty_sensor_source.cpp vehicle/vehicle_clock.cpp vehicle/onnx_backbone.cpp vehicle/shipped_network.cpp vehicle/backbone_choice.cpp vehicle/shared_capture.cpp
+          vehicle/faulty_sensor_source.cpp vehicle/vehicle_clock.cpp vehicle/onnx_backbone.cpp vehicle/network_geometry.cpp vehicle/shipped_network.cpp vehicle/backbone_choice.cpp vehicle/shared_capture.cpp
           ${SHIPPED_NETWORK_CPP} ${SHIPPED_NETWORK_MODEL_CPP}
   USES actformer_core actformer_geometry actformer_sampling actformer_features actformer_config EXTERNAL OpenCV)

@@ -15,8 +15,8 @@ if(Torch_FOUND)
   # The image backbone (training/backbone_net.h) and its ONNX export, which
   # writes ONNX's protobuf classes (libonnx-dev, scripts/debian-packages.txt [train]).
   if(ONNX_FOUND)
-    actformer_layer(actformer_backbone_training OWNS "training/backbone_net.*" "training/onnx_export.*" "training/backbone_trainer.*"
-      SOURCES backbone_net.cpp onnx_export.cpp backbone_trainer.cpp
+    actformer_layer(actformer_backbone_training OWNS "training/backbone_net.*" "training/onnx_export.*" "training/backbone_trainer.*" "training/backbone_loss.*"
+      SOURCES backbone_net.cpp onnx_export.cpp backbone_trainer.cpp backbone_loss.cpp
       USES actformer_training_data actformer_vehicle actformer_core EXTERNAL torch PRIVATE_EXTERNAL onnx protobuf)
     actformer_program(actformer_train_backbone OWNS training/train_backbone_main.cpp
       SOURCES train_backbone_main.cpp

@@ -18,17 +18,22 @@
 
 #include <torch/torch.h>
 
+#include "common/vehicle/network_geometry.h"
+
 namespace actformer::training {
 
 struct BackboneNetOptions {
   int channels = 32;  // C, the served channels (the output)
   int width = 32;     // hidden channels at stride 8
-  // The input has two more channels after RGB: each pixel's normalized ray
-  // ((x + 0.5 - cx) / fx, (y + 0.5 - cy) / fy), as OnnxBackbone makes them
-  // for a model with network_input_rays (the camera's geometry, which
-  // depth and position need).
+  // The input has the camera-geometry planes of
+  // common/vehicle/network_geometry.h after RGB, as OnnxBackbone makes them
+  // for a model with network_input_rays / network_input_ground_depth (the
+  // camera's geometry, which depth and position need): rays (two planes),
+  // then the ground-plane depth (one).
   bool rays = false;
-  int input_channels() const { return rays ? 5 : 3; }
+  bool ground_depth = false;
+  vehicle::NetworkGeometry geometry() const { return {rays, ground_depth}; }
+  int input_channels() const { return 3 + geometry().planes(); }
 };
 
 // One conv of the network, in forward order, as the exporter writes it.
@@ -47,7 +52,7 @@ struct BackboneNetImpl : torch::nn::Module {
 
   explicit BackboneNetImpl(const BackboneNetOptions& options);
 
-  // images [B, 3 (5 with rays), H, W] float, RGB in [0, 1] (then the rays) -> features [B, C, ceil(H/8), ceil(W/8)]
+  // images [B, input_channels(), H, W] float, RGB in [0, 1] (then the rays) -> features [B, C, ceil(H/8), ceil(W/8)]
   torch::Tensor forward(const torch::Tensor& images);
 
   // The convs in forward order with their hyper-parameters.

@@ -7,20 +7,18 @@
 #include <random>
 
 #include "common/vehicle/onnx_backbone.h"
+#include "training/backbone_loss.h"
 
 namespace actformer::training {
 namespace {
 
 namespace F = features;
 
-// Per semantic channel: class shares, depth, centre, heading, size, visibility, bias.
-constexpr std::array<float, F::kSemanticChannels> kChannelWeights = {8, 8, 8, 8, 2, 8, 8, 8, 1, 1, 1, 4, 4, 4, 1, 0.5f};
-
 struct Tensors {
   torch::Tensor images;   // uint8 [N, 3, H, W], RGB
   torch::Tensor targets;  // float [N, 16, h, w]
   std::vector<const BackboneSample*> samples;
-  bool rays = false;
+  vehicle::NetworkGeometry geometry;
 };
 
 torch::Tensor rgb_of(const cv::Mat& bgr) {
@@ -28,16 +26,16 @@ torch::Tensor rgb_of(const cv::Mat& bgr) {
   return hwc.flip({2}).permute({2, 0, 1});  // BGR -> RGB, HWC -> CHW
 }
 
-torch::Tensor rays_of(const BackboneSample& s) {
-  std::vector<float> rays = vehicle::network_rays(s.camera, s.bgr.cols, s.bgr.rows);
-  return torch::from_blob(rays.data(), {2, s.bgr.rows, s.bgr.cols}, torch::kFloat32).clone();
+torch::Tensor geometry_of(const BackboneSample& s, vehicle::NetworkGeometry geometry) {
+  std::vector<float> planes = vehicle::network_geometry(s.camera, s.bgr.cols, s.bgr.rows, geometry);
+  return torch::from_blob(planes.data(), {geometry.planes(), s.bgr.rows, s.bgr.cols}, torch::kFloat32).clone();
 }
 
-Tensors tensors_of(const std::vector<BackboneSample>& samples, bool rays) {
+Tensors tensors_of(const std::vector<BackboneSample>& samples, vehicle::NetworkGeometry geometry) {
   const int64_t n = static_cast<int64_t>(samples.size());
-  if (n == 0) return {torch::empty({0, 3, 1, 1}, torch::kUInt8), torch::empty({0, F::kSemanticChannels, 1, 1}), {}, rays};
+  if (n == 0) return {torch::empty({0, 3, 1, 1}, torch::kUInt8), torch::empty({0, F::kSemanticChannels, 1, 1}), {}, geometry};
   const int64_t h = samples[0].bgr.rows, w = samples[0].bgr.cols, th = samples[0].height, tw = samples[0].width;
-  Tensors t{torch::empty({n, 3, h, w}, torch::kUInt8), torch::empty({n, F::kSemanticChannels, th, tw}), {}, rays};
+  Tensors t{torch::empty({n, 3, h, w}, torch::kUInt8), torch::empty({n, F::kSemanticChannels, th, tw}), {}, geometry};
   for (int64_t i = 0; i < n; ++i) {
     const BackboneSample& s = samples[static_cast<std::size_t>(i)];
     if (s.bgr.rows != h || s.bgr.cols != w || s.height != th || s.width != tw || !s.bgr.isContinuous()) {
@@ -50,23 +48,14 @@ Tensors tensors_of(const std::vector<BackboneSample>& samples, bool rays) {
   return t;
 }
 
-torch::Tensor channel_weights() {
-  return torch::from_blob(const_cast<float*>(kChannelWeights.data()), {1, F::kSemanticChannels, 1, 1}, torch::kFloat32).clone();
-}
-
-// Pixels showing an object count 1 + kObjectPixelWeight * (its class share): objects are a few percent of the image.
-constexpr float kObjectPixelWeight = 4;
-
-torch::Tensor weighted_loss(const torch::Tensor& decoded, const torch::Tensor& target, const torch::Tensor& weights) {
-  const torch::Tensor objectness = target.narrow(1, F::kObjCar, F::kNumClasses).sum(1);
-  return (((decoded - target).pow(2) * weights).sum(1) * (1 + kObjectPixelWeight * objectness)).mean();
-}
 torch::Tensor batch_images(const Tensors& t, const torch::Tensor& index) {
   const torch::Tensor rgb = t.images.index_select(0, index).to(torch::kFloat32).div_(255.0);
-  if (!t.rays) return rgb;
-  std::vector<torch::Tensor> rays;
-  for (int64_t i = 0; i < index.size(0); ++i) rays.push_back(rays_of(*t.samples[static_cast<std::size_t>(index[i].item<int64_t>())]));
-  return torch::cat({rgb, torch::stack(rays)}, 1);
+  if (t.geometry.planes() == 0) return rgb;
+  std::vector<torch::Tensor> planes;
+  for (int64_t i = 0; i < index.size(0); ++i) {
+    planes.push_back(geometry_of(*t.samples[static_cast<std::size_t>(index[i].item<int64_t>())], t.geometry));
+  }
+  return torch::cat({rgb, torch::stack(planes)}, 1);
 }
 
 double cosine_rate(const BackboneTrainOptions& o, int epoch) {
@@ -83,18 +72,22 @@ torch::Tensor decoder_weight(const Eigen::MatrixXf& decoder) {
   return w;
 }
 
-BackboneQuality quality_of(BackboneNet& net, const torch::Tensor& decoder, const Tensors& t, const torch::Tensor& weights) {
+BackboneQuality quality_of(BackboneNet& net, const torch::Tensor& decoder, const Tensors& t, BackboneLoss kind) {
   BackboneQuality q;
   const int64_t n = t.images.size(0);
   if (n == 0) return q;
   torch::NoGradGuard no_grad;
   net->eval();
   double loss = 0, inter = 0, uni = 0, depth_error = 0, depth_pixels = 0;
+  CentreError centre;
   for (int64_t start = 0; start < n; start += 8) {
     const torch::Tensor index = torch::arange(start, std::min(n, start + 8), torch::kLong);
     const torch::Tensor decoded = torch::conv2d(net->forward(batch_images(t, index)), decoder);
     const torch::Tensor target = t.targets.index_select(0, index);
-    loss += weighted_loss(decoded, target, weights).item<double>() * index.size(0);
+    loss += backbone_loss(kind, decoded, target).item<double>() * index.size(0);
+    const CentreError c = centre_error(decoded, target);
+    centre.metres_sum += c.metres_sum;
+    centre.pixels += c.pixels;
     const torch::Tensor pv = (decoded.select(1, F::kObjCar) + decoded.select(1, F::kObjTruck)) >= 0.5;
     const torch::Tensor tv = (target.select(1, F::kObjCar) + target.select(1, F::kObjTruck)) >= 0.5;
     inter += (pv & tv).sum().item<double>();
@@ -109,6 +102,7 @@ BackboneQuality quality_of(BackboneNet& net, const torch::Tensor& decoder, const
   q.loss = loss / n;
   q.vehicle_iou = uni > 0 ? inter / uni : 0;
   q.depth_error_30m = depth_pixels > 0 ? depth_error / depth_pixels : 0;
+  q.centre_error_m = centre.pixels > 0 ? centre.metres_sum / centre.pixels : 0;
   return q;
 }
 
@@ -123,17 +117,43 @@ Eigen::MatrixXf to_matrix(const torch::Tensor& weight) {  // [16, C, 1, 1]
 
 }  // namespace
 
-torch::Tensor network_input(const std::vector<const BackboneSample*>& samples, bool rays) {
+torch::Tensor network_input(const std::vector<const BackboneSample*>& samples, vehicle::NetworkGeometry geometry) {
   std::vector<torch::Tensor> images;
   for (const BackboneSample* s : samples) {
     torch::Tensor rgb = rgb_of(s->bgr).to(torch::kFloat32).div(255.0);
-    images.push_back(rays ? torch::cat({rgb, rays_of(*s)}, 0) : rgb);
+    images.push_back(geometry.planes() > 0 ? torch::cat({rgb, geometry_of(*s, geometry)}, 0) : rgb);
   }
   return torch::stack(images);
 }
 
-BackboneQuality evaluate_backbone(BackboneNet& net, const Eigen::MatrixXf& decoder, const std::vector<BackboneSample>& samples) {
-  return quality_of(net, decoder_weight(decoder), tensors_of(samples, net->options.rays), channel_weights());
+double ground_prior_depth_error(const std::vector<BackboneSample>& samples) {
+  double error = 0, pixels = 0;
+  for (const BackboneSample& s : samples) {
+    const std::vector<float> ground = vehicle::network_geometry(s.camera, s.bgr.cols, s.bgr.rows, {.ground_depth = true});
+    const std::size_t plane = static_cast<std::size_t>(s.width) * s.height;
+    for (int fy = 0; fy < s.height; ++fy) {
+      for (int fx = 0; fx < s.width; ++fx) {
+        const float target = s.target[F::kSurfaceDepth * plane + static_cast<std::size_t>(fy) * s.width + fx] * F::kDepthScale;
+        if (target > 30) continue;
+        double sum = 0;
+        int n = 0;
+        for (int y = fy * BackboneNetImpl::kStride; y < std::min((fy + 1) * BackboneNetImpl::kStride, s.bgr.rows); ++y) {
+          for (int x = fx * BackboneNetImpl::kStride; x < std::min((fx + 1) * BackboneNetImpl::kStride, s.bgr.cols); ++x, ++n) {
+            sum += ground[static_cast<std::size_t>(y) * s.bgr.cols + x] * F::kDepthScale;
+          }
+        }
+        const double prior = sum / std::max(n, 1);
+        if (prior > 30) continue;  // at or above the horizon: the plane says nothing
+        error += std::abs(prior - target) / std::max(target, 0.5f);
+        pixels += 1;
+      }
+    }
+  }
+  return pixels > 0 ? error / pixels : 0;
+}
+
+BackboneQuality evaluate_backbone(BackboneNet& net, const Eigen::MatrixXf& decoder, const std::vector<BackboneSample>& samples, BackboneLoss loss) {
+  return quality_of(net, decoder_weight(decoder), tensors_of(samples, net->options.geometry()), loss);
 }
 
 TrainedBackbone train_backbone(const std::vector<BackboneSample>& train, const std::vector<BackboneSample>& heldout,
@@ -142,8 +162,7 @@ TrainedBackbone train_backbone(const std::vector<BackboneSample>& train, const s
   TrainedBackbone result;
   result.net = BackboneNet(options.net);
   torch::nn::Conv2d decoder(torch::nn::Conv2dOptions(options.net.channels, F::kSemanticChannels, 1).bias(false));
-  const Tensors train_set = tensors_of(train, options.net.rays), heldout_set = tensors_of(heldout, options.net.rays);
-  const torch::Tensor weights = channel_weights();
+  const Tensors train_set = tensors_of(train, options.net.geometry()), heldout_set = tensors_of(heldout, options.net.geometry());
   std::vector<torch::Tensor> parameters = result.net->parameters();
   for (const torch::Tensor& p : decoder->parameters()) parameters.push_back(p);
   torch::optim::Adam adam(parameters, torch::optim::AdamOptions(options.learning_rate));
@@ -153,11 +172,11 @@ TrainedBackbone train_backbone(const std::vector<BackboneSample>& train, const s
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   auto record = [&](int epoch, double train_loss) {
-    BackboneEpoch e{epoch, train_loss, quality_of(result.net, decoder->weight, heldout_set, weights), seconds()};
+    BackboneEpoch e{epoch, train_loss, quality_of(result.net, decoder->weight, heldout_set, options.loss), seconds()};
     result.curve.push_back(e);
     if (progress) progress(e);
   };
-  record(0, quality_of(result.net, decoder->weight, train_set, weights).loss);
+  record(0, quality_of(result.net, decoder->weight, train_set, options.loss).loss);
   for (int epoch = 1; epoch <= options.epochs; ++epoch) {
     for (auto& group : adam.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(cosine_rate(options, epoch - 1));
     std::shuffle(order.begin(), order.end(), order_rng);
@@ -166,7 +185,7 @@ TrainedBackbone train_backbone(const std::vector<BackboneSample>& train, const s
       const std::size_t end = std::min(order.size(), start + static_cast<std::size_t>(options.batch));
       const torch::Tensor index = torch::from_blob(order.data() + start, {static_cast<int64_t>(end - start)}, torch::kLong).clone();
       const torch::Tensor loss =
-          weighted_loss(decoder->forward(result.net->forward(batch_images(train_set, index))), train_set.targets.index_select(0, index), weights);
+          backbone_loss(options.loss, decoder->forward(result.net->forward(batch_images(train_set, index))), train_set.targets.index_select(0, index));
       adam.zero_grad();
       loss.backward();
       adam.step();

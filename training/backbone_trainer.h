@@ -3,11 +3,8 @@
 // on simulated samples (backbone_samples.h): images in, the teacher's 16
 // semantic channels per feature pixel as targets.
 //   decoded = D net(image)   (D: 16 x C, no bias: what the feature model carries)
-//   loss = mean over pixels of (1 + 4 o) sum_c w_c (decoded_c - target_c)^2
-// with o the pixel's target class share (objects are a few percent of an
-// image) and channel weights w (class shares and object attributes count
-// more than the near-constant bias; backbone_trainer.cpp). Adam, samples in a seeded
-// shuffled order, a fixed thread count: the same samples, options and
+//   loss = backbone_loss(options.loss, decoded, target)   (training/backbone_loss.h).
+// Adam, samples in a seeded shuffled order, a fixed thread count: the same samples, options and
 // seed give the same weights bit for bit on one machine.
 
 #include <array>
@@ -18,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "common/features/semantic_layout.h"
+#include "training/backbone_loss.h"
 #include "training/backbone_net.h"
 #include "training/backbone_samples.h"
 
@@ -30,6 +28,7 @@ struct BackboneTrainOptions {
   double learning_rate = 2e-3;
   double final_learning_rate = 2e-4;  // cosine decay to this over the epochs
   uint64_t seed = 1;
+  BackboneLoss loss = BackboneLoss::kSquared;
 };
 
 // What the network gets right on some samples.
@@ -39,6 +38,9 @@ struct BackboneQuality {
   double vehicle_iou = 0;
   // Mean |depth error| / depth over pixels whose target surface is within 30 m.
   double depth_error_30m = 0;
+  // Mean ground-plane distance (m) of the decoded object centre from the
+  // target's, over pixels whose target objectness is >= 0.5.
+  double centre_error_m = 0;
 };
 
 struct BackboneEpoch {
@@ -54,16 +56,21 @@ struct TrainedBackbone {
   std::vector<BackboneEpoch> curve;
 };
 
-// The network's input for `samples` (all of one image size): [n, 3, H, W]
-// RGB in [0, 1], and with `rays` the two ray channels of
-// vehicle::network_rays after it, exactly what OnnxBackbone feeds the
-// exported network.
-torch::Tensor network_input(const std::vector<const BackboneSample*>& samples, bool rays);
+// The network's input for `samples` (all of one image size): [n, 3 + planes, H, W],
+// RGB in [0, 1], then the `geometry` planes of vehicle::network_geometry:
+// exactly what OnnxBackbone feeds the exported network.
+torch::Tensor network_input(const std::vector<const BackboneSample*>& samples, vehicle::NetworkGeometry geometry);
 
 TrainedBackbone train_backbone(const std::vector<BackboneSample>& train, const std::vector<BackboneSample>& heldout,
                                const BackboneTrainOptions& options, const std::function<void(const BackboneEpoch&)>& progress = {});
 
+// The depth error within 30 m (as BackboneQuality's) of the ground plane
+// alone (network_geometry.h's ground depth, averaged over each feature
+// pixel's block): what a network that only copied that input would reach.
+double ground_prior_depth_error(const std::vector<BackboneSample>& samples);
+
 // The quality of `net` and `decoder` (16 x C) on `samples`.
-BackboneQuality evaluate_backbone(BackboneNet& net, const Eigen::MatrixXf& decoder, const std::vector<BackboneSample>& samples);
+BackboneQuality evaluate_backbone(BackboneNet& net, const Eigen::MatrixXf& decoder, const std::vector<BackboneSample>& samples,
+                                  BackboneLoss loss = BackboneLoss::kSquared);
 
 }  // namespace actformer::training

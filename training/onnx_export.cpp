@@ -62,8 +62,8 @@ Result<std::string> onnx_bytes(const BackboneNet& net) {
   model.set_producer_name(kBackboneProducer);
   model.set_domain("actformer");
   model.set_model_version(1);
-  model.set_doc_string(net->options.rays ? "ActFormer image backbone: RGB [0, 1] and pixel rays -> features at stride 8 (training/backbone_net.h)"
-                                       : "ActFormer image backbone: RGB [0, 1] -> features at stride 8 (training/backbone_net.h)");
+  model.set_doc_string(std::string("ActFormer image backbone: RGB [0, 1]") + (net->options.rays ? ", pixel rays" : "") +
+                       (net->options.ground_depth ? ", ground-plane depth" : "") + " -> features at stride 8 (training/backbone_net.h)");
   onnx::OperatorSetIdProto* opset = model.add_opset_import();
   opset->set_domain("");
   opset->set_version(kBackboneOpset);

@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
 
 #include "common/core/whole_file.h"
 #include "common/features/feature_model.h"
@@ -44,7 +45,7 @@ features::ProjectionFit::Fit projection_of(training::BackboneNet& net, const std
   net->eval();
   features::ProjectionFit fit(net->options.channels);
   for (std::size_t i = 0; i < samples.size(); i += 4) {
-    const torch::Tensor served = net->forward(training::network_input({&samples[i]}, net->options.rays))[0];  // C x h x w
+    const torch::Tensor served = net->forward(training::network_input({&samples[i]}, net->options.geometry()))[0];  // C x h x w
     const torch::Tensor vectors = served.reshape({served.size(0), -1}).t().contiguous();  // pixels x C
     for (int64_t p = 0; p < vectors.size(0); p += 7) fit.add(vectors[p].data_ptr<float>(), 1);
   }
@@ -58,6 +59,7 @@ config::FeatureModel model_of(const training::TrainedBackbone& trained, const st
   model.set_stride(training::BackboneNetImpl::kStride);
   model.set_network_input_width(input_width);
   model.set_network_input_rays(trained.net->options.rays);
+  model.set_network_input_ground_depth(trained.net->options.ground_depth);
   for (Eigen::Index r = 0; r < trained.decoder.rows(); ++r) {
     for (Eigen::Index c = 0; c < trained.decoder.cols(); ++c) model.add_decoder(trained.decoder(r, c));
   }
@@ -91,6 +93,10 @@ int main(int argc, char** argv) {
   app.add_option("--channels", options.net.channels, "C, the served channels")->check(CLI::Range(1, 4096));
   app.add_option("--width", options.net.width, "hidden channels at stride 8")->check(CLI::Range(1, 4096));
   app.add_flag("--rays", options.net.rays, "feed the network each pixel's ray (two channels after RGB)");
+  app.add_option("--loss", options.loss, "squared (the shipped network's) or fusion_units (the error the fusion reads; training/backbone_loss.h)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, training::BackboneLoss>{
+          {"squared", training::BackboneLoss::kSquared}, {"fusion_units", training::BackboneLoss::kFusionUnits}}));
+  app.add_flag("--ground-depth", options.net.ground_depth, "feed the network each pixel's ground-plane depth (one channel after RGB and the rays)");
   app.add_option("--epochs", options.epochs, "passes over the training images")->check(CLI::Range(0, 100000));
   app.add_option("--batch", options.batch, "images per step")->check(CLI::Range(1, 4096));
   app.add_option("--lr", options.learning_rate, "Adam learning rate at the start")->check(CLI::PositiveNumber);
@@ -113,9 +119,10 @@ int main(int argc, char** argv) {
   if (!heldout.is_ok()) return fail(heldout.status().message());
   const double data_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   spdlog::info("{} training and {} held-out images in {:.1f} s", train->size(), heldout->size(), data_s);
+  spdlog::info("the ground plane alone: held-out depth error within 30 m {:.1f}%", 100 * training::ground_prior_depth_error(*heldout));
   training::TrainedBackbone trained = training::train_backbone(*train, *heldout, options, [](const training::BackboneEpoch& e) {
-    spdlog::info("epoch {:3d}  train loss {:.5f}  held-out loss {:.5f}  vehicle IoU {:.3f}  depth error within 30 m {:.1f}%  ({:.1f} s)", e.epoch,
-                 e.train_loss, e.heldout.loss, e.heldout.vehicle_iou, 100 * e.heldout.depth_error_30m, e.seconds);
+    spdlog::info("epoch {:3d}  train loss {:.5f}  held-out loss {:.5f}  vehicle IoU {:.3f}  depth error within 30 m {:.1f}%  centre error {:.2f} m  ({:.1f} s)", e.epoch,
+                 e.train_loss, e.heldout.loss, e.heldout.vehicle_iou, 100 * e.heldout.depth_error_30m, e.heldout.centre_error_m, e.seconds);
   });
   config::FeatureModel model = model_of(trained, name, shape.image_width);
   const features::ProjectionFit::Fit pca = projection_of(trained.net, *train, rank);
@@ -127,9 +134,9 @@ int main(int argc, char** argv) {
   if (Status s = write_whole_file(model_out, text); !s.is_ok()) return fail(s.message());
   if (!curve_path.empty()) {
     std::ofstream csv(curve_path);
-    csv << "epoch,train_loss,heldout_loss,heldout_vehicle_iou,heldout_depth_error_30m,seconds\n";
+    csv << "epoch,train_loss,heldout_loss,heldout_vehicle_iou,heldout_depth_error_30m,heldout_centre_error_m,seconds\n";
     for (const auto& e : trained.curve) {
-      csv << e.epoch << ',' << e.train_loss << ',' << e.heldout.loss << ',' << e.heldout.vehicle_iou << ',' << e.heldout.depth_error_30m << ','
+      csv << e.epoch << ',' << e.train_loss << ',' << e.heldout.loss << ',' << e.heldout.vehicle_iou << ',' << e.heldout.depth_error_30m << ',' << e.heldout.centre_error_m << ','
           << e.seconds << '\n';
     }
   }

@@ -33,37 +33,24 @@ cv::Mat channel_plane(const cv::Mat& blob, int c, int out_h, int out_w) {
   return resized;
 }
 
-// The network's input blob: 1 x 3 x h x w RGB in [0, 1], then the rays if asked.
-cv::Mat input_blob(const cv::Mat& image, const geometry::PinholeCamera& camera, bool rays) {
+// The network's input blob: 1 x 3 x h x w RGB in [0, 1], then the geometry planes if asked.
+cv::Mat input_blob(const cv::Mat& image, const geometry::PinholeCamera& camera, NetworkGeometry geometry) {
   cv::Mat rgb = cv::dnn::blobFromImage(image, 1.0 / 255.0, cv::Size(), cv::Scalar(), /*swapRB=*/true);
-  if (!rays) return rgb;
-  const int sizes[] = {1, 5, image.rows, image.cols};
+  if (geometry.planes() == 0) return rgb;
+  const int sizes[] = {1, 3 + geometry.planes(), image.rows, image.cols};
   cv::Mat blob(4, sizes, CV_32F);
   const std::size_t plane = static_cast<std::size_t>(image.rows) * image.cols;
   std::copy(rgb.ptr<float>(), rgb.ptr<float>() + 3 * plane, blob.ptr<float>());
-  const std::vector<float> r = network_rays(camera, image.cols, image.rows);
-  std::copy(r.begin(), r.end(), blob.ptr<float>() + 3 * plane);
+  const std::vector<float> planes = network_geometry(camera, image.cols, image.rows, geometry);
+  std::copy(planes.begin(), planes.end(), blob.ptr<float>() + 3 * plane);
   return blob;
 }
 
 }  // namespace
 
-std::vector<float> network_rays(const geometry::PinholeCamera& camera, int w, int h) {
-  const double sx = double(w) / std::max(camera.width, 1), sy = double(h) / std::max(camera.height, 1);
-  const double fx = camera.fx * sx, fy = camera.fy * sy, cx = camera.cx * sx, cy = camera.cy * sy;
-  std::vector<float> rays(2 * static_cast<std::size_t>(w) * h);
-  const std::size_t plane = static_cast<std::size_t>(w) * h;
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      rays[static_cast<std::size_t>(y) * w + x] = static_cast<float>((x + 0.5 - cx) / fx);
-      rays[plane + static_cast<std::size_t>(y) * w + x] = static_cast<float>((y + 0.5 - cy) / fy);
-    }
-  }
-  return rays;
-}
-
 OnnxBackbone::Shape OnnxBackbone::shape_of(const features::FeatureModel& model) {
-  return {model.stride(), model.channels(), model.config.network_input_width(), model.config.network_input_rays(), model.projection};
+  return {model.stride(), model.channels(), model.config.network_input_width(),
+          NetworkGeometry{model.config.network_input_rays(), model.config.network_input_ground_depth()}, model.projection};
 }
 
 Result<std::unique_ptr<OnnxBackbone>> OnnxBackbone::load(const std::string& path, int stride) {
@@ -71,7 +58,7 @@ Result<std::unique_ptr<OnnxBackbone>> OnnxBackbone::load(const std::string& path
   try {
     auto net = checked(cv::dnn::readNetFromONNX(path), path);
     if (!net.is_ok()) return net.status();
-    return std::unique_ptr<OnnxBackbone>(new OnnxBackbone(std::move(net).value(), Shape{stride, 0, 0, false, nullptr}));
+    return std::unique_ptr<OnnxBackbone>(new OnnxBackbone(std::move(net).value(), Shape{stride, 0, 0, {}, nullptr}));
   } catch (const cv::Exception& e) {
     return Status::invalid_argument(path + ": " + e.what());
   }
@@ -103,7 +90,7 @@ Result<CameraFeatures> OnnxBackbone::run_camera(const CameraImage& view) {
   const cv::Mat input = network_input(view.bgr, shape_.input_width);
   cv::Mat result;
   try {
-    net_.setInput(input_blob(input, view.camera, shape_.rays));
+    net_.setInput(input_blob(input, view.camera, shape_.geometry));
     result = net_.forward();
   } catch (const cv::Exception& e) {
     return Status::invalid_argument(std::string("ONNX forward failed: ") + e.what());

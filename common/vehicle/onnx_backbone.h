@@ -9,8 +9,8 @@
 // resized to it (aspect kept) and the network's map resampled bilinearly to
 // the image's own ceil(H / stride) x ceil(W / stride) grid, so the network
 // always sees the scale it was trained at; and if the model says
-// network_input_rays, the input has two more channels after RGB, the
-// pixel rays of network_rays().
+// network_input_rays or network_input_ground_depth, the input has the
+// geometry planes of network_geometry.h after RGB.
 
 #include <memory>
 #include <string>
@@ -19,13 +19,9 @@
 
 #include "common/features/feature_model.h"
 #include "common/vehicle/backbone.h"
+#include "common/vehicle/network_geometry.h"
 
 namespace actformer::vehicle {
-
-// 2 x h x w (channel-major) for an image of w x h pixels seen by `camera`
-// (intrinsics scaled from camera.width x camera.height to w x h):
-// ((x + 0.5 - cx) / fx, (y + 0.5 - cy) / fy) at pixel (x, y).
-std::vector<float> network_rays(const geometry::PinholeCamera& camera, int w, int h);
 
 class OnnxBackbone final : public Backbone {
  public:
@@ -42,7 +38,7 @@ class OnnxBackbone final : public Backbone {
     int stride = 8;
     int channels = 0;     // 0: any
     int input_width = 0;  // 0: images as they are
-    bool rays = false;    // two ray channels after RGB
+    NetworkGeometry geometry;  // the planes after RGB
     std::shared_ptr<const Eigen::MatrixXf> projection;
   };
   static Shape shape_of(const features::FeatureModel& model);

@@ -151,24 +151,26 @@ TEST(BackboneOnnx, OnnxCheckerAcceptsTheFile) {
   std::remove(path.c_str());
 }
 
-// A learned feature model for a network of 32 channels that takes the rays.
-features::FeatureModel rays_model() {
+// A learned feature model for a network of 32 channels that takes `geometry`.
+features::FeatureModel geometry_model(vehicle::NetworkGeometry geometry) {
   config::FeatureModel config;
   config.set_name("rays_test");
   config.set_channels(32);
-  config.set_network_input_rays(true);
+  config.set_network_input_rays(geometry.rays);
+  config.set_network_input_ground_depth(geometry.ground_depth);
   for (int i = 0; i < 16 * 32; ++i) config.add_decoder(i % 33 == 0 ? 1.f : 0.f);
   return *features::make_feature_model(config, "test");
 }
 
 // OpenCV's dnn, fed by OnnxBackbone (blobFromImage, 1/255, swapRB, and with
-// `rays` the ray channels), against libtorch's forward pass on the same
+// `geometry` its planes), against libtorch's forward pass on the same
 // pixels (the trainer's network_input), every value.
-void expect_opencv_equals_libtorch(int width, int height, uint64_t seed, bool rays = false) {
-  BackboneNet net = make_net(seed, BackboneNetOptions{.channels = 32, .width = 32, .rays = rays});
-  const std::string path = temp_path("equal_" + std::to_string(width) + "x" + std::to_string(height) + (rays ? "_rays" : ""));
+void expect_opencv_equals_libtorch(int width, int height, uint64_t seed, vehicle::NetworkGeometry geometry = {}) {
+  const bool planes = geometry.planes() > 0;
+  BackboneNet net = make_net(seed, BackboneNetOptions{.channels = 32, .width = 32, .rays = geometry.rays, .ground_depth = geometry.ground_depth});
+  const std::string path = temp_path("equal_" + std::to_string(width) + "x" + std::to_string(height) + "_" + std::to_string(geometry.planes()));
   ASSERT_TRUE(export_onnx(net, path).is_ok());
-  auto backbone = rays ? vehicle::OnnxBackbone::load(path, rays_model()) : vehicle::OnnxBackbone::load(path, 8);
+  auto backbone = planes ? vehicle::OnnxBackbone::load(path, geometry_model(geometry)) : vehicle::OnnxBackbone::load(path, 8);
   ASSERT_TRUE(backbone.is_ok()) << backbone.status().message();
   cv::theRNG().state = seed;
   vehicle::CameraImage view{1, "CAM_TEST", {}, cv::Mat(height, width, CV_8UC3)};
@@ -178,6 +180,8 @@ void expect_opencv_equals_libtorch(int width, int height, uint64_t seed, bool ra
   view.camera.fx = view.camera.fy = 0.6 * width;
   view.camera.cx = 0.5 * width + 3;
   view.camera.cy = 0.5 * height - 2;
+  view.camera.vehicle_T_camera.topLeftCorner<3, 3>() = geometry::vehicle_R_camera_forward();
+  view.camera.vehicle_T_camera(2, 3) = 1.6;  // a camera 1.6 m above the ground: the ground plane is in view
   BackboneSample sample;
   sample.bgr = view.bgr;
   sample.camera = view.camera;
@@ -191,9 +195,9 @@ void expect_opencv_equals_libtorch(int width, int height, uint64_t seed, bool ra
   ASSERT_EQ(map.height, ceil8(height));
 
   torch::NoGradGuard no_grad;
-  const torch::Tensor input = rays ? network_input({&sample}, true) : rgb_tensor(view.bgr);
-  if (rays) {
-    EXPECT_TRUE(torch::equal(network_input({&sample}, false), rgb_tensor(view.bgr))) << "the trainer's RGB input is the test's";
+  const torch::Tensor input = planes ? network_input({&sample}, geometry) : rgb_tensor(view.bgr);
+  if (planes) {
+    EXPECT_TRUE(torch::equal(network_input({&sample}, {}), rgb_tensor(view.bgr))) << "the trainer's RGB input is the test's";
   }
   const torch::Tensor expected = net->forward(input)[0].contiguous();  // [C, h, w]
   const auto e = expected.accessor<float, 3>();
@@ -217,7 +221,10 @@ void expect_opencv_equals_libtorch(int width, int height, uint64_t seed, bool ra
 
 TEST(BackboneOnnx, OpenCvEqualsLibtorch400x225) { expect_opencv_equals_libtorch(400, 225, 11); }
 TEST(BackboneOnnx, OpenCvEqualsLibtorchAtAnOddSize) { expect_opencv_equals_libtorch(203, 117, 12); }
-TEST(BackboneOnnx, OpenCvEqualsLibtorchWithRayChannels) { expect_opencv_equals_libtorch(400, 225, 13, /*rays=*/true); }
+TEST(BackboneOnnx, OpenCvEqualsLibtorchWithRayChannels) { expect_opencv_equals_libtorch(400, 225, 13, {.rays = true}); }
+TEST(BackboneOnnx, OpenCvEqualsLibtorchWithRaysAndGroundDepth) {
+  expect_opencv_equals_libtorch(400, 225, 14, {.rays = true, .ground_depth = true});
+}
 
 // Measured, not asserted, and run by hand (8 s; --gtest_also_run_disabled_tests
 // --gtest_filter='*Timings'): OpenCV dnn's forward on one thread, and

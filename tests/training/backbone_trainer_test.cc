@@ -62,5 +62,72 @@ TEST(BackboneTrainer, LossFallsOnATinySetAndTheSameSeedGivesTheSameWeights) {
   EXPECT_NE(a.decoder, trained.decoder);
 }
 
+// One object pixel (a car, share 1, centre 10 m ahead) and one empty pixel.
+torch::Tensor two_pixel_target() {
+  torch::Tensor t = torch::zeros({1, features::kSemanticChannels, 1, 2});
+  t[0][features::kObjCar][0][0] = 1;
+  t[0][features::kCenterZ][0][0] = 10 / features::kPositionScale;
+  for (int x = 0; x < 2; ++x) {
+    t[0][features::kSurfaceDepth][0][x] = 8 / features::kDepthScale;
+    t[0][features::kBias][0][x] = 1;
+  }
+  return t;
+}
+
+TEST(BackboneLoss, FusionUnitsCountsTheCentreErrorInMetres) {
+  const torch::Tensor target = two_pixel_target();
+  EXPECT_EQ(backbone_loss(BackboneLoss::kFusionUnits, target, target).item<float>(), 0.f);
+  torch::Tensor decoded = target.clone();
+  decoded[0][features::kCenterZ][0][0] = 12 / features::kPositionScale;  // 2 m too far
+  // Object pixel: huber(2 m, delta 1) = 1.5, plus the premultiplied squared
+  // error (2 / 50)^2, times the pixel weight 1 + 4 * 1; mean over 2 pixels.
+  const float expected = (1 + kObjectPixelWeight) * (1.5f + kPremultipliedWeight * 0.0016f) / 2;
+  EXPECT_NEAR(backbone_loss(BackboneLoss::kFusionUnits, decoded, target).item<float>(), expected, 1e-5);
+  // Halving the decoded objectness doubles the centre the fusion reads (20 m,
+  // 10 m off) unless the premultiplied centre halves with it. The
+  // fusion-units loss prefers the consistent pair by the Huber of 10 m; the
+  // squared loss prefers the inconsistent one.
+  torch::Tensor halved = target.clone();
+  halved[0][features::kObjCar][0][0] = 0.5;
+  torch::Tensor consistent = halved.clone();
+  consistent[0][features::kCenterZ][0][0] = 5 / features::kPositionScale;
+  const auto fusion_units = [&](const torch::Tensor& d) { return backbone_loss(BackboneLoss::kFusionUnits, d, target).item<float>(); };
+  const auto squared = [&](const torch::Tensor& d) { return backbone_loss(BackboneLoss::kSquared, d, target).item<float>(); };
+  EXPECT_GT(fusion_units(halved), fusion_units(consistent) + (1 + kObjectPixelWeight) * 9.5f / 2 - 0.5f);
+  EXPECT_LT(squared(halved), squared(consistent));
+}
+
+TEST(BackboneLoss, FusionUnitsCountsDepthRelatively) {
+  const torch::Tensor target = two_pixel_target();
+  torch::Tensor decoded = target.clone();
+  decoded[0][features::kSurfaceDepth][0][1] = 10 / features::kDepthScale;  // the empty pixel: 2 m of 8 m too far
+  const float expected = (kDepthWeight * 0.25f + kPremultipliedWeight * 0.04f * 0.04f) / 2;  // relative 0.25, premultiplied (2 / 50)^2
+  EXPECT_NEAR(backbone_loss(BackboneLoss::kFusionUnits, decoded, target).item<float>(), expected, 1e-5);
+}
+
+TEST(BackboneLoss, CentreErrorIsTheGroundPlaneDistanceOnObjectPixels) {
+  const torch::Tensor target = two_pixel_target();
+  torch::Tensor decoded = target.clone();
+  decoded[0][features::kCenterX][0][0] = 3 / features::kPositionScale;
+  decoded[0][features::kCenterZ][0][0] = 14 / features::kPositionScale;
+  decoded[0][features::kCenterY][0][0] = 5 / features::kPositionScale;  // height: not on the ground plane
+  const CentreError e = centre_error(decoded, target);
+  EXPECT_EQ(e.pixels, 1);
+  EXPECT_NEAR(e.metres_sum, 5.0, 1e-4);  // (3, 4) m
+}
+
+TEST(BackboneTrainer, TheFusionUnitsLossFallsToo) {
+  auto train = make_backbone_samples(tiny_spec(101));
+  ASSERT_TRUE(train.is_ok());
+  BackboneTrainOptions options;
+  options.net = {.channels = 16, .width = 16, .rays = true, .ground_depth = true};
+  options.epochs = 10;
+  options.batch = 4;
+  options.learning_rate = 3e-3;
+  options.loss = BackboneLoss::kFusionUnits;
+  const TrainedBackbone trained = train_backbone(*train, {}, options);
+  EXPECT_LT(trained.curve.back().train_loss, 0.7 * trained.curve.front().train_loss);
+}
+
 }  // namespace
 }  // namespace actformer::training
