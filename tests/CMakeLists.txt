@@ -72,12 +72,14 @@ actformer_test(actformer_ego_tests
           ego/clock_estimator_test.cc ego/clock_gate_test.cc ego/first_result_per_frame_test.cc ego/age_gate_test.cc
   LIBS actformer_ego actformer_agent actformer_pubsub_inproc)
 
-# Recordings and the live view: the MCAP writer against a parser written
-# from the specification in the test, the run recorder on a hand-made
-# frame, the Foxglove WebSocket server against a websocketpp client; and
-# the readers we did not write (tools/node) on our files and schemas.
+# Recordings and the live view: the MCAP writer, reader and merge against a
+# parser written from the specification in the test, the run recorder and
+# the agent recorder on hand-made frames, the Foxglove WebSocket server
+# against a websocketpp client; and the readers we did not write
+# (tools/node) on our files and schemas.
 actformer_test(actformer_recording_tests
   SOURCES recording/mcap_writer_test.cc recording/mcap_file_walk.cc recording/mcap_file_check.cc recording/run_recorder_test.cc
+          recording/mcap_merge_test.cc recording/agent_recorder_test.cc
   LIBS actformer_mcap actformer_run_recording)
 add_executable(actformer_write_sample_mcap recording/write_sample_mcap.cpp)
 target_include_directories(actformer_write_sample_mcap PRIVATE ${PROJECT_SOURCE_DIR})

@@ -9,13 +9,17 @@ namespace actformer::recording {
 
 void add_recording_flags(CLI::App& app, RecordingFlags& flags) {
   app.add_option("--mcap", flags.mcap_path, "record the run's channels to this MCAP file");
-  app.add_option("--mcap-chunk-kb", flags.chunk_kb, "close an MCAP chunk (and write it to disk) at this many kB")->check(CLI::Range(1, 1 << 20));
   app.add_option("--foxglove-ws", flags.ws_port, "serve the run's channels live over the Foxglove WebSocket protocol on this port (0: any)")
       ->check(CLI::Range(0, 65535));
   app.add_option("--foxglove-host", flags.ws_host, "address the live view binds");
   app.add_option("--foxglove-queue", flags.ws_queue, "messages queued per viewer before the oldest are dropped")->check(CLI::Range(1, 1 << 20));
-  app.add_option("--record-image-width", flags.images.max_width, "recorded camera images at most this wide (pixels)")->check(CLI::Range(16, 4096));
-  app.add_option("--record-jpeg-quality", flags.images.quality, "recorded camera images' JPEG quality")->check(CLI::Range(1, 100));
+  add_recording_format_flags(app, flags.chunk_kb, flags.images);
+}
+
+void add_recording_format_flags(CLI::App& app, int& chunk_kb, ImageEncoding& images) {
+  app.add_option("--mcap-chunk-kb", chunk_kb, "close an MCAP chunk (and write it to disk) at this many kB")->check(CLI::Range(1, 1 << 20));
+  app.add_option("--record-image-width", images.max_width, "recorded camera images at most this wide (pixels)")->check(CLI::Range(16, 4096));
+  app.add_option("--record-jpeg-quality", images.quality, "recorded camera images' JPEG quality")->check(CLI::Range(1, 100));
 }
 
 Result<std::unique_ptr<RunRecording>> RunRecording::open(const RecordingFlags& flags, uint32_t ego_id) {

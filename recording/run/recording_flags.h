@@ -38,6 +38,10 @@ struct RecordingFlags {
 };
 
 void add_recording_flags(CLI::App& app, RecordingFlags& flags);
+// --mcap-chunk-kb, --record-image-width and --record-jpeg-quality alone:
+// how a recording is written, shared by the ego's flags and a partner's
+// (agent_recording.h; a vehicle process has them once, for both).
+void add_recording_format_flags(CLI::App& app, int& chunk_kb, ImageEncoding& images);
 
 // What a program holds while it records: the observer to run after the
 // grader, and the sinks, closed (the file's summary written) by finish().

@@ -1,9 +1,5 @@
 #include "recording/run/run_recorder.h"
 
-#include <future>
-
-#include <spdlog/spdlog.h>
-
 #include "common/protocol/messages_io.h"
 #include "common/pubsub/messages.h"
 #include "recording/run/bev_grids.h"
@@ -15,12 +11,6 @@ namespace actformer::recording {
 
 namespace {
 
-std::vector<ChannelSink*> borrowed(const std::vector<std::shared_ptr<ChannelSink>>& sinks) {
-  std::vector<ChannelSink*> out;
-  for (const auto& sink : sinks) out.push_back(sink.get());
-  return out;
-}
-
 template <class Message>
 std::shared_ptr<google::protobuf::Message> shared(Message&& message) {
   return std::make_shared<std::decay_t<Message>>(std::forward<Message>(message));
@@ -29,31 +19,15 @@ std::shared_ptr<google::protobuf::Message> shared(Message&& message) {
 }  // namespace
 
 RunRecorder::RunRecorder(uint32_t ego_id, std::vector<std::shared_ptr<ChannelSink>> sinks, RunRecorderOptions options)
-    : ego_id_(ego_id), sinks_(std::move(sinks)), channels_(borrowed(sinks_)), options_(options) {
-  if (options_.background) worker_ = std::make_unique<Worker>();
-}
+    : ego_id_(ego_id), writer_(std::move(sinks), options) {}
 
 RunRecorder::~RunRecorder() { flush(); }
 
-RunRecorderCounters RunRecorder::counters() const { return {frames_, messages_, write_errors_ + image_errors_, dropped_}; }
+RunRecorderCounters RunRecorder::counters() const { return writer_.counters(); }
 
-void RunRecorder::flush() {
-  if (!worker_) return;
-  std::promise<void> drained;
-  std::future<void> done = drained.get_future();
-  worker_->post([&drained] { drained.set_value(); });
-  done.wait();
-}
+void RunRecorder::flush() { writer_.flush(); }
 
-void RunRecorder::publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns) {
-  const Status published = channels_.publish(topic, message, stamp_ns);
-  if (!published.is_ok() && !failure_logged_) {
-    failure_logged_ = true;
-    spdlog::warn("recording: {}: {}", topic, published.message());
-  }
-}
-
-void RunRecorder::add_transforms(const ego::FrameResult& result, Frame& frame) const {
+void RunRecorder::add_transforms(const ego::FrameResult& result, RecordedFrame& frame) const {
   foxglove::FrameTransforms tf;
   const std::string ego = ego_frame(ego_id_);
   add_transform(kWorldFrame, ego, result.frame.world_T_ego, frame.stamp_ns, tf);
@@ -70,14 +44,14 @@ void RunRecorder::add_transforms(const ego::FrameResult& result, Frame& frame) c
   frame.items.push_back({kTransformsTopic, shared(std::move(tf)), {}, {}});
 }
 
-void RunRecorder::add_images(const ego::FrameResult& result, Frame& frame) const {
+void RunRecorder::add_images(const ego::FrameResult& result, RecordedFrame& frame) const {
   const std::string ego = ego_frame(ego_id_);
   for (const vehicle::CameraFeatures& cam : result.frame.own.cameras) {
     if (!cam.image.empty()) frame.items.push_back({ego_topic(ego_id_, "camera/" + cam.name), nullptr, cam.image, camera_frame(ego, cam.name)});
   }
 }
 
-void RunRecorder::add_interest(const ego::FrameResult& result, Frame& frame) const {
+void RunRecorder::add_interest(const ego::FrameResult& result, RecordedFrame& frame) const {
   std::map<uint32_t, std::vector<const ego::CameraSelection*>> by_agent;
   for (const ego::CameraSelection& s : result.selections) by_agent[s.camera.agent_id].push_back(&s);
   for (const auto& [agent, cameras] : by_agent) {
@@ -86,8 +60,8 @@ void RunRecorder::add_interest(const ego::FrameResult& result, Frame& frame) con
   }
 }
 
-RunRecorder::Frame RunRecorder::compose(const ego::FrameResult& result, const config::FrameRecord& record) const {
-  Frame frame;
+RecordedFrame RunRecorder::compose(const ego::FrameResult& result, const config::FrameRecord& record) const {
+  RecordedFrame frame;
   frame.stamp_ns = result.frame.tick.stamp_ns;
   const std::string ego = ego_frame(ego_id_);
   add_transforms(result, frame);
@@ -100,36 +74,8 @@ RunRecorder::Frame RunRecorder::compose(const ego::FrameResult& result, const co
   return frame;
 }
 
-void RunRecorder::write(const Frame& frame) {
-  for (const Item& item : frame.items) {
-    if (item.message) {
-      publish(item.topic, *item.message, frame.stamp_ns);
-      continue;
-    }
-    auto image = jpeg_image(item.image, options_.images, item.image_frame, frame.stamp_ns);
-    if (image.is_ok()) {
-      publish(item.topic, *image, frame.stamp_ns);
-    } else {
-      ++image_errors_;
-    }
-  }
-  messages_ = channels_.counters().messages;
-  write_errors_ = channels_.counters().write_errors;
-  ++frames_;
-}
-
 void RunRecorder::on_frame(const ego::FrameResult& result, config::FrameRecord& record) {
-  auto frame = std::make_shared<Frame>(compose(result, record));
-  if (!worker_) return write(*frame);
-  if (pending_.load() >= options_.max_pending) {
-    ++dropped_;
-    return;
-  }
-  ++pending_;
-  worker_->post([this, frame] {
-    write(*frame);
-    --pending_;
-  });
+  writer_.submit(std::make_shared<const RecordedFrame>(compose(result, record)));
 }
 
 }  // namespace actformer::recording

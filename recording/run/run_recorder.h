@@ -15,38 +15,23 @@
 // counted and logged (the first failure), and the run goes on.
 //
 // The frame's messages are composed on the caller's thread (small copies;
-// images are shared, not copied). With `background`, the costly part (JPEG
-// encoding, serializing, the sinks' writes) runs on the recorder's own
-// thread, so the ego's frame does not wait for it: at most max_pending
-// frames wait there, and a frame beyond that is dropped and counted. flush()
-// waits until every frame handed over is written. Without it, on_frame
-// writes before it returns.
+// images are shared, not copied) and handed to a FrameWriter: with
+// `background`, the costly part (JPEG encoding, serializing, the sinks'
+// writes) runs on its own thread, so the ego's frame does not wait for it
+// (at most max_pending frames wait; one beyond that is dropped and
+// counted). flush() waits until every frame handed over is written.
 
-#include <atomic>
 #include <memory>
-#include <string>
 #include <vector>
 
-#include <google/protobuf/message.h>
-#include <opencv2/core.hpp>
-
-#include "common/core/worker.h"
 #include "ego/frame_observer.h"
 #include "recording/channel_sink.h"
-#include "recording/run/camera_images.h"
-#include "recording/run/message_channels.h"
+#include "recording/run/frame_writer.h"
 
 namespace actformer::recording {
 
-struct RunRecorderCounters {
-  uint64_t frames = 0, messages = 0, write_errors = 0, frames_dropped = 0;
-};
-
-struct RunRecorderOptions {
-  ImageEncoding images;
-  bool background = false;
-  std::size_t max_pending = 4;
-};
+using RunRecorderCounters = RecordingCounters;
+using RunRecorderOptions = FrameWriterOptions;
 
 class RunRecorder final : public ego::FrameObserver {
  public:
@@ -58,35 +43,13 @@ class RunRecorder final : public ego::FrameObserver {
   RunRecorderCounters counters() const;
 
  private:
-  // One message of a frame: a composed one, or an image still to encode.
-  struct Item {
-    std::string topic;
-    std::shared_ptr<google::protobuf::Message> message;
-    cv::Mat image;
-    std::string image_frame;
-  };
-  struct Frame {
-    uint64_t stamp_ns = 0;
-    std::vector<Item> items;
-  };
-
-  Frame compose(const ego::FrameResult& result, const config::FrameRecord& record) const;
-  void add_transforms(const ego::FrameResult& result, Frame& frame) const;
-  void add_images(const ego::FrameResult& result, Frame& frame) const;
-  void add_interest(const ego::FrameResult& result, Frame& frame) const;
-  void write(const Frame& frame);  // the recorder's thread (or the caller's)
-  void publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns);
+  RecordedFrame compose(const ego::FrameResult& result, const config::FrameRecord& record) const;
+  void add_transforms(const ego::FrameResult& result, RecordedFrame& frame) const;
+  void add_images(const ego::FrameResult& result, RecordedFrame& frame) const;
+  void add_interest(const ego::FrameResult& result, RecordedFrame& frame) const;
 
   uint32_t ego_id_;
-  std::vector<std::shared_ptr<ChannelSink>> sinks_;  // owned here, borrowed by channels_
-  MessageChannels channels_;                         // write() only
-  RunRecorderOptions options_;
-  // Counters the caller reads while the recorder's thread writes; messages
-  // and write errors are channels_' as of the last frame written.
-  std::atomic<uint64_t> frames_{0}, image_errors_{0}, dropped_{0}, messages_{0}, write_errors_{0};
-  bool failure_logged_ = false;  // write() only
-  std::atomic<std::size_t> pending_{0};
-  std::unique_ptr<Worker> worker_;  // last: stops first
+  FrameWriter writer_;
 };
 
 }  // namespace actformer::recording

@@ -1,0 +1,74 @@
+#include "recording/run/frame_writer.h"
+
+#include <future>
+
+#include <spdlog/spdlog.h>
+
+namespace actformer::recording {
+namespace {
+
+std::vector<ChannelSink*> borrowed(const std::vector<std::shared_ptr<ChannelSink>>& sinks) {
+  std::vector<ChannelSink*> out;
+  for (const auto& sink : sinks) out.push_back(sink.get());
+  return out;
+}
+
+}  // namespace
+
+FrameWriter::FrameWriter(std::vector<std::shared_ptr<ChannelSink>> sinks, FrameWriterOptions options)
+    : sinks_(std::move(sinks)), channels_(borrowed(sinks_)), options_(options) {
+  if (options_.background) worker_ = std::make_unique<Worker>();
+}
+
+FrameWriter::~FrameWriter() { flush(); }
+
+RecordingCounters FrameWriter::counters() const { return {frames_, messages_, write_errors_ + image_errors_, dropped_}; }
+
+void FrameWriter::flush() {
+  if (!worker_) return;
+  std::promise<void> drained;
+  std::future<void> done = drained.get_future();
+  worker_->post([&drained] { drained.set_value(); });
+  done.wait();
+}
+
+void FrameWriter::submit(std::shared_ptr<const RecordedFrame> frame) {
+  if (!worker_) return write(*frame);
+  if (pending_.load() >= options_.max_pending) {
+    ++dropped_;
+    return;
+  }
+  ++pending_;
+  worker_->post([this, frame = std::move(frame)] {
+    write(*frame);
+    --pending_;
+  });
+}
+
+void FrameWriter::publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns) {
+  const Status published = channels_.publish(topic, message, stamp_ns);
+  if (!published.is_ok() && !failure_logged_) {
+    failure_logged_ = true;
+    spdlog::warn("recording: {}: {}", topic, published.message());
+  }
+}
+
+void FrameWriter::write(const RecordedFrame& frame) {
+  for (const RecordedItem& item : frame.items) {
+    if (item.message) {
+      publish(item.topic, *item.message, frame.stamp_ns);
+      continue;
+    }
+    auto image = jpeg_image(item.image, options_.images, item.image_frame, frame.stamp_ns);
+    if (image.is_ok()) {
+      publish(item.topic, *image, frame.stamp_ns);
+    } else {
+      ++image_errors_;
+    }
+  }
+  messages_ = channels_.counters().messages;
+  write_errors_ = channels_.counters().write_errors;
+  ++frames_;
+}
+
+}  // namespace actformer::recording

@@ -1,0 +1,83 @@
+#pragma once
+// The costly half of recording a frame, shared by the ego's RunRecorder and
+// a partner's AgentRecorder: a frame's messages, composed by the caller
+// (small copies; images shared, not copied), are JPEG-encoded where they
+// are images, serialized and written to every sink (MessageChannels), all
+// stamped with the frame's stamp.
+//
+// With `background`, submit() hands the frame to the writer's own thread
+// and returns at once, so the node's hot thread never waits for encoding or
+// I/O: at most max_pending frames wait there, and a frame beyond that is
+// dropped and counted (frames_dropped). flush() waits until every frame
+// handed over is written. Without it, submit() writes before it returns.
+// An image that cannot be encoded and a write a sink refuses are counted
+// (write_errors) and the first is logged; recording goes on.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <google/protobuf/message.h>
+#include <opencv2/core.hpp>
+
+#include "common/core/worker.h"
+#include "recording/channel_sink.h"
+#include "recording/run/camera_images.h"
+#include "recording/run/message_channels.h"
+
+namespace actformer::recording {
+
+// One message of a frame: a composed one, or an image still to encode as a
+// CompressedImage in frame image_frame.
+struct RecordedItem {
+  std::string topic;
+  std::shared_ptr<google::protobuf::Message> message;
+  cv::Mat image;
+  std::string image_frame;
+};
+
+struct RecordedFrame {
+  uint64_t stamp_ns = 0;
+  std::vector<RecordedItem> items;
+};
+
+struct RecordingCounters {
+  uint64_t frames = 0, messages = 0, write_errors = 0, frames_dropped = 0;
+};
+
+struct FrameWriterOptions {
+  ImageEncoding images;
+  bool background = false;
+  std::size_t max_pending = 4;
+};
+
+class FrameWriter {
+ public:
+  FrameWriter(std::vector<std::shared_ptr<ChannelSink>> sinks, FrameWriterOptions options);
+  ~FrameWriter();  // flushes
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+
+  void submit(std::shared_ptr<const RecordedFrame> frame);
+  // Returns once every frame handed over so far is written.
+  void flush();
+  RecordingCounters counters() const;
+
+ private:
+  void write(const RecordedFrame& frame);  // the writer's thread (or the caller's)
+  void publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns);
+
+  std::vector<std::shared_ptr<ChannelSink>> sinks_;  // owned here, borrowed by channels_
+  MessageChannels channels_;                         // write() only
+  FrameWriterOptions options_;
+  // Counters the caller reads while the writer's thread writes; messages
+  // and write errors are channels_' as of the last frame written.
+  std::atomic<uint64_t> frames_{0}, image_errors_{0}, dropped_{0}, messages_{0}, write_errors_{0};
+  bool failure_logged_ = false;  // write() only
+  std::atomic<std::size_t> pending_{0};
+  std::unique_ptr<Worker> worker_;  // last: stops first
+};
+
+}  // namespace actformer::recording

@@ -1,0 +1,137 @@
+// The AgentRecorder on a hand-made captured frame: its channels and frames
+// are the partner's own (frame_names.h), nothing of the ego's; every
+// message carries the tick's stamp; the images are downscaled JPEG that
+// OpenCV decodes; the poses are the captured ones; and a writer that
+// cannot keep up drops whole frames and counts them, never blocking the
+// caller.
+
+#include "recording/run/agent_recorder.h"
+
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <mutex>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/geometry/rigid_transform.h"
+#include "foxglove/CompressedImage.pb.h"
+#include "foxglove/FrameTransforms.pb.h"
+
+namespace actformer::recording {
+namespace {
+
+// Keeps what it is given, by topic; with `hold`, every write waits until released.
+class KeepingSink final : public ChannelSink {
+ public:
+  Result<uint16_t> add_channel(const Channel& channel) override {
+    std::lock_guard lock(mutex_);
+    topics.push_back(channel.topic);
+    schemas.push_back(channel.schema.name);
+    messages.emplace_back();
+    return static_cast<uint16_t>(topics.size() - 1);
+  }
+  Status write(uint16_t id, uint64_t log_time_ns, std::string_view payload) override {
+    std::unique_lock lock(mutex_);
+    released_.wait(lock, [this] { return !hold; });
+    messages.at(id).emplace_back(log_time_ns, std::string(payload));
+    return Status::ok();
+  }
+  void release() {
+    {
+      std::lock_guard lock(mutex_);
+      hold = false;
+    }
+    released_.notify_all();
+  }
+  int index_of(const std::string& topic) const {
+    for (std::size_t i = 0; i < topics.size(); ++i) {
+      if (topics[i] == topic) return static_cast<int>(i);
+    }
+    return -1;
+  }
+  bool hold = false;
+  std::vector<std::string> topics, schemas;
+  std::vector<std::vector<std::pair<uint64_t, std::string>>> messages;
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable released_;
+};
+
+vehicle::FrameFeatures captured_frame() {
+  vehicle::FrameFeatures frame;
+  frame.frame_id = 7;
+  frame.capture_stamp_ns = 123;  // the agent's own clock: not what the channels carry
+  frame.world_T_vehicle = geometry::make_transform({10.0, -4.0, 0.0}, 0.5);
+  for (const char* name : {"CAM_FRONT", "CAM_BACK"}) {
+    vehicle::CameraFeatures cam;
+    cam.name = name;
+    cam.camera.width = 640;
+    cam.camera.height = 480;
+    cam.camera.vehicle_T_camera = geometry::make_transform({1.5, 0.0, 1.6}, name[4] == 'F' ? 0.0 : 3.14159);
+    cam.image = cv::Mat(480, 640, CV_8UC3, cv::Scalar(20, 140, 220));
+    frame.cameras.push_back(cam);
+  }
+  return frame;
+}
+
+TEST(AgentRecorder, RecordsItsOwnCamerasAndPosesUnderItsOwnNamesAtTheTickStamp) {
+  auto sink = std::make_shared<KeepingSink>();
+  AgentRecorder recorder(3, {sink}, FrameWriterOptions{ImageEncoding{160, 80}});
+  const vehicle::FrameTick tick{7, 1'700'000'000'000'000'007ull, false, 0};
+  recorder.on_frame(tick, captured_frame());
+  recorder.flush();
+
+  EXPECT_EQ(sink->topics, (std::vector<std::string>{"/agent_3/tf", "/agent_3/camera/CAM_FRONT", "/agent_3/camera/CAM_BACK"}));
+  EXPECT_EQ(sink->schemas, (std::vector<std::string>{"foxglove.FrameTransforms", "foxglove.CompressedImage", "foxglove.CompressedImage"}));
+  for (const auto& channel : sink->messages) {
+    ASSERT_EQ(channel.size(), 1u);
+    EXPECT_EQ(channel[0].first, tick.stamp_ns);
+  }
+  foxglove::FrameTransforms tf;
+  ASSERT_TRUE(tf.ParseFromString(sink->messages[0][0].second));
+  ASSERT_EQ(tf.transforms_size(), 3);
+  EXPECT_EQ(tf.transforms(0).parent_frame_id(), "world");
+  EXPECT_EQ(tf.transforms(0).child_frame_id(), "agent_3_own");
+  EXPECT_DOUBLE_EQ(tf.transforms(0).translation().x(), 10.0);
+  EXPECT_DOUBLE_EQ(tf.transforms(0).translation().y(), -4.0);
+  EXPECT_NEAR(tf.transforms(0).rotation().z(), std::sin(0.25), 1e-12);
+  EXPECT_NEAR(tf.transforms(0).rotation().w(), std::cos(0.25), 1e-12);
+  EXPECT_EQ(tf.transforms(2).parent_frame_id(), "agent_3_own");
+  EXPECT_EQ(tf.transforms(2).child_frame_id(), "agent_3_own/CAM_BACK");
+  EXPECT_EQ(tf.transforms(0).timestamp().seconds(), 1'700'000'000);
+  EXPECT_EQ(tf.transforms(0).timestamp().nanos(), 7);
+
+  foxglove::CompressedImage image;
+  ASSERT_TRUE(image.ParseFromString(sink->messages[1][0].second));
+  EXPECT_EQ(image.frame_id(), "agent_3_own/CAM_FRONT");
+  EXPECT_EQ(image.format(), "jpeg");
+  const cv::Mat decoded = cv::imdecode(std::vector<uint8_t>(image.data().begin(), image.data().end()), cv::IMREAD_COLOR);
+  ASSERT_FALSE(decoded.empty());
+  EXPECT_EQ(decoded.cols, 160);
+  EXPECT_EQ(decoded.rows, 120);
+  EXPECT_NEAR(decoded.at<cv::Vec3b>(60, 80)[2], 220, 4);
+  EXPECT_EQ(recorder.counters().frames, 1u);
+  EXPECT_EQ(recorder.counters().messages, 3u);
+}
+
+TEST(AgentRecorder, AWriterThatCannotKeepUpDropsWholeFramesAndNeverBlocksTheCaller) {
+  auto sink = std::make_shared<KeepingSink>();
+  sink->hold = true;
+  AgentRecorder recorder(1, {sink}, FrameWriterOptions{ImageEncoding{}, /*background=*/false, /*max_pending=*/2});
+  const vehicle::FrameFeatures frame = captured_frame();
+  for (uint64_t f = 0; f < 10; ++f) recorder.on_frame({f, 1000 + f, false, 0}, frame);  // returns although nothing is written
+  EXPECT_EQ(recorder.counters().frames_dropped, 8u);
+  sink->release();
+  recorder.flush();
+  EXPECT_EQ(recorder.counters().frames, 2u);
+  const int front = sink->index_of("/agent_1/camera/CAM_FRONT");
+  ASSERT_GE(front, 0);
+  ASSERT_EQ(sink->messages[front].size(), 2u);
+  EXPECT_EQ(sink->messages[front][0].first, 1000u);
+  EXPECT_EQ(sink->messages[front][1].first, 1001u);
+}
+
+}  // namespace
+}  // namespace actformer::recording
