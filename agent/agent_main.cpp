@@ -2,7 +2,7 @@
 // WorldFeed and simulated sensors, or simulated cameras and an ONNX
 // backbone) feeds an AgentNode, which publishes AgentPose and answers
 // QueryRequests. The role is sim_harness/roles/agent_role.h; the flags,
-// agent_flags.h.
+// agent_flags.h and (--agent-mcap) recording/run/agent_recording.h.
 //
 //   actformer_agent --id 1 --scenario intersection
 
@@ -33,8 +33,10 @@ int main(int argc, char** argv) {
   sim::VehicleFlags vehicle_flags;
   replay::DatasetFlags dataset;
   pubsub::TransportOptions transport;
+  recording::AgentRecordingFlags recording;
   replay::add_vehicle_source_flags(app, vehicle_flags, dataset);
   agent::add_agent_flags(app, flags);
+  recording::add_agent_recording_flags(app, recording, /*with_format=*/true);
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
 
@@ -42,7 +44,7 @@ int main(int argc, char** argv) {
   if (!vehicle.is_ok()) return refuse(vehicle.status());
   auto dds = pubsub::open_dds_node(pubsub::agent_node_name(flags.options.agent_id), transport);
   if (!dds.is_ok()) return refuse(dds.status());
-  auto role = roles::AgentRole::create(flags, *dds, *vehicle, vehicle->sensors);
+  auto role = roles::AgentRole::create(flags, recording, *dds, *vehicle, vehicle->sensors);
   if (!role.is_ok()) return refuse(role.status());
   pubsub::install_stop_handlers();
   spdlog::info("{} up: scenario '{}', {} cameras", dds->name, vehicle->scenario.name(), vehicle->scenario.rig().camera_size());

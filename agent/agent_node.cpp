@@ -127,6 +127,7 @@ void AgentNode::perceive(const vehicle::FrameTick& tick) {
     Stopwatch publish;
     if (Status s = pose_writer_->write(pose_message(*frame)); !s.is_ok()) spdlog::warn("agent {}: {}", options_.agent_id, s.message());
     note_pose_publish(frame->frame_id, publish.elapsed());
+    if (options_.on_captured) options_.on_captured(tick, *frame);
     if (tick.last_frame) saw_last_frame_ = true;
   });
 }

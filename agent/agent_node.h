@@ -19,6 +19,9 @@
 // (options.clock_ns) when the request arrived and when the response was
 // written, so the ego can estimate this agent's clock.
 //
+// Each frame captured is also handed to options.on_captured, if set, after
+// its pose is written (a recorder of the partner's own cameras and poses).
+//
 // No stale traffic (docs/WIRE.md): a request is never answered past its
 // deadline (arrival + answer_within_ms): dropped when its turn comes late,
 // and an answer whose serving ended late is not written. Each ego's
@@ -64,6 +67,10 @@ struct AgentOptions {
   // one its capture stamps are on (vehicle::VehicleClock). Default: the
   // system clock.
   std::function<int64_t()> clock_ns;
+  // Called with each frame captured, on the perception thread once its pose
+  // is written (a recorder, recording/run/agent_recorder.h). It runs on the
+  // node's hot path: it must hand the work off, not do it. Null: none.
+  std::function<void(const vehicle::FrameTick&, const vehicle::FrameFeatures&)> on_captured;
 };
 
 // What one ego got from this agent: requests received, answered, dropped

@@ -80,8 +80,9 @@ actformer_layer(actformer_launcher OWNS sim_harness/launcher
   SOURCES launcher/launcher.cpp launcher/attached_run.cpp launcher/child_commands.cpp launcher/progress_watch.cpp
           launcher/child_set.cpp launcher/fault_schedule.cpp launcher/fault_runner.cpp launcher/fault_report.cpp
           launcher/run_summary.cpp launcher/sweep_report.cpp launcher/stage_breakdown.cpp launcher/run_folder.cpp
-          launcher/launch_plan.cpp launcher/plan_runner.cpp launcher/vehicle_roles.cpp launcher/summary_files.cpp
-  USES actformer_scenarios actformer_process actformer_pubsub_dds actformer_config actformer_codec actformer_replay EXTERNAL nlohmann_json CLI11)
+          launcher/launch_plan.cpp launcher/plan_runner.cpp launcher/vehicle_roles.cpp launcher/summary_files.cpp launcher/recording_merge.cpp
+  USES actformer_scenarios actformer_process actformer_pubsub_dds actformer_config actformer_codec actformer_replay actformer_mcap
+  EXTERNAL nlohmann_json CLI11)
 actformer_program(actformer_launch OWNS sim_harness/launcher/launcher_main.cpp
   SOURCES launcher/launcher_main.cpp
   USES actformer_launcher actformer_replay EXTERNAL CLI11)

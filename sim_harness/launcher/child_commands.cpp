@@ -19,6 +19,7 @@
 #include "common/core/whole_file.h"
 #include "common/pubsub/messages.h"
 #include "sim_harness/launcher/child_set.h"
+#include "sim_harness/launcher/recording_merge.h"
 #include "sim_harness/launcher/vehicle_roles.h"
 
 namespace actformer::launcher {
@@ -116,6 +117,14 @@ Command vehicle_command(const RunSpec& spec, const VehicleRole& v) {
     args.insert(args.end(), {"--egos", join_comma_list(askers_of(spec, v.id)), "--agent-stats",
                              spec.out_dir + "/" + pubsub::agent_node_name(v.id) + "_stats.json"});
     args.insert(args.end(), spec.agent_args.begin(), spec.agent_args.end());
+    if (spec.mcap) {
+      args.insert(args.end(), {"--agent-mcap", agent_mcap_path(spec.out_dir, v.id)});
+      // A vehicle process has the format flags once, its ego's; a partner alone is given the ego's.
+      if (!v.ego) {
+        const std::vector<std::string> format = recording_format_args(spec.ego_args);
+        args.insert(args.end(), format.begin(), format.end());
+      }
+    }
   }
   if (v.ego) {
     const auto index = static_cast<std::size_t>(std::find(spec.egos.begin(), spec.egos.end(), v.id) - spec.egos.begin());

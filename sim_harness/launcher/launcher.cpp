@@ -13,6 +13,7 @@
 #include "sim_harness/launcher/child_set.h"
 #include "sim_harness/launcher/fault_runner.h"
 #include "sim_harness/launcher/progress_watch.h"
+#include "sim_harness/launcher/recording_merge.h"
 #include "sim_harness/launcher/summary_files.h"
 #include "sim_harness/launcher/vehicle_roles.h"
 
@@ -107,6 +108,7 @@ Result<nlohmann::json> run(const RunSpec& given, const std::atomic<bool>& stop) 
   nlohmann::json extra = {{"wall_s", std::chrono::duration<double>(Clock::now() - t0).count()}, {"cpu_s", children.cpu_seconds()}};
   if (!spec.process_faults.empty()) extra["process_faults"] = faults.events();
   if (spec.transport.faults.any()) extra["transport_faults"] = spec.transport.faults.to_string();
+  if (spec.mcap) extra["recording"] = merge_run_recordings(spec);
   return write_run_summary(spec, extra);
 }
 

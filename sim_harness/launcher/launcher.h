@@ -52,7 +52,7 @@ struct RunSpec {
   // Non-empty: a watcher (participant name) the world also waits for before
   // frame 0, as the conductor of a compose scenario (see attached_run.h).
   std::string observer;
-  bool mcap = false;                    // the ego writes <out_dir>/run.mcap
+  bool mcap = false;                    // each ego writes its run.mcap, each partner <out_dir>/agent_K.mcap, merged at the end (recording_merge.h)
   std::optional<int> foxglove_ws_port;  // the ego serves its channels live here
   // Non-empty: the world and every vehicle replay this recorded scene
   // (--dataset DIR --format F ...) instead of --scenario.

@@ -10,7 +10,8 @@ namespace actformer::roles {
 
 AgentRole::~AgentRole() = default;
 
-Result<std::unique_ptr<AgentRole>> AgentRole::create(const agent::AgentFlags& flags, pubsub::DdsNode& dds, const sim::SimulatedVehicle& vehicle,
+Result<std::unique_ptr<AgentRole>> AgentRole::create(const agent::AgentFlags& flags, const recording::AgentRecordingFlags& recording,
+                                                     pubsub::DdsNode& dds, const sim::SimulatedVehicle& vehicle,
                                                      std::shared_ptr<vehicle::SensorSource> sensors) {
   std::unique_ptr<AgentRole> role(new AgentRole(flags, dds));
   agent::AgentOptions options = flags.options;
@@ -22,6 +23,15 @@ Result<std::unique_ptr<AgentRole>> AgentRole::create(const agent::AgentFlags& fl
   // One clock for the capture stamps and the clock exchange: a clock fault is the whole agent's.
   auto clock = std::make_shared<const vehicle::VehicleClock>(faults->clock());
   options.clock_ns = [clock] { return clock->now_ns(); };
+  if (recording.enabled()) {
+    auto opened = recording::AgentRecording::open(recording, options.agent_id);
+    if (!opened.is_ok()) return opened.status();
+    role->recording_ = std::move(opened).value();
+    sensors->keep_images(true);
+    options.on_captured = [r = role->recording_.get()](const vehicle::FrameTick& tick, const vehicle::FrameFeatures& frame) {
+      r->on_frame(tick, frame);
+    };
+  }
   auto node = agent::AgentNode::create(*dds.bus, options, agent::with_faults(std::move(sensors), *faults, options.agent_id, clock));
   if (!node.is_ok()) return node.status();
   role->node_ = std::move(node).value();
@@ -40,9 +50,13 @@ int AgentRole::serve() {
                                  {flags_.linger_s, flags_.no_world_exit_s, [feed] { return feed->accepted(); }, pubsub::stop_requested});
 }
 
-std::string AgentRole::finish() const {
+std::string AgentRole::finish() {
+  nlohmann::json stats = agent::agent_stats(*node_);
+  if (recording_) {
+    if (Status s = recording_->finish(); !s.is_ok()) spdlog::error("{}: recording: {}", dds_.name, s.message());
+    stats["recording"] = recording_->stats();
+  }
   if (!flags_.stats_path.empty()) {
-    const nlohmann::json stats = agent::agent_stats(*node_);
     if (Status s = write_whole_file(flags_.stats_path, stats.dump(2) + "\n"); !s.is_ok()) spdlog::error("{}: {}", dds_.name, s.message());
   }
   return agent::agent_summary(*node_, wiring_.feed->rejected(), dds_.bus->callback_exceptions());

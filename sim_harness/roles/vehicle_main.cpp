@@ -5,7 +5,9 @@
 // ego reads. On the wire it is two participants, agent_K and ego_K, exactly
 // as the separate processes are, so peers, identities and the world's
 // start gate see no difference. --traffic-json DIR/x.traffic.json writes
-// DIR/agent_K.traffic.json and DIR/ego_K.traffic.json.
+// DIR/agent_K.traffic.json and DIR/ego_K.traffic.json. --mcap records the
+// ego's channels, --agent-mcap the agent's own cameras and poses, with
+// the same --record-image-width and --record-jpeg-quality.
 //
 //   actformer_vehicle --id 2 --mode active --egos 0,1,3,4 --stats run/ego_2/ego_stats.json
 
@@ -47,12 +49,16 @@ int main(int argc, char** argv) {
   agent::AgentFlags agent_flags;
   sim::VehicleFlags vehicle_flags;
   replay::DatasetFlags dataset;
+  recording::AgentRecordingFlags agent_recording;
   pubsub::TransportOptions transport;
   replay::add_vehicle_source_flags(app, vehicle_flags, dataset, /*with_model=*/false);
   roles::add_ego_role_flags(app, ego_flags);
   agent::add_agent_flags(app, agent_flags, /*with_id=*/false);
+  recording::add_agent_recording_flags(app, agent_recording, /*with_format=*/false);  // the format flags are the ego's
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
+  agent_recording.chunk_kb = ego_flags.recording.chunk_kb;
+  agent_recording.images = ego_flags.recording.images;
 
   auto backbone = config::parse_backbone_kind(vehicle_flags.backbone);
   if (!backbone.is_ok()) return refuse(backbone.status());
@@ -69,7 +75,7 @@ int main(int argc, char** argv) {
   if (!ego_dds.is_ok()) return refuse(ego_dds.status());
   const std::string traffic_json = agent_dds->traffic_json;
   for (pubsub::DdsNode* node : {&*agent_dds, &*ego_dds}) put_traffic_beside(*node, traffic_json);
-  auto agent = roles::AgentRole::create(agent_flags, *agent_dds, *vehicle, shared);
+  auto agent = roles::AgentRole::create(agent_flags, agent_recording, *agent_dds, *vehicle, shared);
   if (!agent.is_ok()) return refuse(agent.status());
   auto ego = roles::EgoRole::create(ego_flags, *options, *ego_dds, *vehicle, shared);
   if (!ego.is_ok()) return refuse(ego.status());

@@ -3,11 +3,13 @@
 // @foxglove/ws-protocol's client):
 //   - a 3-car run's run.mcap: every channel, every frame, decodable with the
 //     schema the file carries, log times in order, and the detection cubes
-//     equal to records.pb's boxes; `actformer_records --mcap` of the same
+//     equal to records.pb's boxes; both partners' cameras and poses merged
+//     in, one image per camera per frame at the ego's frame stamps (and the
+//     partners' own files gone); `actformer_records --mcap` of the same
 //     records reads the same way;
 //   - a live 3-car run: a viewer subscribed to everything receives every channel;
 //   - a run whose ego is killed at frame 10 leaves a file read up to its
-//     last complete chunk.
+//     last complete chunk, and a partner's own file readable too.
 
 #include <gtest/gtest.h>
 
@@ -56,12 +58,16 @@ nlohmann::json expectations(const std::vector<config::FrameRecord>& records, boo
   nlohmann::json channels = {{"/ego_0/detections", {{"messages", n}}},
                              {"/ego_0/ground_truth", {{"messages", n}}},
                              {"/ego_0/stats", {{"messages", n}}}};
+  nlohmann::json expect = {{"detections", {{"topic", "/ego_0/detections"}, {"frames", frames}}}};
   if (with_grids) {
-    for (const char* topic : {"/tf", "/ego_0/fused_bev", "/ego_0/interest/agent_1", "/ego_0/interest/agent_2", "/ego_0/camera/CAM_FRONT"}) {
-      channels[topic] = {{"messages", n}};
-    }
+    const std::vector<std::string> per_frame = {"/tf", "/ego_0/camera/CAM_FRONT", "/agent_1/tf", "/agent_1/camera/CAM_FRONT", "/agent_2/tf",
+                                                "/agent_2/camera/CAM_FRONT"};
+    for (const std::string& topic : per_frame) channels[topic] = {{"messages", n}};
+    for (const char* topic : {"/ego_0/fused_bev", "/ego_0/interest/agent_1", "/ego_0/interest/agent_2"}) channels[topic] = {{"messages", n}};
+    expect["aligned"] = {{"reference", "/ego_0/stats"}, {"topics", per_frame}};
   }
-  return {{"channels", channels}, {"detections", {{"topic", "/ego_0/detections"}, {"frames", frames}}}};
+  expect["channels"] = channels;
+  return expect;
 }
 
 int check_mcap(const std::string& file, const nlohmann::json& expect, const std::string& log, bool streaming = false) {
@@ -84,6 +90,10 @@ TEST(RecordingRun, McapOfARunReadsInAnIndependentReader) {
   ASSERT_EQ(records->size(), static_cast<std::size_t>(kFrames));
 
   EXPECT_EQ(check_mcap(run + "/run.mcap", expectations(*records, true), out + ".check.log"), 0) << testing::tail(out + ".check.log", 30);
+  EXPECT_FALSE(std::filesystem::exists(run + "/agent_1.mcap")) << "merged partner files are removed";
+  const nlohmann::json summary = nlohmann::json::parse(testing::slurp(run + "/summary.json"), nullptr, false);
+  EXPECT_EQ(summary["recording"].value("errors", -1), 0) << summary["recording"].dump();
+  EXPECT_EQ(summary["recording"]["per_ego"]["ego_0"]["merged"], nlohmann::json({"agent_1", "agent_2"})) << summary["recording"].dump();
 
   const std::string converted = run + "/records.mcap";
   ASSERT_EQ(run_to_end({ACTFORMER_RECORDS, run + "/records.pb", "--mcap", converted}, out + ".convert.log"), 0)
@@ -117,6 +127,10 @@ TEST(RecordingRun, KilledEgoLeavesAFileReadUpToItsLastCompleteChunk) {
   EXPECT_TRUE(summary.value("truncated", false)) << summary.dump();
   // Frames 0..9 finished before the kill; at 64 kB a chunk, most are in complete chunks.
   EXPECT_GE(summary["channels"]["/ego_0/stats"].value("messages", 0), 3) << summary.dump();
+  // The run failed, so nothing was merged: each partner's own file is left, readable.
+  const std::string partner_log = out + ".check_agent.log";
+  EXPECT_EQ(check_mcap(out + "/3cars_active/agent_1.mcap", {{"min_messages", 10}}, partner_log, /*streaming=*/true), 0)
+      << testing::tail(partner_log, 30);
 }
 
 TEST(RecordingRun, LiveViewerReceivesEveryChannel) {

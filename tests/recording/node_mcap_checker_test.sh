@@ -4,7 +4,8 @@
 # passes indexed and streaming; a file whose writer was killed before close
 # fails indexed but reads streaming up to its last complete chunk; a byte
 # flipped inside a chunk, or a message that does not decode with its
-# schema, fails both ways.
+# schema, fails both ways; so do expectations the file does not meet
+# (a count, channels not at the same log times).
 #   node_mcap_checker_test.sh WRITE_SAMPLE_MCAP
 set -uo pipefail
 writer="$1"
@@ -29,4 +30,8 @@ expect 1 "flipped byte, streaming" -- node "$checker" "$dir/flipped.mcap" --stre
 expect 1 "undecodable message" -- node "$checker" "$dir/bad.mcap"
 echo "{\"channels\": {\"/clock/a\": {\"messages\": 101}}}" > "$dir/expect.json"
 expect 1 "wrong expectation" -- node "$checker" "$dir/good.mcap" --expect-json "$dir/expect.json"
+echo '{"aligned": {"reference": "/clock/a", "topics": ["/clock/a"]}}' > "$dir/aligned.json"
+expect 0 "aligned with itself" -- node "$checker" "$dir/good.mcap" --expect-json "$dir/aligned.json"
+echo '{"aligned": {"reference": "/clock/a", "topics": ["/clock/b"]}}' > "$dir/misaligned.json"
+expect 1 "channels at other log times" -- node "$checker" "$dir/good.mcap" --expect-json "$dir/misaligned.json"
 exit $((failures > 0))

@@ -15,7 +15,12 @@
 // --expect-json: {"channels": {topic: {"messages": n}}, "min_messages": n,
 // "detections": {"topic": t, "frames": [[{x, y, z, length, width, height,
 // yaw}, ...], ...]}}: the last compares the cubes of t's SceneUpdates,
-// message by message, with the boxes (within 1e-3).
+// message by message, with the boxes (within 1e-3); "aligned":
+// {"reference": r, "topics": [t, ...]}: each t has exactly one message at
+// each log time of r's messages and none at any other (one image per
+// camera per frame, stamped as the reference's frame).
+// Every foxglove.CompressedImage of format "jpeg" must hold a JPEG (its
+// data starts with the SOI marker and ends with EOI).
 //
 // Prints a JSON summary on stdout. Errors: any reader exception, a message
 // without a known channel or schema, a decode failure, log times going back
@@ -87,6 +92,7 @@ class Tally {
     this.errorCount = 0;
     this.decoders = new Map(); // schema id -> {type} or {error}
     this.lastTimeByChannel = new Map();
+    this.timesByTopic = {}; // topic -> every log time, in reading order
   }
 
   error(message) {
@@ -135,12 +141,23 @@ class Tally {
     const previous = this.lastTimeByChannel.get(channel.id);
     if (previous !== undefined && time < previous) this.error(`log time goes back on ${topic}: ${time} after ${previous}`);
     this.lastTimeByChannel.set(channel.id, time);
+    (this.timesByTopic[topic] ??= []).push(time);
     try {
       const decoded = this.decode(channel, schema, message.data);
+      if (schema?.name === "foxglove.CompressedImage") this.checkImage(topic, time, decoded);
       if (!(topic in this.samples)) this.samples[topic] = shorten(decoded);
       if (topic === this.keptTopic) this.kept.push(decoded);
     } catch (e) {
       this.error(`message ${message.sequence} on ${topic} at ${time} does not decode: ${e.message}`);
+    }
+  }
+
+  checkImage(topic, time, image) {
+    if (image.format !== "jpeg") return;
+    const data = image.data ?? new Uint8Array();
+    const n = data.length;
+    if (n < 4 || data[0] !== 0xff || data[1] !== 0xd8 || data[n - 2] !== 0xff || data[n - 1] !== 0xd9) {
+      this.error(`image on ${topic} at ${time} is no JPEG (${n} bytes)`);
     }
   }
 
@@ -301,6 +318,20 @@ function checkDetections({ topic, frames }, tally) {
   }
 }
 
+// Each topic: one message at each of the reference's log times, no other.
+function checkAligned({ reference, topics }, tally, summary) {
+  const want = tally.timesByTopic[reference] ?? [];
+  if (want.length === 0) tally.error(`expected: messages on ${reference}, the alignment reference`);
+  const key = (times) => [...times].sort((a, b) => (a < b ? -1 : a > b ? 1 : 0)).join(",");
+  summary.aligned = { reference, frames: want.length, topics: {} };
+  for (const topic of topics ?? []) {
+    const got = tally.timesByTopic[topic] ?? [];
+    const same = key(got) === key(want);
+    summary.aligned.topics[topic] = same;
+    if (!same) tally.error(`expected: ${topic} to have exactly one message at each of the ${want.length} log times of ${reference}; its ${got.length} are not that`);
+  }
+}
+
 function checkExpectations(expect, tally, summary) {
   for (const [topic, want] of Object.entries(expect.channels ?? {})) {
     const got = summary.channels[topic];
@@ -313,7 +344,8 @@ function checkExpectations(expect, tally, summary) {
     tally.error(`expected: at least ${expect.min_messages} messages, the file has ${summary.messages}`);
   }
   if (expect.detections !== undefined) checkDetections(expect.detections, tally);
-  const known = new Set(["channels", "min_messages", "detections"]);
+  if (expect.aligned !== undefined) checkAligned(expect.aligned, tally, summary);
+  const known = new Set(["channels", "min_messages", "detections", "aligned"]);
   for (const key of Object.keys(expect)) if (!known.has(key)) tally.error(`expected: unknown expectation "${key}"`);
 }
 
