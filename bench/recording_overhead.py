@@ -19,7 +19,10 @@ Per arm, the median over its runs of:
   MB             run.mcap's size
   sent/dropped   the live view's messages sent and dropped (ego_stats.json)
 
-  /usr/bin/python3 bench/recording_overhead.py build runs/recording --cars 5 --frames 20 --repeats 3
+  /usr/bin/python3 bench/recording_overhead.py build runs/recording --cars 5 --frames 20 --repeats 3 [--arms plain,mcap]
+
+run.mcap holds the ego's channels and, merged in when the run ends, every
+partner's own cameras and poses.
 """
 import argparse
 import json
@@ -90,18 +93,22 @@ def main():
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--domain", type=int, default=140)
     p.add_argument("--port", type=int, default=28700)
+    p.add_argument("--arms", default=",".join(ARMS), help="the arms to run, of " + ",".join(ARMS) + " (plain first)")
     a = p.parse_args()
+    arms = a.arms.split(",")
+    if arms[0] != "plain" or any(arm not in ARMS for arm in arms):
+        sys.exit("--arms: plain first, then any of " + ",".join(ARMS))
     results = []
     for i in range(a.repeats):
-        for arm in ARMS:
+        for arm in arms:
             results.append(one_run(a, arm, i))
             print("run %d %-8s period p50 %.1f ms" % (i, arm, results[-1]["period_p50"]), file=sys.stderr)
-    rows = {arm: [r for r in results if r["arm"] == arm] for arm in ARMS}
+    rows = {arm: [r for r in results if r["arm"] == arm] for arm in arms}
     med = lambda arm, key: statistics.median(r[key] for r in rows[arm])
     base = med("plain", "period_p50")
     lines = ["| arm | frame p50 ms | period p50 ms | vs plain | run.mcap MB | live sent | live dropped |",
              "| --- | --- | --- | --- | --- | --- | --- |"]
-    for arm in ARMS:
+    for arm in arms:
         lines.append("| %s | %.1f | %.1f | %.3f | %.1f | %d | %d |" % (arm, med(arm, "frame_p50"), med(arm, "period_p50"),
                                                                      med(arm, "period_p50") / base, med(arm, "mb"),
                                                                      med(arm, "sent"), med(arm, "dropped")))
