@@ -3,7 +3,10 @@
 --cars, side by side in one invocation (the arms alternate, --repeats times
 each):
   plain     no recording
-  mcap      --mcap (run.mcap with images)
+  mcap      --mcap (run.mcap with images: the ego's, and every partner's
+            own cameras and poses, merged in at the end)
+  ego_mcap  the ego alone records (--ego-arg=--mcap=...: no partner files,
+            no merge), as --mcap did before partners recorded themselves
   live      --foxglove-ws with a viewer subscribed to every channel
             (tools/node/check_foxglove_ws.mjs, reading all the time)
   stalled   --foxglove-ws with a viewer that subscribes, then stops reading
@@ -33,7 +36,7 @@ import sys
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-ARMS = ["plain", "mcap", "live", "stalled"]
+ARMS = ["plain", "mcap", "ego_mcap", "live", "stalled"]
 
 
 def records(build, run):
@@ -58,8 +61,11 @@ def one_run(a, arm, index):
     port = a.port + index * len(ARMS) + ARMS.index(arm)
     command = [os.path.join(a.build, "sim_harness", "actformer_launch"), "--cars", str(a.cars), "--frames", str(a.frames),
                "--modes", "active", "--domain", str(a.domain + index % 50), "--out", out]
+    ego_only = os.path.join(a.out, "%s_%d.run.mcap" % (arm, index))
     if arm == "mcap":
         command.append("--mcap")
+    if arm == "ego_mcap":
+        command.append("--ego-arg=--mcap=" + ego_only)
     if arm in ("live", "stalled"):
         command += ["--foxglove-ws", str(port)]
     os.makedirs(a.out, exist_ok=True)
@@ -78,7 +84,7 @@ def one_run(a, arm, index):
     periods = [(b - c) / 1e6 for c, b in zip(stamps, stamps[1:])]
     stats = json.load(open(os.path.join(run, "ego_stats.json")))
     live = stats.get("recording", {}).get("foxglove_ws", {})
-    mcap = os.path.join(run, "run.mcap")
+    mcap = ego_only if arm == "ego_mcap" else os.path.join(run, "run.mcap")
     return {"arm": arm, "frame_p50": statistics.median(r["latency"]["totalMs"] for r in recs),
             "period_p50": statistics.median(periods), "mb": os.path.getsize(mcap) / 1e6 if os.path.exists(mcap) else 0.0,
             "sent": live.get("sent", 0), "dropped": live.get("dropped", 0)}

@@ -9,7 +9,11 @@
 // and returns at once, so the node's hot thread never waits for encoding or
 // I/O: at most max_pending frames wait there, and a frame beyond that is
 // dropped and counted (frames_dropped). flush() waits until every frame
-// handed over is written. Without it, submit() writes before it returns.
+// handed over is written. The writer's thread runs background_nice steps
+// below the process's priority (Linux: a thread's own nice value), so on a
+// busy machine encoding takes the CPU the node's threads leave rather than
+// competing with them. Without `background`, submit() writes before it
+// returns.
 // An image that cannot be encoded and a write a sink refuses are counted
 // (write_errors) and the first is logged; recording goes on.
 
@@ -51,6 +55,7 @@ struct FrameWriterOptions {
   ImageEncoding images;
   bool background = false;
   std::size_t max_pending = 4;
+  int background_nice = 5;  // 0: the process's priority
 };
 
 class FrameWriter {
