@@ -119,7 +119,7 @@ TEST(McapMerge, ABadInputIsAnErrorNamingItAndLeavesEveryFileAsItWas) {
   ASSERT_FALSE(merged.is_ok());
   EXPECT_EQ(merged.status().code(), ErrorCode::kInvalidArgument);
   EXPECT_NE(merged.status().message().find(agent), std::string::npos) << merged.status().message();
-  EXPECT_NE(merged.status().message().find("CRC-32"), std::string::npos) << merged.status().message();
+  EXPECT_NE(merged.status().message().find("a chunk whose CRC-32 does not match"), std::string::npos) << merged.status().message();
   EXPECT_EQ(file_bytes(ego), ego_before);
   EXPECT_FALSE(std::filesystem::exists(ego + ".part"));
 }
@@ -160,6 +160,20 @@ TEST(McapReader, NamesWhatIsWrongWithAFileAtTheBoundary) {
   ASSERT_FALSE(next.is_ok());
   EXPECT_NE(next.status().message().find("runs past the chunk's end"), std::string::npos) << next.status().message();
   EXPECT_NE(next.status().message().find("at byte " + std::to_string(first_record)), std::string::npos) << next.status().message();
+
+  // A byte flipped outside every chunk (in the message index after it): the Data End's CRC catches it.
+  bytes = file_bytes(good);
+  bytes[chunk + section.chunks[0].size + 9 + 2 + 4 + 2] ^= 0x01;  // a log time in the Message Index
+  const std::string flipped = temp_path("flipped");
+  std::ofstream(flipped, std::ios::binary) << bytes;
+  auto whole = McapReader::open(flipped);
+  ASSERT_TRUE(whole.is_ok()) << whole.status().to_string();
+  Result<std::optional<McapMessage>> last = std::optional<McapMessage>{};
+  do {
+    last = (*whole)->next();
+  } while (last.is_ok() && *last);
+  ASSERT_FALSE(last.is_ok());
+  EXPECT_NE(last.status().message().find("the data section's CRC-32 does not match its Data End"), std::string::npos) << last.status().message();
 }
 
 TEST(McapReader, ReadsEveryMessageWithItsChannelInFileOrder) {
