@@ -3,7 +3,10 @@
 --cars, side by side in one invocation (the arms alternate, --repeats times
 each):
   plain     no recording
-  mcap      --mcap (run.mcap with images)
+  mcap      --mcap (run.mcap with images: the ego's, and every partner's
+            own cameras and poses, merged in at the end)
+  ego_mcap  the ego alone records (--ego-arg=--mcap=...: no partner files,
+            no merge), as --mcap did before partners recorded themselves
   live      --foxglove-ws with a viewer subscribed to every channel
             (tools/node/check_foxglove_ws.mjs, reading all the time)
   stalled   --foxglove-ws with a viewer that subscribes, then stops reading
@@ -19,7 +22,10 @@ Per arm, the median over its runs of:
   MB             run.mcap's size
   sent/dropped   the live view's messages sent and dropped (ego_stats.json)
 
-  /usr/bin/python3 bench/recording_overhead.py build runs/recording --cars 5 --frames 20 --repeats 3
+  /usr/bin/python3 bench/recording_overhead.py build runs/recording --cars 5 --frames 20 --repeats 3 [--arms plain,mcap]
+
+run.mcap holds the ego's channels and, merged in when the run ends, every
+partner's own cameras and poses.
 """
 import argparse
 import json
@@ -30,7 +36,7 @@ import sys
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-ARMS = ["plain", "mcap", "live", "stalled"]
+ARMS = ["plain", "mcap", "ego_mcap", "live", "stalled"]
 
 
 def records(build, run):
@@ -55,8 +61,11 @@ def one_run(a, arm, index):
     port = a.port + index * len(ARMS) + ARMS.index(arm)
     command = [os.path.join(a.build, "sim_harness", "actformer_launch"), "--cars", str(a.cars), "--frames", str(a.frames),
                "--modes", "active", "--domain", str(a.domain + index % 50), "--out", out]
+    ego_only = os.path.join(a.out, "%s_%d.run.mcap" % (arm, index))
     if arm == "mcap":
         command.append("--mcap")
+    if arm == "ego_mcap":
+        command.append("--ego-arg=--mcap=" + ego_only)
     if arm in ("live", "stalled"):
         command += ["--foxglove-ws", str(port)]
     os.makedirs(a.out, exist_ok=True)
@@ -75,7 +84,7 @@ def one_run(a, arm, index):
     periods = [(b - c) / 1e6 for c, b in zip(stamps, stamps[1:])]
     stats = json.load(open(os.path.join(run, "ego_stats.json")))
     live = stats.get("recording", {}).get("foxglove_ws", {})
-    mcap = os.path.join(run, "run.mcap")
+    mcap = ego_only if arm == "ego_mcap" else os.path.join(run, "run.mcap")
     return {"arm": arm, "frame_p50": statistics.median(r["latency"]["totalMs"] for r in recs),
             "period_p50": statistics.median(periods), "mb": os.path.getsize(mcap) / 1e6 if os.path.exists(mcap) else 0.0,
             "sent": live.get("sent", 0), "dropped": live.get("dropped", 0)}
@@ -90,18 +99,22 @@ def main():
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--domain", type=int, default=140)
     p.add_argument("--port", type=int, default=28700)
+    p.add_argument("--arms", default=",".join(ARMS), help="the arms to run, of " + ",".join(ARMS) + " (plain first)")
     a = p.parse_args()
+    arms = a.arms.split(",")
+    if arms[0] != "plain" or any(arm not in ARMS for arm in arms):
+        sys.exit("--arms: plain first, then any of " + ",".join(ARMS))
     results = []
     for i in range(a.repeats):
-        for arm in ARMS:
+        for arm in arms:
             results.append(one_run(a, arm, i))
             print("run %d %-8s period p50 %.1f ms" % (i, arm, results[-1]["period_p50"]), file=sys.stderr)
-    rows = {arm: [r for r in results if r["arm"] == arm] for arm in ARMS}
+    rows = {arm: [r for r in results if r["arm"] == arm] for arm in arms}
     med = lambda arm, key: statistics.median(r[key] for r in rows[arm])
     base = med("plain", "period_p50")
     lines = ["| arm | frame p50 ms | period p50 ms | vs plain | run.mcap MB | live sent | live dropped |",
              "| --- | --- | --- | --- | --- | --- | --- |"]
-    for arm in ARMS:
+    for arm in arms:
         lines.append("| %s | %.1f | %.1f | %.3f | %.1f | %d | %d |" % (arm, med(arm, "frame_p50"), med(arm, "period_p50"),
                                                                      med(arm, "period_p50") / base, med(arm, "mb"),
                                                                      med(arm, "sent"), med(arm, "dropped")))
