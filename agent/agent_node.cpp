@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "agent/response_parts.h"
 #include "common/core/guarded.h"
 #include "common/protocol/messages_io.h"
 #include "common/vehicle/vehicle_clock.h"
@@ -67,7 +68,10 @@ void AgentNode::on_request(const msg::QueryRequest& request) {
   const int64_t received_stamp_ns = options_.clock_ns();  // t1
   {
     std::lock_guard lock(serving_mutex_);
-    if (EgoServing* ego = serving_of(request.ego_id())) ++ego->requests;
+    if (EgoServing* ego = serving_of(request.ego_id())) {
+      ++ego->requests;
+      ego->repeats += request.attempt() > 0 ? 1 : 0;
+    }
   }
   if (!serving_thread_.joinable()) {
     return serve(request, received, received_stamp_ns, RequestQueue::deadline_of(request, RequestQueue::Clock::now()));
@@ -143,17 +147,26 @@ void AgentNode::serve(const msg::QueryRequest& request, Stopwatch since_received
       }
       return;
     }
-    msg::FeatureResponse response = server_.serve(request, ring_);
+    msg::FeatureResponse response = server_.serve(request, ring_);  // a re-ask too: from the ring, nothing captured again
     response.timing(timing_of(request.frame_id(), queue_ms, since_received.elapsed()));
-    if (RequestQueue::Clock::now() > deadline) return note_expired(request);  // its ego has given up
-    pubsub::Publisher<msg::FeatureResponse>* writer = response_writer(request.ego_id(), request.answer_within_ms());
-    if (writer == nullptr) return;
     response.request_sent_stamp_ns(request.sent_stamp_ns());
     response.request_received_stamp_ns(received_stamp_ns);
-    response.sent_stamp_ns(options_.clock_ns());  // t2: as late as the write allows
-    if (Status s = writer->write(response); !s.is_ok()) spdlog::warn("agent {}: {}", options_.agent_id, s.message());
+    pubsub::Publisher<msg::FeatureResponse>* writer = response_writer(request.ego_id(), request.answer_within_ms());
+    if (writer == nullptr) return;
+    uint64_t written = 0;
+    for (msg::FeatureResponse& part : split_into_parts(std::move(response))) {  // in ascending part order (response_parts.h)
+      if (RequestQueue::Clock::now() > deadline) break;  // its ego has given up: the rest is not written
+      part.sent_stamp_ns(options_.clock_ns());  // t2: as late as the write allows
+      if (Status s = writer->write(part); !s.is_ok()) spdlog::warn("agent {}: {}", options_.agent_id, s.message());
+      ++written;
+    }
+    if (written == 0) return note_expired(request);
     std::lock_guard lock(serving_mutex_);
-    if (EgoServing* ego = serving_of(request.ego_id())) ++ego->served;
+    if (EgoServing* ego = serving_of(request.ego_id())) {
+      ++ego->served;
+      ego->parts_written += written;
+      ego->repeats_served += request.attempt() > 0 ? 1 : 0;
+    }
   });
 }
 

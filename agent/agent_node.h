@@ -19,9 +19,14 @@
 // (options.clock_ns) when the request arrived and when the response was
 // written, so the ego can estimate this agent's clock.
 //
+// An answer is written as one FeatureResponse per camera, in ascending part
+// order (response_parts.h, docs/WIRE.md "Recovery within the frame"); a
+// re-ask (attempt > 0) is served from the frame ring like the first ask.
+//
 // No stale traffic (docs/WIRE.md): a request is never answered past its
 // deadline (arrival + answer_within_ms): dropped when its turn comes late,
-// and an answer whose serving ended late is not written. Each ego's
+// and the parts of an answer not yet written when the deadline passes are
+// not written (none written: counted as expired_unsent). Each ego's
 // response writer has that deadline as its Lifespan, so an answer still
 // queued or unacknowledged when the ego has given up is dropped by the
 // writer.
@@ -70,9 +75,13 @@ struct AgentOptions {
 // (past their deadline when their turn came, or pushed out of a full
 // queue), served but not written because serving ended past the deadline
 // (expired_unsent), and how long they waited in the queue before serving
-// started.
+// started. An answer is written in parts, one per camera (response_parts.h):
+// parts_written counts them. repeats: re-asks received (attempt > 0),
+// repeats_served: those answered, from the frame ring without capturing
+// again.
 struct EgoServing {
   uint64_t requests = 0, served = 0, dropped_late = 0, dropped_full = 0, expired_unsent = 0;
+  uint64_t parts_written = 0, repeats = 0, repeats_served = 0;
   double wait_ms_total = 0, wait_ms_max = 0;
 };
 

@@ -130,7 +130,7 @@ msg::FeatureResponse RequestServer::serve(const msg::QueryRequest& request, cons
   response.frame_id(request.frame_id());
   response.status(msg::RESPONSE_OK);
   std::vector<msg::CameraFeatures> cameras;
-  if (request.whole_maps()) {
+  if (request.whole_maps() && request.cameras().empty()) {
     for (const CameraFeatures& cam : frame->cameras) cameras.push_back(whole_map(cam, request.codec()));
     response.cameras(std::move(cameras));
     ++counts_[msg::RESPONSE_OK];
@@ -145,6 +145,10 @@ msg::FeatureResponse RequestServer::serve(const msg::QueryRequest& request, cons
     }
     if (!seen.insert(mask.camera_id()).second) {
       return error(request, msg::RESPONSE_BAD_REQUEST, "camera " + std::to_string(mask.camera_id()) + " requested twice");
+    }
+    if (request.whole_maps()) {  // a re-ask for some cameras' whole maps: their masks are ignored
+      cameras.push_back(whole_map(*cam, request.codec()));
+      continue;
     }
     auto cells = codec::decode_mask(mask.encoding(), mask.data(), static_cast<uint32_t>(grid.num_cells()));
     if (!cells.is_ok()) {

@@ -5,8 +5,13 @@
 // bilinear-sample the valid points, quantize, and reply. Per camera it sends
 // the support pixels instead of per-point samples when those are fewer.
 //
-// Every request gets a response. A bad one gets an error status and a
-// reason instead of features, and is counted by status.
+// Every request gets a response, with the cameras in the request's order
+// (whole maps: every camera of the frame in its order, or only the listed
+// ones, masks ignored, when the request lists cameras: a re-ask). A bad one
+// gets an error status and a reason instead of features, and is counted by
+// status. A re-ask (attempt > 0) is served like any request, from the ring:
+// nothing is captured again. The agent node cuts the answer into one part
+// per camera for the wire (response_parts.h).
 
 #include <array>
 #include <atomic>

@@ -71,7 +71,7 @@ PartnerClocks::Partner* PartnerClocks::partner(uint32_t agent) {
 void PartnerClocks::sent(uint32_t agent, uint64_t request_id, int64_t t0) {
   Partner* p = partner(agent);
   if (p == nullptr) return;
-  p->requests.emplace_back(request_id, t0);
+  p->requests.push_back({request_id, t0, false});
   while (p->requests.size() > kRemembered) p->requests.pop_front();
 }
 
@@ -82,18 +82,19 @@ void PartnerClocks::answered(uint32_t agent, uint64_t request_id, int64_t echoed
     return;
   }
   Partner& p = it->second;
-  const auto request = std::find_if(p.requests.begin(), p.requests.end(), [&](const auto& r) { return r.first == request_id; });
-  if (request == p.requests.end() || (echoed_t0 != 0 && echoed_t0 != request->second)) {
+  const auto request = std::find_if(p.requests.begin(), p.requests.end(), [&](const Request& r) { return r.id == request_id; });
+  if (request == p.requests.end() || (echoed_t0 != 0 && echoed_t0 != request->t0)) {
     ++counters_.unknown_request;
     return;
   }
-  switch (p.clock.add({request->second, t1, t2, t3})) {
+  if (request->answered) return;  // a further part of the answer, or a duplicate: no second exchange
+  request->answered = true;
+  switch (p.clock.add({request->t0, t1, t2, t3})) {
     case ExchangeVerdict::kUsed: ++counters_.used; break;
     case ExchangeVerdict::kUnstamped: ++counters_.unstamped; break;
     case ExchangeVerdict::kOutOfRange: ++counters_.out_of_range; break;
     case ExchangeVerdict::kNotCausal: ++counters_.not_causal; break;
   }
-  p.requests.erase(request);  // a duplicate answer is no second exchange
 }
 
 void PartnerClocks::forget(uint32_t agent) {

@@ -28,7 +28,9 @@
 // the request (sent()), the last kRemembered per agent: a response to a
 // request it does not remember (of an earlier run of the ego, replayed from
 // a transient-local history), or whose echoed t0 is neither 0 nor the one
-// noted, is ignored and counted. Memory is bounded: kWindow exchanges and
+// noted, is ignored and counted. An answer comes in parts (one per camera):
+// the first to arrive is the exchange, the others (and duplicates) are
+// ignored uncounted. Memory is bounded: kWindow exchanges and
 // kRemembered requests per agent. Not thread-safe: the ego node calls it
 // from its one thread.
 
@@ -91,9 +93,14 @@ class PartnerClocks {
   const ClockCounters& counters() const { return counters_; }
 
  private:
+  struct Request {
+    uint64_t id;
+    int64_t t0;
+    bool answered;  // its first part arrived: the exchange was taken
+  };
   struct Partner {
     ClockEstimator clock;
-    std::deque<std::pair<uint64_t, int64_t>> requests;  // (request id, t0), oldest first
+    std::deque<Request> requests;  // oldest first
   };
   Partner* partner(uint32_t agent);  // null past max_agents (counted)
   std::size_t max_agents_;

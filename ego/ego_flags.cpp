@@ -93,6 +93,9 @@ void add_ego_flags(CLI::App& app, EgoFlags& flags) {
                  "until a partner's clock is estimated, widen its age gate by this much (0: gate the raw stamps)")
       ->check(CLI::Range(0.0, 86'400'000.0));
   app.add_option("--frame-deadline-ms", o.frame_deadline_ms, "wait this long for responses after the requests");
+  app.add_option("--max-reasks", o.reask.max_reasks,
+                 "ask a partner again, within the frame, for cameras whose parts are missing, at most this often (0: never)")
+      ->check(CLI::Range(0, 16));
 }
 
 Result<EgoOptions> resolve_ego_options(const EgoFlags& flags, config::BackboneKind own_backbone) {

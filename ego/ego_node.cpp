@@ -12,7 +12,6 @@
 #include "common/vehicle/vehicle_clock.h"
 #include "ego/detection_head.h"
 #include "ego/frame_outputs.h"
-#include "ego/response_decoder.h"
 
 namespace actformer::ego {
 
@@ -33,6 +32,7 @@ EgoNode::EgoNode(pubsub::Bus& bus, EgoOptions options, SelectorChoice selector, 
       sensors_(std::move(sensors)),
       poses_(options_.pose_window_frames),
       budget_(options_.budget, options_.frame_deadline_ms),
+      reask_(options_.reask, options_.frame_deadline_ms),
       age_gate_(options_.max_partner_age_ms, options_.max_clock_offset_ms) {
   if (!options_.now_ns) options_.now_ns = steady_now;
   if (!options_.clock_ns) options_.clock_ns = vehicle::system_clock_ns;
@@ -210,8 +210,12 @@ void EgoNode::advance() {
     select_and_request();
   }
   bool all_done = true;
-  for (const auto& [agent, pending] : f.pending) all_done &= f.outcome.count(agent) > 0;
-  if (all_done || ms_between(f.requests_ns, now()) >= options_.frame_deadline_ms) finish();
+  for (auto& [agent, pending] : f.pending) {
+    if (f.outcome.count(agent)) continue;
+    all_done = false;
+    maybe_reask(agent, f);
+  }
+  if (all_done || now() >= answers_deadline_ns(f)) finish();
 }
 
 std::unique_ptr<Selector> EgoNode::make_selector(FrameState& f) const {
@@ -294,6 +298,23 @@ void EgoNode::send_request(uint32_t agent, FrameState& f) {
     f.outcome[agent] = {config::OUTCOME_NOT_ASKED};
     return;
   }
+  if (pending.whole_maps) {
+    for (const msg::CameraInfo& info : f.poses.at(agent).cameras()) pending.answer.wanted.insert(info.camera_id());
+  } else {
+    for (const auto& [camera, kept] : cells) pending.answer.wanted.insert(camera);
+  }
+  const bool whole_maps = pending.whole_maps;
+  f.pending[agent] = std::move(pending);
+  write_ask(agent, f, whole_maps ? decltype(cells){} : cells, 0, options_.frame_deadline_ms);
+}
+
+int64_t EgoNode::answers_deadline_ns(const FrameState& f) const {
+  return f.requests_ns + static_cast<int64_t>(options_.frame_deadline_ms * 1e6);
+}
+
+void EgoNode::write_ask(uint32_t agent, FrameState& f, const std::map<uint32_t, std::vector<uint32_t>>& cells, uint32_t attempt,
+                        double answer_within_ms) {
+  PendingRequest& pending = f.pending.at(agent);
   protocol::RequestHeader h;
   h.ego_id = options_.ego_id;
   h.target_agent_id = agent;
@@ -302,67 +323,36 @@ void EgoNode::send_request(uint32_t agent, FrameState& f) {
   h.world_T_ego = f.world_T_ego;
   h.codec = options_.codec;
   h.whole_maps = pending.whole_maps;
-  h.answer_within_ms = static_cast<uint32_t>(std::max(0.0, std::min(options_.frame_deadline_ms, 3.6e6)));
-  pending.request_id = h.request_id;
-  msg::QueryRequest request = protocol::make_query_request(h, options_.grid, pending.whole_maps ? decltype(cells){} : cells);
-  pending.sent_ns = now();
-  f.pending[agent] = std::move(pending);
+  h.answer_within_ms = static_cast<uint32_t>(std::ceil(std::clamp(answer_within_ms, 0.0, 3.6e6)));
+  h.attempt = attempt;
+  msg::QueryRequest request = protocol::make_query_request(h, options_.grid, cells);
+  Ask ask;
+  ask.request_id = h.request_id;
+  ask.attempt = attempt;
+  if (cells.empty()) {  // whole maps of every camera: the parts follow the pose's camera order
+    for (const msg::CameraInfo& info : f.poses.at(agent).cameras()) ask.cameras.push_back(info.camera_id());
+  } else {
+    for (const auto& [camera, kept] : cells) ask.cameras.push_back(camera);  // ascending, as the request's masks
+  }
+  ask.sent_ns = now();
+  pending.answer.asks.push_back(std::move(ask));
   request.sent_stamp_ns(options_.clock_ns());  // t0: as late as the write allows
   clocks_.sent(agent, request.request_id(), request.sent_stamp_ns());
-  if (Status s = request_writer(agent)->write(request); !s.is_ok()) f.outcome[agent] = {config::OUTCOME_SEND_FAILED};
+  if (Status s = request_writer(agent)->write(request); !s.is_ok()) {
+    if (attempt == 0) f.outcome[agent] = {config::OUTCOME_SEND_FAILED};
+    else pending.answer.reasks_stopped = true;
+    spdlog::warn("ego: request {} (attempt {}) to agent {}: {}", h.request_id, attempt, agent, s.message());
+  }
 }
 
 void EgoNode::on_response(const msg::FeatureResponse& response, int64_t arrived_ns) {
   guard("response", [&] { accept_response(response, arrived_ns); });
 }
 
-void EgoNode::accept_response(const msg::FeatureResponse& response, int64_t arrived_ns) {
-  // Any answer to a request of this run is a clock exchange, late ones too.
-  clocks_.answered(response.agent_id(), response.request_id(), response.request_sent_stamp_ns(), response.request_received_stamp_ns(),
-                   response.sent_stamp_ns(), arrived_ns);
-  if (!frame_ || frame_->stage != FrameState::Stage::kWaitResponses) {
-    ++counters_.stray_responses;
-    return;
-  }
-  FrameState& f = *frame_;
-  const uint32_t agent = response.agent_id();
-  const auto pending = f.pending.find(agent);
-  if (pending == f.pending.end() || pending->second.request_id != response.request_id() || f.outcome.count(agent)) {
-    ++counters_.stray_responses;
-    return;
-  }
-  const int64_t received = now();
-  f.latency_ms[agent] = ms_between(pending->second.sent_ns, received);
-  if (plausible_timing(response.timing())) f.agent_timing[agent] = response.timing();
-  else ++counters_.bad_agent_timing;
-  if (response.status() != msg::RESPONSE_OK) {
-    f.outcome[agent] = {config::OUTCOME_ERROR, protocol::response_status_name(response.status())};
-  } else if (auto samples = decode_response(response, f, pending->second, f.poses.at(agent), options_.grid, *model_of(f.poses.at(agent)),
-                                            options_.ego_id);
-             !samples.is_ok()) {
-    const std::string& why = samples.status().message();  // "reason" or "reason: detail"
-    f.outcome[agent] = {config::OUTCOME_REJECTED, why.substr(0, why.find(':'))};
-    spdlog::warn("ego: response {} of agent {} for frame {} (response says frame {}) rejected: {}", response.request_id(), agent,
-                 f.tick.frame_id, response.frame_id(), samples.status().message());
-  } else {
-    for (CameraSamples& s : *samples) f.samples.push_back(std::move(s));
-    f.outcome[agent] = {config::OUTCOME_OK};
-    const auto timing = f.agent_timing.find(agent);
-    const double agent_ms = timing == f.agent_timing.end() ? 0.0 : timing->second.queue_ms() + timing->second.serve_ms();
-    budget_.on_response(agent, response_feature_bytes(response), f.latency_ms[agent] - agent_ms);
-  }
-  f.decode_ms[agent] = ms_between(received, now());
-  advance();
-}
-
 void EgoNode::finish() {
   FrameState& f = *frame_;
   if (f.stage == FrameState::Stage::kWaitPoses) select_and_request();
-  for (const auto& [agent, pending] : f.pending) {
-    if (f.outcome.count(agent)) continue;
-    f.outcome[agent] = {config::OUTCOME_TIMEOUT};
-    budget_.on_timeout(agent);
-  }
+  settle_answers(f);
   f.clocks = clocks_.estimates();
   const int64_t t_fuse = now();
   PsaFusion fusion(options_.grid, options_.fusion);

@@ -33,6 +33,16 @@
 // AgeGate::kForgetAfterRefused frames in a row is dropped (its clock may
 // have stepped), so the next frame measures it again (age_gate.h).
 //
+// Recovery within the frame (docs/WIRE.md): a partner answers in parts, one
+// per camera, each checked on its own (partner_answer.h). When some
+// cameras' parts are missing (lost to a failed crc, or late), the ego asks
+// the partner again for just those cameras, with the next attempt number
+// and a new request id, while the frame deadline leaves room for an answer,
+// at most ReaskOptions::max_reasks times (reask_policy.h). A part for a
+// camera already held is ignored and counted. At the deadline a partner
+// with some cameras is "partial": the cameras that arrived are fused.
+// A partner one of whose parts failed the ego's checks is rejected whole.
+//
 // No stale traffic: each request writer's Lifespan is the frame deadline,
 // so a request still queued or unacknowledged when the ego has given up on
 // its frame is dropped by the writer (docs/WIRE.md).
@@ -64,6 +74,7 @@
 #include "ego/frame_state.h"
 #include "ego/mode.h"
 #include "ego/pose_table.h"
+#include "ego/reask_policy.h"
 #include "ego/selector_choice.h"
 
 namespace actformer::ego {
@@ -91,6 +102,7 @@ struct EgoOptions {
   double max_clock_offset_ms = 5000;      // without a clock estimate, the age gate's bound is widened by this much
   int absent_after_frames = 3;           // consecutive frames without a pose that make a partner absent
   double absent_wait_fraction = 0.1;     // of pose_deadline_ms, how long to wait for an absent partner's pose
+  ReaskOptions reask;                    // asking again for missing cameras within the frame (reask_policy.h)
   std::vector<std::shared_ptr<FrameObserver>> observers;  // run in order on every finished frame
   std::function<int64_t()> now_ns;  // default: steady clock
   // The ego's clock (ns since the Unix epoch) for the clock exchange: the
@@ -98,6 +110,14 @@ struct EgoOptions {
   std::function<int64_t()> clock_ns;
   // Runs a bus event on the node's thread; default: inline (tests).
   std::function<void(std::function<void()>)> dispatch;
+};
+
+// Recovery within the frame, over all partners and frames: re-asks sent,
+// parts taken that answered a re-ask, parts ignored because their camera
+// was held, re-asks that were due but that the deadline left no room for
+// (or past max_reasks), and partners settled partial.
+struct RecoveryCounters {
+  uint64_t reasks = 0, parts_recovered = 0, duplicate_parts = 0, reasks_too_late = 0, reasks_exhausted = 0, partial_partners = 0;
 };
 
 // Why a partner contributed nothing (or something) to a frame.
@@ -110,8 +130,10 @@ struct EgoCounters {
   std::map<std::string, uint64_t> frame_outcomes;
   // Per pose refused, by config::PoseRejection name.
   std::map<std::string, uint64_t> pose_rejections;
-  uint64_t stray_responses = 0;  // unknown request id or late
-  // Responses whose AgentTiming was not finite times in [0, 1e6] ms: their
+  uint64_t stray_responses = 0;  // parts of an unknown request id or late (after their frame)
+  uint64_t parts_after_refusal = 0;  // parts of a partner already rejected or refused (error) in the frame: ignored
+  RecoveryCounters recovery;
+  // Parts whose AgentTiming was not finite times in [0, 1e6] ms: their
   // features are used, the times are left out of the record.
   uint64_t bad_agent_timing = 0;
   // Poses and responses whose writer is not the agent they name (the bus's
@@ -156,7 +178,19 @@ class EgoNode {
   std::unique_ptr<Selector> make_selector(FrameState& f) const;
   void apply_budgets(FrameState& f);
   void send_request(uint32_t agent, FrameState& f);
+  // The frame's deadline for answers: requests written + frame_deadline_ms.
+  int64_t answers_deadline_ns(const FrameState& f) const;
+  // Writes one ask to `agent` (attempt 0: the first) for the cameras of
+  // `cells` (whole maps: none, every camera; a re-ask: the missing ones).
+  void write_ask(uint32_t agent, FrameState& f, const std::map<uint32_t, std::vector<uint32_t>>& cells, uint32_t attempt,
+                 double answer_within_ms);
+  // Asks `agent` again for its missing cameras if the policy says so (ego_answers.cpp).
+  void maybe_reask(uint32_t agent, FrameState& f);
   void accept_response(const msg::FeatureResponse& response, int64_t arrived_ns);
+  // A part of `agent` failed the checks: the partner is rejected, nothing of it fused.
+  void reject_partner(uint32_t agent, FrameState& f, const msg::FeatureResponse& part, const Status& why);
+  // At finish: the outcome of each partner still open, and its held parts into f.samples.
+  void settle_answers(FrameState& f);
   void finish();
   void guard(const char* what, const std::function<void()>& handler);
   // True iff the sample naming `agent` came from that agent's node; counts and logs a forgery.
@@ -173,6 +207,7 @@ class EgoNode {
   std::shared_ptr<vehicle::SensorSource> sensors_;
   PoseTable poses_;
   LinkBudget budget_;
+  ReaskPolicy reask_;
   std::optional<QueryTermCache> query_terms_;  // with a learned head
   std::unique_ptr<FrameState> frame_;
   uint64_t next_request_id_ = 1;

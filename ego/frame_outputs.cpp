@@ -73,6 +73,14 @@ void add_stage_times(const FrameState& f, uint32_t agent, config::PartnerOutcome
     p.set_clock_uncertainty_ms(it->second.uncertainty_ms);
     p.set_clock_samples(static_cast<uint32_t>(it->second.exchanges));
   }
+  if (const auto it = f.pending.find(agent); it != f.pending.end()) {
+    const PartnerAnswer& a = it->second.answer;
+    p.set_cameras_asked(static_cast<uint32_t>(a.wanted.size()));
+    p.set_cameras_received(static_cast<uint32_t>(a.held.size()));
+    p.set_reasks(a.reasks());
+    p.set_parts_recovered(a.recovered);
+    p.set_duplicate_parts(a.duplicates);
+  }
   const auto it = f.agent_timing.find(agent);
   if (it == f.agent_timing.end()) return;
   const msg::AgentTiming& t = it->second;

@@ -13,14 +13,14 @@
 #include "common/vehicle/sensor_source.h"
 #include "ego/clock_estimator.h"
 #include "ego/mode.h"
+#include "ego/partner_answer.h"
 #include "ego/psa_fusion.h"
 #include "ego/selection.h"
 
 namespace actformer::ego {
 
-// One partner's request of this frame.
+// One partner's requests of this frame and the parts that answered them.
 struct PendingRequest {
-  uint64_t request_id = 0;
   std::map<uint32_t, std::size_t> selection_of_camera;  // camera id -> index into FrameState::selections
   bool whole_maps = false;
   // The answered samples fuse at weight 1 instead of their pairs' I: whole
@@ -29,7 +29,8 @@ struct PendingRequest {
   // confidence in that evidence (the fusion's range confidence still
   // weighs them).
   bool full_weight = false;
-  int64_t sent_ns = 0;
+  PartnerAnswer answer;  // the asks (first, re-asks) and the parts held (partner_answer.h)
+  int64_t sent_ns() const { return answer.asks.empty() ? 0 : answer.asks.front().sent_ns; }
 };
 
 struct FrameState {
@@ -49,11 +50,11 @@ struct FrameState {
     std::string detail;  // error: the agent's status; rejected: the failed check
   };
   std::map<uint32_t, Outcome> outcome;               // by agent
-  std::map<uint32_t, double> latency_ms;             // request -> response, by agent
-  std::map<uint32_t, double> decode_ms;              // by agent
+  std::map<uint32_t, double> latency_ms;             // first request -> the last part taken, by agent
+  std::map<uint32_t, double> decode_ms;              // by agent, over its parts
   std::map<uint32_t, msg::AgentTiming> agent_timing; // as the response reported it, by agent
   std::map<uint32_t, std::size_t> budget_bytes;      // the byte budget applied, by agent (none: unlimited)
-  std::vector<CameraSamples> samples;                // accepted partner samples
+  std::vector<CameraSamples> samples;                // partner samples to fuse (the held parts, moved in at finish)
   std::vector<CameraSamples> own_samples;            // the ego's own cameras at every own hit
   std::map<uint32_t, ClockEstimate> clocks;          // the partners' clock estimates when the frame finished
 };

@@ -1,7 +1,6 @@
 #include "ego/response_decoder.h"
 
 #include <algorithm>
-#include <set>
 
 #include "common/codec/feature_codec.h"
 #include "common/protocol/messages_io.h"
@@ -84,40 +83,52 @@ Result<std::vector<float>> semantic_features(const msg::CameraFeatures& cam, con
 
 }  // namespace
 
-Result<std::vector<CameraSamples>> decode_response(const msg::FeatureResponse& response, const FrameState& f,
-                                                   const PendingRequest& pending, const msg::AgentPose& pose,
-                                                   const geometry::BevGridSpec& grid, const features::FeatureModel& model,
-                                                   uint32_t ego_id) {
-  if (response.frame_id() != f.tick.frame_id) return reject("frame_mismatch");
-  if (response.ego_id() != ego_id) return reject("ego_mismatch");
-  std::set<uint32_t> seen;
-  std::vector<CameraSamples> accepted;
-  for (const msg::CameraFeatures& cam : response.cameras()) {
-    const auto info = std::find_if(pose.cameras().begin(), pose.cameras().end(),
-                                   [&](const msg::CameraInfo& i) { return i.camera_id() == cam.camera_id(); });
-    if (info == pose.cameras().end() || !seen.insert(cam.camera_id()).second) return reject("unexpected_camera");
-    const CameraSelection* sel = selection_for(f, pending, response.agent_id(), cam.camera_id());
-    if (sel == nullptr) return reject("unexpected_camera");
-    const geometry::PinholeCamera camera = protocol::camera_of(*info);
-    const sampling::FeatureGridShape shape = sampling::feature_grid_for(camera.width, camera.height, static_cast<int>(info->feature_stride()));
-    const std::vector<uint32_t>& cells = pending.whole_maps ? sel->hits.cells : sel->kept_cells;
-    auto projector = geometry::CameraProjector::create(camera, protocol::from_msg(pose.world_T_vehicle()), f.world_T_ego);
-    if (!projector.is_ok()) return reject("bad_camera");
-    const sampling::PillarSamples expected = sampling::project_pillars(grid, *projector, cells);
-    auto semantic = semantic_features(cam, pending, expected, shape, model);
-    if (!semantic.is_ok()) return semantic.status();
-    CameraSamples samples;
-    samples.car = sel->camera.car;
-    samples.ego_T_camera = geometry::inverse_rigid(projector->camera_T_ego());
-    samples.cells = cells;
-    samples.scores = pending.full_weight ? std::vector<float>(cells.size(), 1.f) : sel->kept_scores;
-    samples.ref_valid = pending.whole_maps ? sel->hits.ref_valid : sel->kept_ref_valid;
-    samples.semantic = std::move(semantic).value();
-    accepted.push_back(std::move(samples));
+Status check_part(const msg::FeatureResponse& part, const FrameState& f, const Ask& ask, const msg::AgentPose& pose, uint32_t ego_id) {
+  if (part.frame_id() != f.tick.frame_id) return reject("frame_mismatch");
+  if (part.ego_id() != ego_id) return reject("ego_mismatch");
+  if (part.cameras().empty()) return reject("missing_camera");
+  if (part.cameras().size() > 1) return reject("bad_part: " + std::to_string(part.cameras().size()) + " cameras in one part");
+  const uint32_t camera = part.cameras()[0].camera_id();
+  const bool in_pose = std::any_of(pose.cameras().begin(), pose.cameras().end(), [&](const msg::CameraInfo& i) { return i.camera_id() == camera; });
+  const auto at = std::find(ask.cameras.begin(), ask.cameras.end(), camera);
+  if (!in_pose || at == ask.cameras.end()) return reject("unexpected_camera");
+  if (part.parts() != ask.cameras.size() || part.part() != static_cast<uint32_t>(at - ask.cameras.begin())) {
+    return reject("bad_part: part " + std::to_string(part.part()) + " of " + std::to_string(part.parts()) + " carries camera " +
+                  std::to_string(camera) + ", asked as part " + std::to_string(at - ask.cameras.begin()) + " of " +
+                  std::to_string(ask.cameras.size()));
   }
-  const std::size_t wanted = pending.whole_maps ? pose.cameras().size() : pending.selection_of_camera.size();
-  if (seen.size() != wanted) return reject("missing_camera");
-  return accepted;
+  return Status::ok();
+}
+
+Result<CameraSamples> decode_camera(const msg::CameraFeatures& cam, const FrameState& f, const PendingRequest& pending,
+                                    const msg::AgentPose& pose, const geometry::BevGridSpec& grid, const features::FeatureModel& model) {
+  const auto info = std::find_if(pose.cameras().begin(), pose.cameras().end(),
+                                 [&](const msg::CameraInfo& i) { return i.camera_id() == cam.camera_id(); });
+  const CameraSelection* sel = info == pose.cameras().end() ? nullptr : selection_for(f, pending, pose.agent_id(), cam.camera_id());
+  if (sel == nullptr) return reject("unexpected_camera");
+  const geometry::PinholeCamera camera = protocol::camera_of(*info);
+  const sampling::FeatureGridShape shape = sampling::feature_grid_for(camera.width, camera.height, static_cast<int>(info->feature_stride()));
+  const std::vector<uint32_t>& cells = pending.whole_maps ? sel->hits.cells : sel->kept_cells;
+  auto projector = geometry::CameraProjector::create(camera, protocol::from_msg(pose.world_T_vehicle()), f.world_T_ego);
+  if (!projector.is_ok()) return reject("bad_camera");
+  const sampling::PillarSamples expected = sampling::project_pillars(grid, *projector, cells);
+  auto semantic = semantic_features(cam, pending, expected, shape, model);
+  if (!semantic.is_ok()) return semantic.status();
+  CameraSamples samples;
+  samples.car = sel->camera.car;
+  samples.ego_T_camera = geometry::inverse_rigid(projector->camera_T_ego());
+  samples.cells = cells;
+  samples.scores = pending.full_weight ? std::vector<float>(cells.size(), 1.f) : sel->kept_scores;
+  samples.ref_valid = pending.whole_maps ? sel->hits.ref_valid : sel->kept_ref_valid;
+  samples.semantic = std::move(semantic).value();
+  return samples;
+}
+
+Result<CameraSamples> decode_part(const msg::FeatureResponse& part, const FrameState& f, const PendingRequest& pending, const Ask& ask,
+                                  const msg::AgentPose& pose, const geometry::BevGridSpec& grid, const features::FeatureModel& model,
+                                  uint32_t ego_id) {
+  if (Status s = check_part(part, f, ask, pose, ego_id); !s.is_ok()) return s;
+  return decode_camera(part.cameras()[0], f, pending, pose, grid, model);
 }
 
 bool plausible_timing(const msg::AgentTiming& t) {
@@ -127,10 +138,6 @@ bool plausible_timing(const msg::AgentTiming& t) {
   return true;
 }
 
-std::size_t response_feature_bytes(const msg::FeatureResponse& response) {
-  std::size_t bytes = 0;
-  for (const msg::CameraFeatures& cam : response.cameras()) bytes += cam.payload().size() + cam.validity().size() + 4 * cam.scales().size();
-  return bytes;
-}
+std::size_t camera_feature_bytes(const msg::CameraFeatures& cam) { return cam.payload().size() + cam.validity().size() + 4 * cam.scales().size(); }
 
 }  // namespace actformer::ego

@@ -61,8 +61,17 @@ struct Context {
       }
       frame.selections.push_back(std::move(sel));
     }
-    sampled.request_id = kSampledRequestId;
-    whole.request_id = kWholeMapRequestId;
+    ego::Ask sampled_ask{kSampledRequestId, 0, {}, 0, false}, whole_ask{kWholeMapRequestId, 0, {}, 0, false};
+    for (const auto& [camera, kept] : cells) {
+      sampled_ask.cameras.push_back(camera);
+      sampled.answer.wanted.insert(camera);
+    }
+    for (const msg::CameraInfo& info : pose.cameras()) {
+      whole_ask.cameras.push_back(info.camera_id());
+      whole.answer.wanted.insert(info.camera_id());
+    }
+    sampled.answer.asks.push_back(sampled_ask);
+    whole.answer.asks.push_back(whole_ask);
     whole.whole_maps = true;
   }
 

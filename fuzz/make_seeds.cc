@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   write_sample(out / "node_ready", "agent_1", (*report)->current());
   for (std::size_t i = 0; i < poses.size(); ++i) write_sample(out / "agent_pose", "pose_" + std::to_string(i), poses[i]);
   for (const msg::FeatureResponse& r : responses) {
-    write_sample(out / "feature_response", "response_" + std::to_string(r.request_id()), r);
+    write_sample(out / "feature_response", "response_" + std::to_string(r.request_id()) + "_part_" + std::to_string(r.part()), r);
     codec_seeds(out, r, context.model.channels());
   }
 

@@ -4,7 +4,8 @@
  *   - reads AgentPose (of --agent) and Detections;
  *   - poses as ego --ego: sends agent --agent a QueryRequest for a block of
  *     BEV cells in front of that agent, asking for fp32 features;
- *   - decodes the FeatureResponse (validity bitmap, fp32 payload);
+ *   - decodes the FeatureResponse (validity bitmap, fp32 payload): one
+ *     camera asked, so the answer is one part (part 0 of 1);
  *   - writes what it read, sent and decoded to --out as text lines
  *     (see write_report), then exits 0; non-zero on timeout or error.
  *
@@ -99,6 +100,7 @@ static void make_request(actformer_msg_QueryRequest* rq, const actformer_msg_Age
   rq->whole_maps = false;
   rq->answer_within_ms = 0; /* no deadline */
   rq->sent_stamp_ns = 0;    /* t0 not stamped: this peer keeps no clock estimate (docs/WIRE.md, "Clocks") */
+  rq->attempt = 0;          /* a first ask; this peer re-sends whole requests, never re-asks (docs/WIRE.md, "Recovery within the frame") */
   memset(mask, 0, mask_len);
   for (uint32_t h = 22; h < 28; ++h) {
     for (uint32_t w = 27; w < 40; ++w) {
@@ -230,6 +232,10 @@ int main(int argc, char** argv) {
       if (r->status != actformer_msg_RESPONSE_OK) {
         fprintf(stderr, "cyclone_peer: request %" PRIu64 " answered with status %d (%s); retrying\n", r->request_id,
                 (int)r->status, r->reason ? r->reason : "");
+        continue;
+      }
+      if (r->parts != 1 || r->part != 0) { /* one camera asked: one part */
+        fprintf(stderr, "cyclone_peer: request %" PRIu64 " answered in part %u of %u, expected 0 of 1\n", r->request_id, r->part, r->parts);
         continue;
       }
       ok = write_report(o.out, detections, det_frame, det_boxes, &asked_pose, &rq, r);

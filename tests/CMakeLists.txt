@@ -56,7 +56,7 @@ actformer_test(actformer_sim_tests
 # The agent node: request serving and the projected codec over the
 # in-process bus (no Fast DDS linked)...
 actformer_test(actformer_agent_tests
-  SOURCES agent/projected_codec_test.cc agent/request_server_test.cc agent/request_queue_test.cc
+  SOURCES agent/projected_codec_test.cc agent/request_server_test.cc agent/request_queue_test.cc agent/response_parts_test.cc
   LIBS actformer_agent actformer_pubsub_inproc actformer_sim_sensors actformer_scenarios)
 # ...and the agent process over real Fast DDS.
 actformer_test(actformer_agent_process_tests
@@ -69,7 +69,7 @@ actformer_test(actformer_agent_process_tests
 # fake sensors (no simulator, no Fast DDS linked).
 actformer_test(actformer_ego_tests
   SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/projected_exchange_test.cc ego/frame_paths_test.cc ego/pose_table_test.cc ego/ego_flags_test.cc
-          ego/clock_estimator_test.cc ego/clock_gate_test.cc ego/first_result_per_frame_test.cc ego/age_gate_test.cc
+          ego/clock_estimator_test.cc ego/clock_gate_test.cc ego/first_result_per_frame_test.cc ego/age_gate_test.cc ego/reask_test.cc
   LIBS actformer_ego actformer_agent actformer_pubsub_inproc)
 
 # Recordings and the live view: the MCAP writer against a parser written

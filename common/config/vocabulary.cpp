@@ -9,7 +9,7 @@ constexpr NameTable<RunMode, 4> kModes{
     "mode", {{{MODE_SINGLE, "single"}, {MODE_ALL_HIT, "all_hit"}, {MODE_ACTIVE, "active"}, {MODE_FEATURE_MAP, "feature_map"}}}};
 constexpr NameTable<BackboneKind, 3> kBackbones{"backbone", {{{BACKBONE_NET, "net"}, {BACKBONE_SIM, "sim"}, {BACKBONE_ONNX, "onnx"}}}};
 constexpr NameTable<SelectorKind, 2> kSelectors{"selector", {{{SELECTOR_LEARNED, "learned"}, {SELECTOR_PRIOR, "prior"}}}};
-constexpr NameTable<OutcomeKind, 9> kOutcomes{"outcome",
+constexpr NameTable<OutcomeKind, 10> kOutcomes{"outcome",
                                               {{{OUTCOME_OK, "ok"},
                                                 {OUTCOME_NO_POSE, "no_pose"},
                                                 {OUTCOME_STALE_POSE, "stale_pose"},
@@ -18,7 +18,8 @@ constexpr NameTable<OutcomeKind, 9> kOutcomes{"outcome",
                                                 {OUTCOME_SEND_FAILED, "send_failed"},
                                                 {OUTCOME_TIMEOUT, "timeout"},
                                                 {OUTCOME_ERROR, "error"},
-                                                {OUTCOME_REJECTED, "rejected"}}}};
+                                                {OUTCOME_REJECTED, "rejected"},
+                                                {OUTCOME_PARTIAL, "partial"}}}};
 constexpr NameTable<PoseRejection, 3> kPoseRejections{"pose rejection",
                                                       {{{POSE_FEATURE_MODEL_MISMATCH, "feature_model_mismatch"},
                                                         {POSE_BAD, "bad_pose"},

@@ -82,6 +82,7 @@ msg::QueryRequest make_query_request(const RequestHeader& h, const geometry::Bev
   request.codec(h.codec);
   request.whole_maps(h.whole_maps);
   request.answer_within_ms(h.answer_within_ms);
+  request.attempt(h.attempt);
   std::vector<msg::CameraMask> masks;
   for (const auto& [camera, cells] : cells_by_camera) {
     codec::EncodedMask encoded = codec::encode_mask(cells, static_cast<uint32_t>(grid.num_cells()));

@@ -34,10 +34,13 @@ struct RequestHeader {
   msg::FeatureCodec codec = msg::CODEC_FP16;
   bool whole_maps = false;
   uint32_t answer_within_ms = 0;  // 0: no limit
+  uint32_t attempt = 0;           // 0: the first ask; k: the k-th re-ask of the frame
 };
 
 // One mask per camera (ascending cells each), each encoded as the smaller of
-// bitset and run-length.
+// bitset and run-length, in ascending camera id (the order the answer's
+// parts follow). With whole_maps, listed cameras ask for those cameras'
+// maps only (their cells are ignored; a re-ask lists them with none).
 msg::QueryRequest make_query_request(const RequestHeader& header, const geometry::BevGridSpec& grid,
                                      const std::map<uint32_t, std::vector<uint32_t>>& cells_by_camera);
 

@@ -11,7 +11,7 @@ enum class TopicQos {
   kWorldState,       // reliable, keep-last 4
   kAgentPose,        // reliable, transient-local, liveliness; writer keep-last 1 (each agent its own), reader keep-last 256
   kQueryRequest,     // reliable, transient-local, keep-last 16
-  kFeatureResponse,  // reliable, transient-local, keep-last 4, large samples
+  kFeatureResponse,  // reliable, transient-local, large samples (one per camera); writer keep-last 24, reader keep-last 256
   kDetections,       // best effort, keep-last 1
   kLinkStats,        // best effort, keep-last 1
   kFrameDone,        // reliable, transient-local, keep-last 16

@@ -1,7 +1,8 @@
 #pragma once
 // An agent on the in-process bus, fed by a real World through the
 // simulator's wiring (WorldFeed + SimulatedSensors, as agent_main does),
-// seen from an ego bus: the ego side captures poses and responses.
+// seen from an ego bus: the ego side captures poses and responses (the
+// parts of each answer, and the answer they make up).
 
 #include <gtest/gtest.h>
 
@@ -54,7 +55,12 @@ class AgentFixture : public ::testing::Test {
     });
     auto responses = ego_bus_.subscribe(pubsub::topics::feature_response_for(0),
                                         [this](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
-                                          responses_[r.request_id()] = r;
+                                          parts_[r.request_id()].push_back(r);
+                                          // The answer: the first part, with every part's cameras in order.
+                                          auto [it, first] = responses_.try_emplace(r.request_id(), r);
+                                          if (!first) {
+                                            for (const msg::CameraFeatures& c : r.cameras()) it->second.cameras().push_back(c);
+                                          }
                                         });
     ASSERT_TRUE(poses.is_ok() && responses.is_ok());
     pose_sub_.emplace(std::move(poses).value());
@@ -88,7 +94,8 @@ class AgentFixture : public ::testing::Test {
   std::optional<pubsub::Publisher<msg::QueryRequest>> request_pub_;
   std::optional<pubsub::Subscription> pose_sub_, response_sub_;
   std::map<uint64_t, msg::AgentPose> poses_;
-  std::map<uint64_t, msg::FeatureResponse> responses_;
+  std::map<uint64_t, msg::FeatureResponse> responses_;           // by request: the parts merged (the first's header)
+  std::map<uint64_t, std::vector<msg::FeatureResponse>> parts_;  // by request: the parts as they arrived
 };
 
 }  // namespace actformer::testing

@@ -13,7 +13,7 @@ namespace {
 TEST(Vocabulary, EveryNameParsesBackToItsValue) {
   for (RunMode m : {MODE_SINGLE, MODE_ALL_HIT, MODE_ACTIVE, MODE_FEATURE_MAP}) EXPECT_EQ(*parse_run_mode(name_of(m)), m);
   for (SelectorKind s : {SELECTOR_LEARNED, SELECTOR_PRIOR}) EXPECT_EQ(*parse_selector_kind(name_of(s)), s);
-  for (int k = OUTCOME_OK; k <= OUTCOME_REJECTED; ++k) {
+  for (int k = OUTCOME_OK; k <= OUTCOME_PARTIAL; ++k) {
     const auto kind = static_cast<OutcomeKind>(k);
     EXPECT_EQ(*parse_outcome_kind(name_of(kind)), kind) << name_of(kind);
   }

@@ -139,9 +139,9 @@ TEST(PartnerClocks, TakesT0FromItsOwnNoteAndRefusesReplaysAndDuplicates) {
   clocks.answered(1, 7, 0, e.t1, e.t2, e.t3);  // no echo: its own note of t0 serves
   ASSERT_TRUE(clocks.estimate(1));
   EXPECT_NEAR(clocks.estimate(1)->offset_ms, 2000, 25.0);
-  clocks.answered(1, 7, e.t0, e.t1, e.t2, e.t3);  // the same answer again
-  EXPECT_EQ(clocks.counters().unknown_request, 3u);
-  EXPECT_EQ(clocks.counters().used, 1u);
+  clocks.answered(1, 7, e.t0, e.t1, e.t2 + 1'000'000, e.t3 + 2'000'000);  // a further part of the answer, or the same again
+  EXPECT_EQ(clocks.counters().unknown_request, 2u) << "a further part of a known request is no unknown request";
+  EXPECT_EQ(clocks.counters().used, 1u) << "one request, one exchange";
 
   clocks.sent(2, 1, e.t0);
   clocks.sent(3, 1, e.t0);  // past max_agents

@@ -3,7 +3,8 @@
 // in-process hub with a hand-driven clock and fake sensors; make_agent()
 // adds a real agent node; run_frame() ticks every agent, then the ego, and
 // lets 1 ms steps pass until the frame completes. InterceptedPartner is a
-// real agent whose responses a test rewrites.
+// real agent whose responses a test rewrites, drops, duplicates or corrupts
+// part by part.
 
 #include <gtest/gtest.h>
 
@@ -123,9 +124,27 @@ struct InterceptedPartner {
     response_tap.emplace(*tap.subscribe(pubsub::topics::feature_response_for(0), [this](const msg::FeatureResponse& r, const pubsub::SampleInfo&) {
       msg::FeatureResponse rewritten = r;
       if (rewrite) rewrite(rewritten);
-      (void)responses_out.write(rewritten);
+      switch (fate ? fate(rewritten) : Fate::kForward) {
+        case Fate::kForward: (void)responses_out.write(rewritten); break;
+        case Fate::kDrop: break;
+        case Fate::kDuplicate:
+          (void)responses_out.write(rewritten);
+          (void)responses_out.write(rewritten);
+          break;
+        case Fate::kCorrupt: {
+          // One payload byte flipped on the way; the reader deserializes the
+          // bytes as a DDS reader does, so the checksum drops the sample.
+          const pubsub::TypeSupport& type = pubsub::type_support<msg::FeatureResponse>();
+          std::vector<uint8_t> bytes = type.serialize(&rewritten);
+          bytes[bytes.size() / 2] ^= 0x20;
+          msg::FeatureResponse received;
+          if (type.deserialize(bytes.data(), bytes.size(), &received)) (void)responses_out.write(received);
+          break;
+        }
+      }
     }));
     request_tap.emplace(*public_bus.subscribe(pubsub::topics::query_request_for(id), [this](const msg::QueryRequest& q, const pubsub::SampleInfo&) {
+      if (pass_request && !pass_request(q)) return;  // lost on the way
       (void)requests_in.write(q);
       private_hub->drain();
     }));
@@ -138,6 +157,10 @@ struct InterceptedPartner {
   std::unique_ptr<agent::AgentNode> agent;
   std::optional<pubsub::Subscription> pose_tap, response_tap, request_tap;
   std::function<void(msg::FeatureResponse&)> rewrite;
+  // What happens to each part after the rewrite (default: forwarded).
+  enum class Fate { kForward, kDrop, kDuplicate, kCorrupt };
+  std::function<Fate(const msg::FeatureResponse&)> fate;
+  std::function<bool(const msg::QueryRequest&)> pass_request;  // false: the request never reaches the agent
 };
 
 }  // namespace actformer::ego

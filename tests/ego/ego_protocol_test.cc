@@ -160,16 +160,23 @@ TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
       {[](msg::FeatureResponse& r) { r.status(static_cast<msg::ResponseStatus>(99)); }, "error:unknown"},
       {[](msg::FeatureResponse& r) { r.request_id(r.request_id() + 1000); }, "timeout"},  // stray: not ours
   };
+  uint64_t strays = 0;
   for (const Case& c : cases) {
     a2.rewrite = c.corrupt;
     const double ms = run_frame();
     EXPECT_EQ(outcome_of(1), "ok");
     EXPECT_EQ(outcome_of(2), c.outcome);
-    if (c.outcome != "timeout") {
-      EXPECT_LE(ms, 1.0) << c.outcome << ": the frame should not wait for the deadline";
+    for (const auto& p : ego_->last_record().partners()) {
+      if (p.agent_id() != 2) continue;
+      // Not ours: every part of the first ask and of each re-ask (all answered the same way) is a stray.
+      if (c.outcome == "timeout") strays += (1 + p.reasks()) * p.cameras_asked();
+      // Refused at the first part, the frame ends: the others arrive after it, strays too.
+      else strays += p.cameras_asked() - 1;
     }
+    if (c.outcome != "timeout") EXPECT_LE(ms, 1.0) << c.outcome << ": the frame should not wait for the deadline";
   }
-  EXPECT_EQ(ego_->counters().stray_responses, 1u);
+  EXPECT_GT(strays, 0u);
+  EXPECT_EQ(ego_->counters().stray_responses, strays);
 }
 
 TEST_F(EgoProtocol, ForgedFarFuturePosesDoNotSilenceAPartner) {

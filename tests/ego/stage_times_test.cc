@@ -58,6 +58,7 @@ TEST_F(EgoProtocol, ImplausibleAgentTimesAreLeftOutAndCounted) {
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   const std::vector<msg::AgentTiming> bad = {timing(nan, 1, 1, 1, 1), timing(1, -2, 1, 1, 1), timing(1, 1, 1, 1, inf),
                                              timing(1, 1, 2e6f, 1, 1)};
+  uint64_t parts = 0;
   for (const msg::AgentTiming& t : bad) {
     a2.rewrite = [t](msg::FeatureResponse& r) { r.timing(t); };
     run_frame();
@@ -65,8 +66,10 @@ TEST_F(EgoProtocol, ImplausibleAgentTimesAreLeftOutAndCounted) {
     EXPECT_EQ(p2.outcome(), "ok") << "the features are still good";
     EXPECT_FALSE(p2.has_agent_serve_ms());
     EXPECT_FALSE(p2.has_agent_render_ms());
+    parts += p2.cameras_asked();  // one part per camera, each carrying the times
   }
-  EXPECT_EQ(ego_->counters().bad_agent_timing, bad.size());
+  EXPECT_GE(parts, bad.size());
+  EXPECT_EQ(ego_->counters().bad_agent_timing, parts) << "counted per part";
 }
 
 TEST_F(EgoProtocol, EgoStagesFollowItsClock) {

@@ -135,6 +135,42 @@ TEST(Faults, CorruptDatagramsAreRejectedNeverFused) {
   EXPECT_EQ(same.identical, same.compared) << "a frame fused something else than the fault-free run";
 }
 
+// 3% of the datagrams the agents send the ego get a payload byte flipped
+// (poses and feature parts; the world's are spared, so every frame runs). A
+// corrupt part costs one camera, which the ego asks for again within the
+// frame (docs/WIRE.md, "Recovery within the frame"): every partner whose
+// pose arrived is answered in full, where one corrupt fragment used to lose
+// the partner for the frame (the same faults without re-asks lose most).
+// A lost pose is still lost for the frame: re-asking is for features.
+TEST(Faults, CorruptCameraPartsAreAskedForAgainAndFramesComplete) {
+  const std::vector<std::string> faults = {"--faults", "corrupt=0.03,seed=11,peer=ego_0,from=agent_1,from=agent_2"};
+  const FaultRun run = launch("corrupt_reask", 120, faults);
+  ASSERT_EQ(run.records.size(), static_cast<std::size_t>(kFrames));
+  EXPECT_GT(run.ego_stats.value("corrupt_samples", 0), 0) << "the corruption never bit";
+  const nlohmann::json& recovery = run.ego_stats["recovery"];
+  EXPECT_GT(recovery.value("reasks", 0), 0) << run.ego_stats.dump();
+  EXPECT_GT(recovery.value("parts_recovered", 0), 0) << run.ego_stats.dump();
+  int complete = 0, posed = 0;
+  for (const config::FrameRecord& r : run.records) {
+    bool all_posed = true;
+    for (const config::PartnerOutcome& p : r.partners()) {
+      all_posed &= p.outcome() != "no_pose";
+      if (p.outcome() == "no_pose") continue;
+      EXPECT_EQ(p.outcome(), "ok") << "agent " << p.agent_id() << ", frame " << r.frame_id() << ": " << p.reasks() << " re-asks, "
+                                   << p.cameras_received() << "/" << p.cameras_asked() << " cameras";
+    }
+    posed += all_posed;
+    complete += launcher::frame_complete(r);
+  }
+  EXPECT_EQ(complete, posed) << "a frame whose poses all arrived was not complete";
+  EXPECT_GE(complete, kFrames - 3);
+  const launcher::DetectionAgreement same = launcher::compare_detections(run.records, fault_free().records);
+  EXPECT_GT(same.compared, 0);
+  EXPECT_EQ(same.identical, same.compared) << "a frame fused something else than the fault-free run";
+  std::printf("3%% corruption with re-asks: %d/%d frames complete, %d re-asks, %d parts recovered, %d duplicates\n", complete, kFrames,
+              recovery.value("reasks", 0), recovery.value("parts_recovered", 0), recovery.value("duplicate_parts", 0));
+}
+
 TEST(Faults, PartitionedPartnerIsLeftOutThenHeardAgain) {
   const FaultRun run = launch("partition", 117, {"--fault-schedule", "partition agent_2@frame=4; heal agent_2@frame=8"});
   ASSERT_EQ(run.records.size(), static_cast<std::size_t>(kFrames));

@@ -38,7 +38,10 @@ Profile profile_of(TopicQos qos) {
     // all, so its history must hold a burst from every agent.
     case TopicQos::kAgentPose: return {true, true, 1, true, 256};
     case TopicQos::kQueryRequest: return {true, true, 16, false};
-    case TopicQos::kFeatureResponse: return {true, true, 4, false};
+    // An answer is one sample per camera (docs/WIRE.md, "Recovery within the
+    // frame"): the writer keeps 4 answers of 6 cameras (as much as 4 whole
+    // answers did), the reader a burst of 6 parts from 40 partners.
+    case TopicQos::kFeatureResponse: return {true, true, 24, false, 256};
     case TopicQos::kDetections: return {false, false, 1, false};
     case TopicQos::kLinkStats: return {false, false, 1, false};
     case TopicQos::kFrameDone: return {true, true, 16, false};
