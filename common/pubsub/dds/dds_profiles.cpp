@@ -25,6 +25,10 @@ struct Profile {
   int32_t depth;        // writer history (what a late joiner gets)
   bool liveliness;
   int32_t reader_depth = 0;  // 0: as the writer  // automatic liveliness with a short lease, so a dead writer is noticed
+  // Samples whose payloads an endpoint allocates up front, each of the
+  // type's maximum serialized size (Fast DDS: min(allocated_samples,
+  // depth)); more are allocated when needed. 0: Fast DDS's default.
+  int32_t preallocated = 0;
 };
 
 // Requests, responses and FrameDone are transient-local: discovery matches
@@ -40,8 +44,11 @@ Profile profile_of(TopicQos qos) {
     case TopicQos::kQueryRequest: return {true, true, 16, false};
     // An answer is one sample per camera (docs/WIRE.md, "Recovery within the
     // frame"): the writer keeps 4 answers of 6 cameras (as much as 4 whole
-    // answers did), the reader a burst of 6 parts from 40 partners.
-    case TopicQos::kFeatureResponse: return {true, true, 24, false, 256};
+    // answers did), the reader a burst of 6 parts from 40 partners. Only 4
+    // are preallocated, as before the cut: a writer per ego preallocating
+    // 24 maximum-size samples cost an agent under a flood of stranger egos
+    // (tests/hostile) 78 MB.
+    case TopicQos::kFeatureResponse: return {true, true, 24, false, 256, 4};
     case TopicQos::kDetections: return {false, false, 1, false};
     case TopicQos::kLinkStats: return {false, false, 1, false};
     case TopicQos::kFrameDone: return {true, true, 16, false};
@@ -67,6 +74,7 @@ void apply(const Profile& p, EntityQos& qos) {
   qos.resource_limits().max_instances = kMaxInstances;
   qos.resource_limits().max_samples_per_instance = p.depth;
   qos.resource_limits().max_samples = kMaxInstances * p.depth;
+  if (p.preallocated > 0) qos.resource_limits().allocated_samples = p.preallocated;
   // Samples are unbounded sequences: size payloads per sample.
   qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   // No data sharing, which Fast DDS turns on by itself for plain types
