@@ -153,8 +153,9 @@ void AgentNode::serve(const msg::QueryRequest& request, Stopwatch since_received
     response.request_received_stamp_ns(received_stamp_ns);
     pubsub::Publisher<msg::FeatureResponse>* writer = response_writer(request.ego_id(), request.answer_within_ms());
     if (writer == nullptr) return;
+    std::vector<msg::FeatureResponse> parts = split_into_parts(std::move(response));
     uint64_t written = 0;
-    for (msg::FeatureResponse& part : split_into_parts(std::move(response))) {  // in ascending part order (response_parts.h)
+    for (msg::FeatureResponse& part : parts) {  // in ascending part order (response_parts.h)
       if (RequestQueue::Clock::now() > deadline) break;  // its ego has given up: the rest is not written
       part.sent_stamp_ns(options_.clock_ns());  // t2: as late as the write allows
       if (Status s = writer->write(part); !s.is_ok()) spdlog::warn("agent {}: {}", options_.agent_id, s.message());
@@ -165,6 +166,7 @@ void AgentNode::serve(const msg::QueryRequest& request, Stopwatch since_received
     if (EgoServing* ego = serving_of(request.ego_id())) {
       ++ego->served;
       ego->parts_written += written;
+      ego->parts_expired += parts.size() - written;
       ego->repeats_served += request.attempt() > 0 ? 1 : 0;
     }
   });

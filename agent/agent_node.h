@@ -76,12 +76,14 @@ struct AgentOptions {
 // queue), served but not written because serving ended past the deadline
 // (expired_unsent), and how long they waited in the queue before serving
 // started. An answer is written in parts, one per camera (response_parts.h):
-// parts_written counts them. repeats: re-asks received (attempt > 0),
+// parts_written counts them, parts_expired those not written because the
+// deadline passed while earlier parts were written. repeats: re-asks
+// received (attempt > 0),
 // repeats_served: those answered, from the frame ring without capturing
 // again.
 struct EgoServing {
   uint64_t requests = 0, served = 0, dropped_late = 0, dropped_full = 0, expired_unsent = 0;
-  uint64_t parts_written = 0, repeats = 0, repeats_served = 0;
+  uint64_t parts_written = 0, parts_expired = 0, repeats = 0, repeats_served = 0;
   double wait_ms_total = 0, wait_ms_max = 0;
 };
 

@@ -36,7 +36,7 @@ nlohmann::json agent_stats(const AgentNode& node) {
   for (const auto& [ego, e] : node.serving_by_ego()) {
     per_ego[std::to_string(ego)] = {{"requests", e.requests},         {"served", e.served},
                                     {"dropped_late", e.dropped_late}, {"dropped_full", e.dropped_full}, {"expired_unsent", e.expired_unsent},
-                                    {"parts_written", e.parts_written}, {"repeats", e.repeats},       {"repeats_served", e.repeats_served},
+                                    {"parts_written", e.parts_written}, {"parts_expired", e.parts_expired}, {"repeats", e.repeats},       {"repeats_served", e.repeats_served},
                                     {"wait_ms_max", e.wait_ms_max},   {"wait_ms_mean", e.served + e.dropped_late > 0 ? e.wait_ms_total / static_cast<double>(e.served + e.dropped_late) : 0.0}};
   }
   return {{"frames", c.frames.load()},

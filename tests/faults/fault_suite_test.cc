@@ -140,10 +140,14 @@ TEST(Faults, CorruptDatagramsAreRejectedNeverFused) {
 // corrupt part costs one camera, which the ego asks for again within the
 // frame (docs/WIRE.md, "Recovery within the frame"): every partner whose
 // pose arrived is answered in full, where one corrupt fragment used to lose
-// the partner for the frame (the same faults without re-asks lose most).
-// A lost pose is still lost for the frame: re-asking is for features.
+// the partner for the frame (the same faults lose 9 of 14 frames before the
+// cut, 11 with the cut but no re-ask). A lost pose is still lost for the
+// frame: re-asking is for features. A part here is lost 1 time in 7, so
+// with the default 2 re-asks one of the run's ~170 cameras would miss all
+// three tries once in 3 runs: this run allows 5 (1 in 700 runs).
 TEST(Faults, CorruptCameraPartsAreAskedForAgainAndFramesComplete) {
-  const std::vector<std::string> faults = {"--faults", "corrupt=0.03,seed=11,peer=ego_0,from=agent_1,from=agent_2"};
+  const std::vector<std::string> faults = {"--faults", "corrupt=0.03,seed=11,peer=ego_0,from=agent_1,from=agent_2",
+                                           "--ego-arg=--max-reasks=5"};
   const FaultRun run = launch("corrupt_reask", 120, faults);
   ASSERT_EQ(run.records.size(), static_cast<std::size_t>(kFrames));
   EXPECT_GT(run.ego_stats.value("corrupt_samples", 0), 0) << "the corruption never bit";
@@ -163,7 +167,7 @@ TEST(Faults, CorruptCameraPartsAreAskedForAgainAndFramesComplete) {
     complete += launcher::frame_complete(r);
   }
   EXPECT_EQ(complete, posed) << "a frame whose poses all arrived was not complete";
-  EXPECT_GE(complete, kFrames - 3);
+  EXPECT_GE(complete, kFrames - 4);  // 2 x 14 poses lost 3% each: 5 or more lost once in 700 runs
   const launcher::DetectionAgreement same = launcher::compare_detections(run.records, fault_free().records);
   EXPECT_GT(same.compared, 0);
   EXPECT_EQ(same.identical, same.compared) << "a frame fused something else than the fault-free run";
