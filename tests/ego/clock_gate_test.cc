@@ -37,13 +37,6 @@ class ClockGate : public EgoProtocol {
     ego_ = make_ego(ego_bus_, std::move(options));
     ASSERT_TRUE(ego_);
   }
-  const config::PartnerOutcome& partner(uint32_t agent) const {
-    for (const auto& p : ego_->last_record().partners()) {
-      if (p.agent_id() == agent) return p;
-    }
-    ADD_FAILURE() << "no partner " << agent;
-    return ego_->last_record().partners(0);
-  }
   pubsub::InProcessBus agent2_bus_{"agent_2", hub_};
 };
 

@@ -94,6 +94,15 @@ class EgoProtocol : public ::testing::Test {
     return "missing";
   }
 
+  // The last frame's record of partner `agent` (a test failure if it has none).
+  const config::PartnerOutcome& partner(uint32_t agent) const {
+    for (const auto& p : ego_->last_record().partners()) {
+      if (p.agent_id() == agent) return p;
+    }
+    ADD_FAILURE() << "no partner " << agent;
+    return ego_->last_record().partners(0);
+  }
+
   features::FeatureModel model_;
   std::shared_ptr<FakeSensors> ego_sensors_;
   int64_t now_ns_ = 1'000'000'000;

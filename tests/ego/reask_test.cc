@@ -67,13 +67,6 @@ class Reask : public EgoProtocol {
     ASSERT_TRUE(ego_);
   }
 
-  const config::PartnerOutcome& partner(uint32_t agent) const {
-    for (const auto& p : ego_->last_record().partners()) {
-      if (p.agent_id() == agent) return p;
-    }
-    ADD_FAILURE() << "no partner " << agent;
-    return ego_->last_record().partners(0);
-  }
   // Cameras asked of both partners: what a complete frame fuses.
   std::size_t asked_of_both() const { return partner(1).cameras_asked() + partner(2).cameras_asked(); }
   // Loses the part of `camera` of the first ask (attempt 0) of each frame: the first time that camera is seen per request.

@@ -11,14 +11,6 @@
 namespace actformer::ego {
 namespace {
 
-const config::PartnerOutcome& partner(const config::FrameRecord& record, uint32_t agent) {
-  for (const auto& p : record.partners()) {
-    if (p.agent_id() == agent) return p;
-  }
-  static const config::PartnerOutcome none;
-  return none;
-}
-
 msg::AgentTiming timing(float render, float backbone, float pose, float queue, float serve) {
   msg::AgentTiming t;
   t.render_ms(render);
@@ -35,7 +27,7 @@ TEST_F(EgoProtocol, RecordsCarryTheAgentsStageTimes) {
   private_hubs_.push_back(a2.private_hub);
   a2.rewrite = [](msg::FeatureResponse& r) { r.timing(timing(1.5f, 2.5f, 0.5f, 3.0f, 4.0f)); };
   run_frame();
-  const config::PartnerOutcome& p2 = partner(ego_->last_record(), 2);
+  const config::PartnerOutcome& p2 = partner(2);
   EXPECT_EQ(p2.outcome(), "ok");
   EXPECT_FLOAT_EQ(p2.agent_render_ms(), 1.5);
   EXPECT_FLOAT_EQ(p2.agent_backbone_ms(), 2.5);
@@ -44,7 +36,7 @@ TEST_F(EgoProtocol, RecordsCarryTheAgentsStageTimes) {
   EXPECT_FLOAT_EQ(p2.agent_serve_ms(), 4.0);
   EXPECT_TRUE(p2.has_decode_ms());
   // The real agent measured its own serving: a time, not a default.
-  const config::PartnerOutcome& p1 = partner(ego_->last_record(), 1);
+  const config::PartnerOutcome& p1 = partner(1);
   EXPECT_EQ(p1.outcome(), "ok");
   ASSERT_TRUE(p1.has_agent_serve_ms());
   EXPECT_GT(p1.agent_serve_ms(), 0.0);
@@ -62,7 +54,7 @@ TEST_F(EgoProtocol, ImplausibleAgentTimesAreLeftOutAndCounted) {
   for (const msg::AgentTiming& t : bad) {
     a2.rewrite = [t](msg::FeatureResponse& r) { r.timing(t); };
     run_frame();
-    const config::PartnerOutcome& p2 = partner(ego_->last_record(), 2);
+    const config::PartnerOutcome& p2 = partner(2);
     EXPECT_EQ(p2.outcome(), "ok") << "the features are still good";
     EXPECT_FALSE(p2.has_agent_serve_ms());
     EXPECT_FALSE(p2.has_agent_render_ms());
