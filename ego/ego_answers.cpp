@@ -6,17 +6,12 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/core/stopwatch.h"
 #include "common/protocol/messages_io.h"
 #include "ego/ego_node.h"
 #include "ego/response_decoder.h"
 
 namespace actformer::ego {
-
-namespace {
-
-double ms_between(int64_t a, int64_t b) { return (b - a) / 1e6; }
-
-}  // namespace
 
 void EgoNode::maybe_reask(uint32_t agent, FrameState& f) {
   PartnerAnswer& answer = f.pending.at(agent).answer;

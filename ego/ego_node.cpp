@@ -8,6 +8,7 @@
 
 #include "common/codec/feature_codec.h"
 #include "common/core/guarded.h"
+#include "common/core/stopwatch.h"
 #include "common/protocol/messages_io.h"
 #include "common/vehicle/vehicle_clock.h"
 #include "ego/detection_head.h"
@@ -20,8 +21,6 @@ namespace {
 int64_t steady_now() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-
-double ms_between(int64_t a, int64_t b) { return (b - a) / 1e6; }
 
 }  // namespace
 

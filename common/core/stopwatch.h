@@ -3,6 +3,7 @@
 // times that frame records and responses carry.
 
 #include <chrono>
+#include <cstdint>
 
 namespace actformer {
 
@@ -21,5 +22,8 @@ class Stopwatch {
  private:
   std::chrono::steady_clock::time_point start_;
 };
+
+// Milliseconds from one nanosecond stamp to another (negative if `to_ns` is earlier).
+inline double ms_between(int64_t from_ns, int64_t to_ns) { return static_cast<double>(to_ns - from_ns) / 1e6; }
 
 }  // namespace actformer
