@@ -19,10 +19,7 @@ geometry::PinholeCamera pitched_camera(double height_m, double pitch_down_rad, d
   camera.fx = camera.fy = 80;
   camera.cx = 80;
   camera.cy = 45;
-  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Matrix3d pitch = Eigen::AngleAxisd(pitch_down_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  camera.vehicle_T_camera.topLeftCorner<3, 3>() = yaw * pitch * geometry::vehicle_R_camera_forward();
-  camera.vehicle_T_camera.topRightCorner<3, 1>() = Eigen::Vector3d(0.5, -0.2, height_m);
+  camera.vehicle_T_camera = geometry::camera_mount({0.5, -0.2, height_m}, yaw_rad, pitch_down_rad);
   return camera;
 }
 

@@ -180,8 +180,7 @@ void expect_opencv_equals_libtorch(int width, int height, uint64_t seed, vehicle
   view.camera.fx = view.camera.fy = 0.6 * width;
   view.camera.cx = 0.5 * width + 3;
   view.camera.cy = 0.5 * height - 2;
-  view.camera.vehicle_T_camera.topLeftCorner<3, 3>() = geometry::vehicle_R_camera_forward();
-  view.camera.vehicle_T_camera(2, 3) = 1.6;  // a camera 1.6 m above the ground: the ground plane is in view
+  view.camera.vehicle_T_camera = geometry::camera_mount({0, 0, 1.6}, 0.0);  // 1.6 m above the ground: the ground plane is in view
   BackboneSample sample;
   sample.bgr = view.bgr;
   sample.camera = view.camera;
