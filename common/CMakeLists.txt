@@ -1,7 +1,7 @@
 # The layers every process shares, bottom up (cmake/layers.cmake; the table
 # in docs/ARCHITECTURE.md is this file).
 actformer_layer(actformer_core OWNS common/core
-  SOURCES core/status.cpp core/whole_file.cpp core/comma_list.cpp core/frame_allocator.cpp
+  SOURCES core/status.cpp core/whole_file.cpp core/comma_list.cpp core/frame_allocator.cpp core/idle_thread.cpp
   EXTERNAL spdlog threads)
 actformer_layer(actformer_geometry OWNS common/geometry
   SOURCES geometry/rigid_transform.cpp geometry/pinhole_camera.cpp geometry/bev_grid.cpp geometry/projection.cpp

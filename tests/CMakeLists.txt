@@ -79,7 +79,7 @@ actformer_test(actformer_ego_tests
 # (tools/node) on our files and schemas.
 actformer_test(actformer_recording_tests
   SOURCES recording/mcap_writer_test.cc recording/mcap_file_walk.cc recording/mcap_file_check.cc recording/run_recorder_test.cc
-          recording/mcap_merge_test.cc recording/agent_recorder_test.cc
+          recording/mcap_merge_test.cc recording/agent_recorder_test.cc recording/camera_images_test.cc
   LIBS actformer_mcap actformer_run_recording)
 add_executable(actformer_write_sample_mcap recording/write_sample_mcap.cpp)
 target_include_directories(actformer_write_sample_mcap PRIVATE ${PROJECT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "common/core/idle_thread.h"
 #include "recording/foxglove_ws/foxglove_server_impl.h"
 
 namespace actformer::recording {
@@ -56,6 +57,9 @@ Status FoxgloveServer::Impl::listen() {
 }
 
 void FoxgloveServer::Impl::run() {
+  // Viewers get the CPU the run leaves; a starved sender only fills its
+  // clients' drop-oldest queues.
+  run_this_thread_when_idle();
   // A handler that throws (bad_alloc, a websocketpp surprise) must not take
   // the process down: go on serving.
   for (;;) {

@@ -6,7 +6,8 @@
 //
 // Threads: add_channel, write and counters are called from the run's
 // thread (one thread, as for any sink); the network runs on the server's
-// own thread, started by start() and joined by the destructor.
+// own thread (at idle priority: common/core/idle_thread.h), started by
+// start() and joined by the destructor.
 //
 // write never blocks on the network. Each client has a queue of at most
 // `queue_messages` frames; when it is full the oldest frame is dropped and

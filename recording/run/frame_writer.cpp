@@ -1,28 +1,13 @@
 #include "recording/run/frame_writer.h"
 
-#include <sys/resource.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <future>
 
 #include <spdlog/spdlog.h>
 
+#include "common/core/idle_thread.h"
+
 namespace actformer::recording {
 namespace {
-
-// Lowers the calling thread's priority by `steps` (its own nice value on Linux).
-void lower_this_thread(int steps) {
-  if (steps <= 0) return;
-  const auto tid = static_cast<id_t>(::gettid());
-  errno = 0;
-  const int now = ::getpriority(PRIO_PROCESS, tid);
-  if (errno == 0 && ::setpriority(PRIO_PROCESS, tid, std::min(19, now + steps)) != 0) {
-    spdlog::debug("recording: the writer's thread keeps its priority: {}", std::strerror(errno));
-  }
-}
 
 std::vector<ChannelSink*> borrowed(const std::vector<std::shared_ptr<ChannelSink>>& sinks) {
   std::vector<ChannelSink*> out;
@@ -36,7 +21,11 @@ FrameWriter::FrameWriter(std::vector<std::shared_ptr<ChannelSink>> sinks, FrameW
     : sinks_(std::move(sinks)), channels_(borrowed(sinks_)), options_(options) {
   if (options_.background) {
     worker_ = std::make_unique<Worker>();
-    worker_->post([steps = options_.background_nice] { lower_this_thread(steps); });
+    if (options_.background_idle) {
+      worker_->post([] {
+        if (!run_this_thread_when_idle()) spdlog::debug("recording: the writer's thread keeps its priority");
+      });
+    }
   }
 }
 

@@ -9,10 +9,9 @@
 // and returns at once, so the node's hot thread never waits for encoding or
 // I/O: at most max_pending frames wait there, and a frame beyond that is
 // dropped and counted (frames_dropped). flush() waits until every frame
-// handed over is written. The writer's thread runs background_nice steps
-// below the process's priority (Linux: a thread's own nice value), so on a
-// busy machine encoding takes the CPU the node's threads leave rather than
-// competing with them. Without `background`, submit() writes before it
+// handed over is written. With background_idle the writer's thread runs
+// at idle priority (common/core/idle_thread.h), so encoding takes the CPU
+// the node's threads leave rather than a share of their frame. Without `background`, submit() writes before it
 // returns.
 // An image that cannot be encoded and a write a sink refuses are counted
 // (write_errors) and the first is logged; recording goes on.
@@ -54,8 +53,8 @@ struct RecordingCounters {
 struct FrameWriterOptions {
   ImageEncoding images;
   bool background = false;
-  std::size_t max_pending = 4;
-  int background_nice = 5;  // 0: the process's priority
+  std::size_t max_pending = 16;  // frames; a pending frame holds its camera images
+  bool background_idle = true;  // false: the process's priority
 };
 
 class FrameWriter {
