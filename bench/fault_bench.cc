@@ -10,6 +10,7 @@
 // one frame). Writes faults.md and faults.json into --out.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -94,7 +95,24 @@ struct BasicRow {
   int cars_less = 0;
   uint32_t watch_agent = 0;  // outage reported for this agent (0: none)
   std::string child_arg = "";  // NAME=ARG for one child
+  double skew_ms = 0;          // agent_2's clock offset the ego should estimate (0: none)
 };
+
+// The worst |estimated - true| clock offset of agent 2 from frame 10 on, in
+// ms ("—" when no frame from 10 on has an estimate of it).
+std::string estimate_error(const Measured& m, double skew_ms) {
+  double worst = -1;
+  for (const config::FrameRecord& r : m.records) {
+    if (r.frame_id() < 10) continue;
+    for (const config::PartnerOutcome& p : r.partners()) {
+      if (p.agent_id() == 2 && p.has_clock_offset_ms()) worst = std::max(worst, std::abs(p.clock_offset_ms() - skew_ms));
+    }
+  }
+  if (worst < 0) return "—";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1f", worst);
+  return buffer;
+}
 
 void basic_section(Bench& bench, int cars, std::ostream& md, json& out) {
   const Measured clean = bench.run("fault_free", bench.spec(config::MODE_ACTIVE));
@@ -104,18 +122,21 @@ void basic_section(Bench& bench, int cars, std::ostream& md, json& out) {
       {"partner killed (agent_2 at frame 5)", "", "kill agent_2@frame=5", "", 0, 2},
       {"partner restarted (agent_2 at frame 5)", "", "restart agent_2@frame=5", "", 0, 2},
       {"partner frozen (SIGSTOP agent_2 frames 5-8)", "", "stop agent_2@frame=5; cont agent_2@frame=8", "", 0, 2},
+      {"5% drop, every link", "drop=0.05,seed=7", "", ""},
       {"10% drop + 20 ms delay, every link", "drop=0.1,delay_ms=20,seed=7", "", ""},
       {"1% of datagrams: a payload byte corrupted", "corrupt=0.01,seed=7", "", ""},
+      {"3% of datagrams: a payload byte corrupted", "corrupt=0.03,seed=7", "", ""},
       {"0.1% of datagrams: any byte corrupted", "corrupt_any=0.001,seed=7", "", ""},
       {"partition of agent_2 (frames 5-10)", "", "partition agent_2@frame=5; heal agent_2@frame=10", "", 0, 2},
       {"world server restarted (frame 8)", "", "restart world@frame=8", ""},
-      {"agent_2 clock 100 ms ahead", "", "", "", 0, 0, "agent_2=--clock-skew-ms=100"},
-      {"agent_2 clock 500 ms ahead (raw stamps past the 250 ms age gate; estimated)", "", "", "", 0, 0, "agent_2=--clock-skew-ms=500"},
-      {"agent_2 clock 2000 ms ahead (estimated)", "", "", "", 0, 0, "agent_2=--clock-skew-ms=2000"},
+      {"agent_2 clock 100 ms ahead", "", "", "", 0, 0, "agent_2=--clock-skew-ms=100", 100},
+      {"agent_2 clock 500 ms ahead (raw stamps past the 250 ms age gate; estimated)", "", "", "", 0, 0, "agent_2=--clock-skew-ms=500", 500},
+      {"agent_2 clock 2000 ms ahead (estimated)", "", "", "", 0, 0, "agent_2=--clock-skew-ms=2000", 2000},
   };
   md << "| fault | frames complete | partner outcomes | recovery s | longest outage s | worst frame ms (after the fault) | "
-        "AP@0.5 (pts vs fault-free) | AP@0.7 | bytes/frame | detections identical to fault-free |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
+        "AP@0.5 (pts vs fault-free) | AP@0.7 | bytes/frame | detections identical to fault-free | "
+        "agent_2 clock estimate error ms (frames 10+) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BasicRow& row : rows) {
     launcher::RunSpec spec = bench.spec(config::MODE_ACTIVE);
     if (row.cars_less > 0) spec.scenario = launcher::with_cars(spec.scenario, cars - row.cars_less);
@@ -135,12 +156,13 @@ void basic_section(Bench& bench, int cars, std::ostream& md, json& out) {
     launcher::DetectionAgreement same = launcher::compare_detections(m.records, clean.records);
     if (row.cars_less > 0) same = {};  // another scene: nothing to compare
     char line[512];
-    std::snprintf(line, sizeof line, "| %s | %d/%d | %s | %s | %s | %.0f | %s | %s | %.2f MB | %d/%d |\n", row.name.c_str(),
+    std::snprintf(line, sizeof line, "| %s | %d/%d | %s | %s | %s | %.0f | %s | %s | %.2f MB | %d/%d | %s |\n", row.name.c_str(),
                   m.summary["frames_complete"].get<int>(), m.summary["frames_recorded"].get<int>(), outcomes_text(m.summary).c_str(),
                   recovery.empty() ? "—" : recovery.c_str(), row.watch_agent ? std::to_string(outage).substr(0, 4).c_str() : "—",
                   worst_frame_ms(m),
                   fmt_ap(m.summary, clean.summary, "ap50").c_str(), fmt_ap(m.summary, clean.summary, "ap70").c_str(),
-                  m.summary["bytes_per_frame"]["total"].get<double>() / 1e6, same.identical, same.compared);
+                  m.summary["bytes_per_frame"]["total"].get<double>() / 1e6, same.identical, same.compared,
+                  row.skew_ms > 0 ? estimate_error(m, row.skew_ms).c_str() : "—");
     md << line << std::flush;
     std::fputs(line, stdout);
     out["basic"].push_back({{"fault", row.name}, {"summary", m.summary}, {"outage_s", outage}, {"identical", same.identical},

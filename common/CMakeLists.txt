@@ -22,7 +22,7 @@ actformer_layer(actformer_accounting OWNS common/accounting
 # The neutral pub/sub layer: the Bus, the topics and their types, the
 # node-side helpers. No Fast DDS: the backend is pubsub_dds.
 actformer_layer(actformer_pubsub OWNS common/pubsub
-  SOURCES pubsub/bus.cpp pubsub/messages.cpp pubsub/payload_crc.cpp pubsub/link_stats_publisher.cpp
+  SOURCES pubsub/bus.cpp pubsub/copy_filter.cpp pubsub/messages.cpp pubsub/payload_crc.cpp pubsub/link_stats_publisher.cpp
           pubsub/frame_path_report.cpp
   USES actformer_core actformer_accounting actformer_msgs PRIVATE_EXTERNAL zlib)
 actformer_layer(actformer_pubsub_inproc OWNS common/pubsub/inproc

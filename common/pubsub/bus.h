@@ -83,7 +83,7 @@ template <class T>
 class Publisher {
  public:
   explicit Publisher(std::unique_ptr<CountingWriter> writer) : writer_(std::move(writer)) {}
-  // Counted only when the backend accepted the sample.
+  // Written copies_of(topic qos) times; each copy counted when the backend accepted it.
   Status write(const T& sample) { return writer_->write(&sample); }
   std::size_t matched_readers() const { return writer_->raw().matched_readers(); }
   std::vector<std::string> matched_reader_nodes() const { return writer_->raw().matched_reader_nodes(); }
@@ -135,6 +135,9 @@ class Bus {
 
   const std::string& node_name() const { return node_name_; }
   uint64_t callback_exceptions() const { return callback_exceptions_; }
+  // Samples not delivered because they repeated the sample before them
+  // from the same node: the copies of copies_of (topic.h; copy_filter.h).
+  uint64_t duplicate_copies() const { return duplicate_copies_; }
   accounting::BandwidthMeter& meter() { return meter_; }
   const accounting::BandwidthMeter& meter() const { return meter_; }
 
@@ -148,6 +151,7 @@ class Bus {
   std::string node_name_;
   accounting::BandwidthMeter meter_;
   std::atomic<uint64_t> callback_exceptions_{0};
+  std::atomic<uint64_t> duplicate_copies_{0};
 };
 
 }  // namespace actformer::pubsub

@@ -18,6 +18,17 @@ enum class TopicQos {
   kNodeReady,        // reliable, transient-local; writer keep-last 1 (each node its own), reader keep-last 256
 };
 
+// How many times each sample of a profile is written. A reliable sample
+// whose payload is corrupted on the way is lost for good: RTPS acknowledged
+// it before the reader's CRC failed, so nothing resends it. The small
+// samples a frame cannot do without (one datagram each: the world's frame,
+// a partner's pose, an ego's FrameDone) are therefore written twice, and
+// every reader keeps the first valid one of a frame (docs/WIRE.md
+// "Copies"). Each copy is counted on the wire.
+constexpr int copies_of(TopicQos qos) {
+  return qos == TopicQos::kWorldState || qos == TopicQos::kAgentPose || qos == TopicQos::kFrameDone ? 2 : 1;
+}
+
 template <class T>
 struct Topic {
   std::string name;

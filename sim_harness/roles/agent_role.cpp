@@ -52,6 +52,7 @@ int AgentRole::serve() {
 
 std::string AgentRole::finish() {
   nlohmann::json stats = agent::agent_stats(*node_);
+  stats["duplicate_copies"] = dds_.bus->duplicate_copies();
   if (recording_) {
     if (Status s = recording_->finish(); !s.is_ok()) spdlog::error("{}: recording: {}", dds_.name, s.message());
     stats["recording"] = recording_->stats();

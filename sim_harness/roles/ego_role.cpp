@@ -64,6 +64,7 @@ nlohmann::json EgoRole::finish(const nlohmann::json& extra) {
                 {"bad_world_states", wiring_.feed->rejected()},
                 {"repeated_frames", once_->repeated()},
                 {"callback_exceptions", dds_.bus->callback_exceptions()},
+                {"duplicate_copies", dds_.bus->duplicate_copies()},
                 {"malformed_samples", pubsub::malformed_samples_total()},
                 {"corrupt_samples", pubsub::corrupt_samples_total()}});
   if (recording_) {

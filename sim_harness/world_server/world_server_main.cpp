@@ -96,8 +96,8 @@ int main(int argc, char** argv) {
   spdlog::info("{}, {}", frames->description, loop.lockstep ? "lockstep" : "real time");
   const int missed = sim::publish_frames(frames->make, frames->frames, frames->rate_hz, *publisher, done, loop);
   (void)publisher->wait_for_acknowledgments(std::chrono::seconds(2));
-  spdlog::info("{} ({} lockstep timeouts, {} FrameDones of an earlier run and {} of unknown egos ignored)",
-               pubsub::stop_requested() ? "stopped" : "done", missed, done.stale(), done.unexpected());
+  spdlog::info("{} ({} lockstep timeouts, {} FrameDones of an earlier run and {} of unknown egos ignored, {} copies)",
+               pubsub::stop_requested() ? "stopped" : "done", missed, done.stale(), done.unexpected(), dds->bus->duplicate_copies());
   dds->write_traffic();
   return 0;
 }

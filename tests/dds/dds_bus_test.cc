@@ -58,7 +58,8 @@ TEST(DdsBus, LateReaderGetsLastPosePerAgentWithPeerNames) {
   EXPECT_EQ(seen[0].first, 3u);
   EXPECT_EQ(seen[0].second, "agent_4");
   EXPECT_EQ((*ego)->meter().snapshot().sum(accounting::Direction::kReceived, "AgentPose", "agent_4").samples, 1u);
-  EXPECT_EQ((*agent)->meter().snapshot().sum(accounting::Direction::kSent, "AgentPose").samples, 3u);
+  // Each pose went twice (copies_of); the late reader got the last one, once.
+  EXPECT_EQ((*agent)->meter().snapshot().sum(accounting::Direction::kSent, "AgentPose").samples, 3u * copies_of(TopicQos::kAgentPose));
 }
 
 // No stale traffic: a response writer with a lifespan drops what expired
