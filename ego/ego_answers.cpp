@@ -45,23 +45,23 @@ void EgoNode::maybe_reask(uint32_t agent, FrameState& f) {
   write_ask(agent, f, cells, attempt, remaining_ms);
 }
 
+void EgoNode::note_stray(const msg::FeatureResponse& response, int64_t arrived_ns) {
+  ++counters_.stray_responses;
+  counters_.recent_strays.push_back({response.agent_id(), response.frame_id(), frame_ ? frame_->tick.frame_id : 0, arrived_ns});
+  if (counters_.recent_strays.size() > kRecentStrays) counters_.recent_strays.pop_front();
+}
+
 void EgoNode::accept_response(const msg::FeatureResponse& response, int64_t arrived_ns) {
   // Any answer to a request of this run is a clock exchange, late ones too
   // (the first part of each request; PartnerClocks ignores the others).
   clocks_.answered(response.agent_id(), response.request_id(), response.request_sent_stamp_ns(), response.request_received_stamp_ns(),
                    response.sent_stamp_ns(), arrived_ns);
-  if (!frame_ || frame_->stage != FrameState::Stage::kWaitResponses) {
-    ++counters_.stray_responses;
-    return;
-  }
+  if (!frame_ || frame_->stage != FrameState::Stage::kWaitResponses) return note_stray(response, arrived_ns);
   FrameState& f = *frame_;
   const uint32_t agent = response.agent_id();
   const auto pending = f.pending.find(agent);
   Ask* ask = pending == f.pending.end() ? nullptr : pending->second.answer.ask_of(response.request_id());
-  if (ask == nullptr) {
-    ++counters_.stray_responses;  // not a request of this frame
-    return;
-  }
+  if (ask == nullptr) return note_stray(response, arrived_ns);  // not a request of this frame
   const auto settled = f.outcome.find(agent);
   if (settled != f.outcome.end() && settled->second.kind != config::OUTCOME_OK) {
     ++counters_.parts_after_refusal;  // the partner was rejected, or answered with an error, already

@@ -55,6 +55,7 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <deque>
 #include <map>
 #include <set>
 #include <memory>
@@ -120,6 +121,16 @@ struct RecoveryCounters {
   uint64_t reasks = 0, parts_recovered = 0, duplicate_parts = 0, reasks_too_late = 0, reasks_exhausted = 0, partial_partners = 0;
 };
 
+// A response part that came when no frame of the ego wanted it: which
+// partner, the frame it answers, the ego's frame then (0: between frames)
+// and when it arrived (ego clock, ns).
+struct StrayResponse {
+  uint32_t agent_id = 0;
+  uint64_t frame_id = 0, ego_frame_id = 0;
+  int64_t arrived_ns = 0;
+};
+inline constexpr std::size_t kRecentStrays = 64;
+
 // Why a partner contributed nothing (or something) to a frame.
 struct EgoCounters {
   uint64_t frames = 0;
@@ -131,6 +142,7 @@ struct EgoCounters {
   // Per pose refused, by config::PoseRejection name.
   std::map<std::string, uint64_t> pose_rejections;
   uint64_t stray_responses = 0;  // parts of an unknown request id or late (after their frame)
+  std::deque<StrayResponse> recent_strays;  // the newest kRecentStrays of them, oldest first
   uint64_t parts_after_refusal = 0;  // parts of a partner already rejected or refused (error) in the frame: ignored
   RecoveryCounters recovery;
   // Parts whose AgentTiming was not finite times in [0, 1e6] ms: their
@@ -187,6 +199,7 @@ class EgoNode {
   // Asks `agent` again for its missing cameras if the policy says so (ego_answers.cpp).
   void maybe_reask(uint32_t agent, FrameState& f);
   void accept_response(const msg::FeatureResponse& response, int64_t arrived_ns);
+  void note_stray(const msg::FeatureResponse& response, int64_t arrived_ns);
   // A part of `agent` failed the checks: the partner is rejected, nothing of it fused.
   void reject_partner(uint32_t agent, FrameState& f, const msg::FeatureResponse& part, const Status& why);
   // At finish: the outcome of each partner still open, and its held parts into f.samples.

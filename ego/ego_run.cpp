@@ -50,6 +50,18 @@ nlohmann::json clock_stats(const PartnerClocks& clocks) {
                          {"unknown_request", c.unknown_request}, {"too_many_agents", c.too_many_agents}}}};
 }
 
+namespace {
+
+nlohmann::json recent_strays(const EgoCounters& c) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const StrayResponse& s : c.recent_strays) {
+    out.push_back({{"agent_id", s.agent_id}, {"frame_id", s.frame_id}, {"ego_frame_id", s.ego_frame_id}, {"arrived_ns", s.arrived_ns}});
+  }
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json ego_stats(const EgoNode& ego) {
   const EgoCounters& c = ego.counters();
   std::map<std::string, uint64_t> both = c.frame_outcomes;
@@ -59,6 +71,7 @@ nlohmann::json ego_stats(const EgoNode& ego) {
           {"pose_rejections", c.pose_rejections},
           {"partner_outcomes", both},
           {"stray_responses", c.stray_responses},
+          {"recent_strays", recent_strays(c)},
           {"parts_after_refusal", c.parts_after_refusal},
           {"recovery",
            {{"reasks", c.recovery.reasks},

@@ -177,6 +177,12 @@ TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
   }
   EXPECT_GT(strays, 0u);
   EXPECT_EQ(ego_->counters().stray_responses, strays);
+  // The newest of them are kept, with who sent them and when (bounded).
+  ASSERT_EQ(ego_->counters().recent_strays.size(), std::min<uint64_t>(strays, kRecentStrays));
+  for (const StrayResponse& s : ego_->counters().recent_strays) {
+    EXPECT_EQ(s.agent_id, 2u);
+    EXPECT_GT(s.arrived_ns, 0);
+  }
 }
 
 TEST_F(EgoProtocol, ForgedFarFuturePosesDoNotSilenceAPartner) {

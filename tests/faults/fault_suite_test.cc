@@ -167,7 +167,10 @@ TEST(Faults, CorruptCameraPartsAreAskedForAgainAndFramesComplete) {
     complete += launcher::frame_complete(r);
   }
   EXPECT_EQ(complete, posed) << "a frame whose poses all arrived was not complete";
-  EXPECT_GE(complete, kFrames - 4);  // 2 x 14 poses lost 3% each: 5 or more lost once in 700 runs
+  // Each pose travels twice (pubsub::copies_of): 2 x 14 poses lose both
+  // copies at 0.03^2 each, so a frame without a pose comes once in 40 runs.
+  EXPECT_GE(complete, kFrames - 1);
+  EXPECT_GT(run.ego_stats.value("duplicate_copies", 0), 0) << "no second copy of a pose or WorldState arrived";
   const launcher::DetectionAgreement same = launcher::compare_detections(run.records, fault_free().records);
   EXPECT_GT(same.compared, 0);
   EXPECT_EQ(same.identical, same.compared) << "a frame fused something else than the fault-free run";
