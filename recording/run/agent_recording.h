@@ -1,10 +1,14 @@
 #pragma once
-// The command line of a partner recording itself, and what it opens: an
-// MCAP file at --agent-mcap fed by an AgentRecorder (actformer_agent and
-// actformer_vehicle; actformer_launch --mcap passes <run>/agent_K.mcap and
-// merges the files into each ego's run.mcap when the run ends).
+// The command line of a partner recording itself, and what it opens
+// (recording_sinks.h), fed by an AgentRecorder (actformer_agent and
+// actformer_vehicle): an MCAP file at --agent-mcap (actformer_launch --mcap
+// passes <run>/agent_K.mcap and merges the files into each ego's run.mcap
+// when the run ends), and a live view at --agent-foxglove-ws
+// (actformer_launch --foxglove-ws PORT passes PORT + 100 + K).
 //
 //   --agent-mcap PATH        write the partner's own cameras and poses to PATH
+//   --agent-foxglove-ws PORT serve them live (0: any free port, logged)
+//   --agent-foxglove-host H  the address it binds (default 127.0.0.1)
 //   --mcap-chunk-kb, --record-image-width, --record-jpeg-quality: as the
 //                            ego's (recording_flags.h); a vehicle process
 //                            has them once, from its ego's flags.
@@ -17,36 +21,34 @@
 
 #include "common/core/status.h"
 #include "recording/run/agent_recorder.h"
+#include "recording/run/recording_sinks.h"
 
 namespace actformer::recording {
 
-class McapWriter;
-
 struct AgentRecordingFlags {
-  std::string mcap_path;
-  int chunk_kb = 1024;
+  SinkFlags sinks;
   ImageEncoding images;
-  bool enabled() const { return !mcap_path.empty(); }
+  bool enabled() const { return sinks.any(); }
 };
 
-// --agent-mcap, and with `with_format` the format flags too.
+// --agent-mcap and --agent-foxglove-*, and with `with_format` the format flags too.
 void add_agent_recording_flags(CLI::App& app, AgentRecordingFlags& flags, bool with_format);
 
 class AgentRecording {
  public:
-  // Opens the file; an error names it.
+  // Opens the sinks; an error names the file or the port.
   static Result<std::unique_ptr<AgentRecording>> open(const AgentRecordingFlags& flags, uint32_t agent_id);
   ~AgentRecording();
   // For AgentOptions::on_captured (the perception thread).
   void on_frame(const vehicle::FrameTick& tick, const vehicle::FrameFeatures& frame) { recorder_->on_frame(tick, frame); }
-  // Writes what is queued and closes the file (its summary written); idempotent.
+  // Writes what is queued and closes the file, if any (its summary written); idempotent.
   Status finish();
-  // frames, messages, write errors, frames dropped, and the file's chunks and bytes.
+  // frames, messages, write errors, frames dropped, and the sinks' counters.
   nlohmann::json stats() const;
 
  private:
   AgentRecording() = default;
-  std::shared_ptr<McapWriter> mcap_;
+  RecordingSinks sinks_;
   std::unique_ptr<AgentRecorder> recorder_;
 };
 

@@ -1,8 +1,8 @@
 #pragma once
 // The command line of a recording or a live view, shared by every program
 // that can make one (actformer_ego; actformer_launch passes it on), and
-// what it opens: an MCAP file at --mcap, a Foxglove WebSocket server at
-// --foxglove-ws, both feeding one RunRecorder.
+// what it opens (recording_sinks.h): an MCAP file at --mcap, a Foxglove
+// WebSocket server at --foxglove-ws, both feeding one RunRecorder.
 //
 //   --mcap PATH              write the run's channels to PATH (run.mcap)
 //   --mcap-chunk-kb K        close a chunk (written to disk at once) at K kB (1024)
@@ -20,21 +20,15 @@
 #include <nlohmann/json.hpp>
 
 #include "common/core/status.h"
+#include "recording/run/recording_sinks.h"
 #include "recording/run/run_recorder.h"
 
 namespace actformer::recording {
 
-class McapWriter;
-class FoxgloveServer;
-
 struct RecordingFlags {
-  std::string mcap_path;
-  int chunk_kb = 1024;
-  std::optional<int> ws_port;
-  std::string ws_host = "127.0.0.1";
-  int ws_queue = 256;
+  SinkFlags sinks;
   ImageEncoding images;
-  bool enabled() const { return !mcap_path.empty() || ws_port.has_value(); }
+  bool enabled() const { return sinks.any(); }
 };
 
 void add_recording_flags(CLI::App& app, RecordingFlags& flags);
@@ -59,8 +53,7 @@ class RunRecording {
 
  private:
   RunRecording() = default;
-  std::shared_ptr<McapWriter> mcap_;
-  std::shared_ptr<FoxgloveServer> server_;
+  RecordingSinks sinks_;
   std::shared_ptr<RunRecorder> recorder_;
   bool wants_images_ = false;
 };

@@ -117,13 +117,12 @@ Command vehicle_command(const RunSpec& spec, const VehicleRole& v) {
     args.insert(args.end(), {"--egos", join_comma_list(askers_of(spec, v.id)), "--agent-stats",
                              spec.out_dir + "/" + pubsub::agent_node_name(v.id) + "_stats.json"});
     args.insert(args.end(), spec.agent_args.begin(), spec.agent_args.end());
-    if (spec.mcap) {
-      args.insert(args.end(), {"--agent-mcap", agent_mcap_path(spec.out_dir, v.id)});
-      // A vehicle process has the format flags once, its ego's; a partner alone is given the ego's.
-      if (!v.ego) {
-        const std::vector<std::string> format = recording_format_args(spec.ego_args);
-        args.insert(args.end(), format.begin(), format.end());
-      }
+    if (spec.mcap) args.insert(args.end(), {"--agent-mcap", agent_mcap_path(spec.out_dir, v.id)});
+    if (spec.foxglove_ws_port) args.insert(args.end(), {"--agent-foxglove-ws", std::to_string(agent_live_view_port(*spec.foxglove_ws_port, v.id))});
+    // A vehicle process has the format flags once, its ego's; a partner alone is given the ego's.
+    if ((spec.mcap || spec.foxglove_ws_port) && !v.ego) {
+      const std::vector<std::string> format = recording_format_args(spec.ego_args);
+      args.insert(args.end(), format.begin(), format.end());
     }
   }
   if (v.ego) {

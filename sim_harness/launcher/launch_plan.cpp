@@ -189,7 +189,7 @@ void add_launch_flags(CLI::App& app, LaunchFlags& f) {
                  "(with --ego-arg/--agent-arg --onnx and --model)")
       ->check(config::name_check(config::parse_backbone_kind))->envname("ACTFORMER_BACKBONE");
   app.add_flag("--mcap", f.mcap, "every run's ego records its channels to <run>/run.mcap, each partner its cameras and poses, merged into it at the end (Foxglove, Lichtblick; docs/RECORDING.md)");
-  app.add_option("--foxglove-ws", f.foxglove_ws_port, "serve the ego's channels live on this port (Foxglove WebSocket, 127.0.0.1; runs take turns)")
+  app.add_option("--foxglove-ws", f.foxglove_ws_port, "serve the ego's channels live on this port, ego i's on PORT + i, and partner K's own cameras on PORT + 100 + K (Foxglove WebSocket, 127.0.0.1; runs take turns)")
       ->check(CLI::Range(1, 65535));
   app.add_option("--ego-arg", f.ego_args, "an extra argument for actformer_ego (repeatable), e.g. --ego-arg=--reliable-range-m=20");
   app.add_option("--agent-arg", f.agent_args, "an extra argument for every actformer_agent (repeatable), e.g. --agent-arg=--pose-noise-m=0.4");

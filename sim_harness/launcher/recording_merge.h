@@ -28,6 +28,10 @@ namespace actformer::launcher {
 
 // Where partner `agent_id` records itself: <run>/agent_K.mcap.
 std::string agent_mcap_path(const std::string& run_dir, uint32_t agent_id);
+// Where partner `agent_id` serves its own cameras live when the egos serve
+// theirs from `port` on (ego number i at port + i): port + 100 + K.
+inline constexpr int kAgentLiveViewOffset = 100;
+inline int agent_live_view_port(int port, uint32_t agent_id) { return port + kAgentLiveViewOffset + static_cast<int>(agent_id); }
 
 // The recording format flags (--record-image-width, --record-jpeg-quality,
 // --mcap-chunk-kb, as "--flag=value" or "--flag value") among an ego's

@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   recording::add_agent_recording_flags(app, agent_recording, /*with_format=*/false);  // the format flags are the ego's
   transport.add_to(app);
   CLI11_PARSE(app, argc, argv);
-  agent_recording.chunk_kb = ego_flags.recording.chunk_kb;
+  agent_recording.sinks.chunk_kb = ego_flags.recording.sinks.chunk_kb;
   agent_recording.images = ego_flags.recording.images;
 
   auto backbone = config::parse_backbone_kind(vehicle_flags.backbone);

@@ -143,10 +143,17 @@ TEST(RecordingRun, LiveViewerReceivesEveryChannel) {
   ASSERT_TRUE(launcher.is_ok());
   const std::string topics = "/tf,/ego_0/camera/CAM_FRONT,/ego_0/detections,/ego_0/ground_truth,/ego_0/fused_bev,/ego_0/interest/agent_1,"
                              "/ego_0/interest/agent_2,/ego_0/stats";
+  // Partner 1 serves its own cameras and pose beside the ego, on port + 100 + 1.
+  auto partner_viewer = process::ChildProcess::spawn(
+      {"/usr/bin/env", "node", kNodeTools + "check_foxglove_ws.mjs", "--url", "ws://127.0.0.1:" + std::to_string(port + 101), "--expect-topics",
+       "/agent_1/tf,/agent_1/camera/CAM_FRONT", "--min-messages", "3", "--timeout-s", "150", "--decode"},
+      out + ".partner_viewer.log");
+  ASSERT_TRUE(partner_viewer.is_ok());
   const int viewer = run_to_end({"/usr/bin/env", "node", kNodeTools + "check_foxglove_ws.mjs", "--url", "ws://127.0.0.1:" + std::to_string(port),
                                  "--expect-topics", topics, "--min-messages", "3", "--timeout-s", "150", "--decode"},
                                 out + ".viewer.log", 180);
   EXPECT_EQ(viewer, 0) << testing::tail(out + ".viewer.log", 30) << testing::tail(out + ".log", 10);
+  EXPECT_EQ(partner_viewer->wait_for(std::chrono::seconds(180)).value_or(-1), 0) << testing::tail(out + ".partner_viewer.log", 30);
   EXPECT_EQ(launcher->wait_for(std::chrono::seconds(240)).value_or(-1), 0) << testing::tail(out + ".log", 15);
 }
 
