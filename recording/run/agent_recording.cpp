@@ -30,10 +30,7 @@ Status AgentRecording::finish() {
 }
 
 nlohmann::json AgentRecording::stats() const {
-  const RecordingCounters r = recorder_->counters();
-  nlohmann::json out = {{"frames", r.frames}, {"messages", r.messages}, {"write_errors", r.write_errors}, {"frames_dropped", r.frames_dropped}};
-  sinks_.add_stats(out);
-  return out;
+  return sinks_.stats(recorder_->counters());
 }
 
 }  // namespace actformer::recording

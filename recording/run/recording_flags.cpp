@@ -23,7 +23,6 @@ Result<std::unique_ptr<RunRecording>> RunRecording::open(const RecordingFlags& f
   auto sinks = RecordingSinks::open(flags.sinks, "ego_" + std::to_string(ego_id));
   if (!sinks.is_ok()) return sinks.status();
   recording->sinks_ = std::move(sinks).value();
-  recording->wants_images_ = flags.enabled();
   recording->recorder_ = std::make_shared<RunRecorder>(ego_id, recording->sinks_.all(), RunRecorderOptions{flags.images, /*background=*/true});
   return recording;
 }
@@ -36,10 +35,7 @@ Status RunRecording::finish() {
 }
 
 nlohmann::json RunRecording::stats() const {
-  const RunRecorderCounters r = recorder_->counters();
-  nlohmann::json out = {{"frames", r.frames}, {"messages", r.messages}, {"write_errors", r.write_errors}, {"frames_dropped", r.frames_dropped}};
-  sinks_.add_stats(out);
-  return out;
+  return sinks_.stats(recorder_->counters());
 }
 
 }  // namespace actformer::recording

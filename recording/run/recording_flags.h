@@ -45,8 +45,6 @@ class RunRecording {
   static Result<std::unique_ptr<RunRecording>> open(const RecordingFlags& flags, uint32_t ego_id);
   ~RunRecording();
   std::shared_ptr<RunRecorder> observer() const { return recorder_; }
-  // Whether the sensors should keep their images (SensorSource::keep_images).
-  bool wants_images() const { return wants_images_; }
   // Closes the MCAP file; the counters of the recorder and both sinks.
   Status finish();
   nlohmann::json stats() const;
@@ -55,7 +53,6 @@ class RunRecording {
   RunRecording() = default;
   RecordingSinks sinks_;
   std::shared_ptr<RunRecorder> recorder_;
-  bool wants_images_ = false;
 };
 
 }  // namespace actformer::recording

@@ -38,7 +38,11 @@ std::vector<std::shared_ptr<ChannelSink>> RecordingSinks::all() const {
 
 Status RecordingSinks::close() { return mcap_ ? mcap_->close() : Status::ok(); }
 
-void RecordingSinks::add_stats(nlohmann::json& out) const {
+nlohmann::json RecordingSinks::stats(const RecordingCounters& writer) const {
+  nlohmann::json out = {{"frames", writer.frames},
+                        {"messages", writer.messages},
+                        {"write_errors", writer.write_errors},
+                        {"frames_dropped", writer.frames_dropped}};
   if (mcap_) {
     const McapWriterCounters& m = mcap_->counters();
     out["mcap"] = {{"messages", m.messages}, {"chunks", m.chunks}, {"bytes", m.bytes_written}};
@@ -48,6 +52,7 @@ void RecordingSinks::add_stats(nlohmann::json& out) const {
     out["foxglove_ws"] = {{"port", server_->port()}, {"clients", c.clients_connected}, {"sent", c.messages_sent}, {"dropped", c.messages_dropped},
                           {"protocol_errors", c.protocol_errors}, {"handshakes_refused", c.handshakes_refused}};
   }
+  return out;
 }
 
 }  // namespace actformer::recording

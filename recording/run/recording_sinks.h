@@ -12,6 +12,7 @@
 
 #include "common/core/status.h"
 #include "recording/channel_sink.h"
+#include "recording/run/frame_writer.h"
 
 namespace actformer::recording {
 
@@ -35,9 +36,11 @@ class RecordingSinks {
   std::vector<std::shared_ptr<ChannelSink>> all() const;
   // Closes the file (its summary written); idempotent; ok without one.
   Status close();
-  // "mcap" (messages, chunks, bytes) and "foxglove_ws" (port, clients,
-  // sent, dropped, protocol errors, refused handshakes), where open.
-  void add_stats(nlohmann::json& out) const;
+  // The recording's stats: the writer's counters (frames, messages, write
+  // errors, frames dropped), then "mcap" (messages, chunks, bytes) and
+  // "foxglove_ws" (port, clients, sent, dropped, protocol errors, refused
+  // handshakes), where open.
+  nlohmann::json stats(const RecordingCounters& writer) const;
 
  private:
   std::shared_ptr<McapWriter> mcap_;

@@ -34,7 +34,7 @@ Result<std::unique_ptr<EgoRole>> EgoRole::create(const EgoRoleFlags& flags, ego:
     auto opened = recording::RunRecording::open(flags.recording, options.ego_id);
     if (!opened.is_ok()) return opened.status();
     role->recording_ = std::move(opened).value();
-    sensors->keep_images(role->recording_->wants_images());
+    sensors->keep_images(true);  // every recording holds the ego's camera images
     observers.push_back(role->recording_->observer());
   }
   role->once_ = std::make_shared<ego::FirstResultPerFrame>(std::move(observers));
