@@ -25,6 +25,24 @@
 
 #define GRID 50
 #define MAX_SAMPLES 8
+#define SEEN_POSES 32 /* the newest poses of --agent kept for the report */
+#define POSES_BEFORE_ASKING 8
+
+/* A pose of --agent as read, for the report: a reader of another vendor may
+ * skip poses (the writer keeps only its last), so the test compares every
+ * frame both heard rather than one. */
+struct seen_pose {
+  uint64_t frame;
+  actformer_msg_Mat4 world_T_vehicle;
+};
+static struct seen_pose seen[SEEN_POSES];
+static uint64_t seen_count = 0;
+
+static void remember_pose(const actformer_msg_AgentPose* p) {
+  struct seen_pose* slot = &seen[seen_count++ % SEEN_POSES];
+  slot->frame = p->frame_id;
+  slot->world_T_vehicle = p->world_T_vehicle;
+}
 
 struct options {
   uint32_t domain, agent, ego;
@@ -125,7 +143,8 @@ static void write_mat(FILE* f, const actformer_msg_Mat4* m) {
 
 /* Lines: detections <count> <last frame> <boxes>; pose <agent> <frame> <16>;
  * request <id> <frame> <ego> <16 world_T_ego>; response <id> <status> <frame>
- * <cameras>; camera <id> <codec> <layout> <validity bytes> <hex>; values <n> <v...>. */
+ * <cameras>; camera <id> <codec> <layout> <validity bytes> <hex>; values <n> <v...>;
+ * seen <frame> <16 world_T_vehicle>, one per pose kept (SEEN_POSES newest). */
 static int write_report(const char* path, uint64_t detections, uint64_t det_frame, uint32_t det_boxes,
                         const actformer_msg_AgentPose* pose, const actformer_msg_QueryRequest* rq,
                         const actformer_msg_FeatureResponse* rs) {
@@ -148,6 +167,12 @@ static int write_report(const char* path, uint64_t detections, uint64_t det_fram
       memcpy(&v, cam->payload._buffer + 4 * i, 4); /* fp32, little-endian as the codec defines */
       fprintf(f, " %.9g", v);
     }
+    fprintf(f, "\n");
+  }
+  const uint64_t first = seen_count > SEEN_POSES ? seen_count - SEEN_POSES : 0;
+  for (uint64_t i = first; i < seen_count; ++i) {
+    fprintf(f, "seen %" PRIu64, seen[i % SEEN_POSES].frame);
+    write_mat(f, &seen[i % SEEN_POSES].world_T_vehicle);
     fprintf(f, "\n");
   }
   return fclose(f) == 0;
@@ -197,6 +222,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < n; ++i) {
       const actformer_msg_AgentPose* p = samples[i];
       if (infos[i].valid_data && p->agent_id == o.agent) {
+        remember_pose(p);
         pose_copy = *p; /* the scalars and Mat4 only: cameras are not kept */
         pose_copy.cameras._buffer = NULL;
         pose_copy.cameras._length = pose_copy.cameras._maximum = 0;
@@ -216,7 +242,9 @@ int main(int argc, char** argv) {
     if (n > 0) dds_return_loan(dets, samples, n);
     /* (Re)send for the newest pose until a response is OK; the agent keeps
      * only a few frames, so a request for an evicted one is simply retried. */
-    if (have_pose && detections > 0 && (!sent || now_s() - last_send > 1.0)) {
+    /* Asked once a few poses are kept, so that the report holds frames the
+     * other vendor's reader heard too. */
+    if (have_pose && detections > 0 && seen_count >= POSES_BEFORE_ASKING && (!sent || now_s() - last_send > 1.0)) {
       asked_pose = pose_copy;
       make_request(&rq, &asked_pose, o.ego, ++request_id, mask, sizeof mask);
       dds_return_t w = dds_write(requests, &rq);

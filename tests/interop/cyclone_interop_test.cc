@@ -3,7 +3,7 @@
 // idlc-generated types. It reads AgentPose and Detections, poses as ego 7,
 // sends agent 1 a QueryRequest and decodes the FeatureResponse. This test
 // hears the same response over Fast DDS and checks, against the project's
-// own code: the pose Cyclone read equals the pose Fast DDS delivered; the
+// own code: every pose of agent 1 both vendors heard is the same; the
 // agent understood Cyclone's request (status OK, validity equal to the
 // project's projection of the requested cells); Cyclone's decoded features
 // equal the project's decoding of the same sample, value for value.
@@ -13,6 +13,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "common/codec/feature_codec.h"
@@ -43,6 +44,7 @@ struct PeerReport {
   int codec = -1, layout = -1;
   std::vector<uint8_t> validity;
   std::vector<float> values;
+  std::map<uint64_t, geometry::Mat4> seen_poses;  // frame -> agent 1's pose, as Cyclone read it
 };
 
 geometry::Mat4 read_mat(std::istream& in) {
@@ -64,6 +66,7 @@ PeerReport read_report(const std::string& path) {
       uint32_t agent;
       in >> agent >> r.pose_frame;
       r.pose_world_T_vehicle = read_mat(in);
+      r.seen_poses[r.pose_frame] = r.pose_world_T_vehicle;
     } else if (tag == "request") {
       uint32_t ego;
       in >> r.request_id >> r.request_frame >> ego;
@@ -81,6 +84,10 @@ PeerReport read_report(const std::string& path) {
       in >> n;
       r.values.resize(n);
       for (float& v : r.values) in >> v;
+    } else if (tag == "seen") {
+      uint64_t frame;
+      in >> frame;
+      r.seen_poses[frame] = read_mat(in);
     }
   }
   return r;
@@ -128,18 +135,30 @@ TEST(CycloneInterop, ForeignEgoReadsPosesAndDetectionsAndGetsFeatures) {
                                            ::testing::TempDir() + "/cyclone_peer.log");
   ASSERT_TRUE(run.is_ok() && peer.is_ok());
   const std::optional<int> peer_exit = peer->wait_for(std::chrono::seconds(120));
+  const PeerReport report = read_report(report_path);
+  // The agent opens its writer to ego 7 on Cyclone's first request, so this
+  // reader may match it only after Cyclone has its answer: wait for the same
+  // sample (transient-local) while the agent still runs, then stop the run.
+  const bool answered = peer_exit == 0;
+  auto response = responses.wait_for(report.request_id, std::chrono::seconds(answered ? 20 : 0));
   run->signal(SIGINT);  // the launcher stops its children
   EXPECT_EQ(run->wait_for(std::chrono::seconds(30)), 130);
   ASSERT_EQ(peer_exit, 0) << "see " << ::testing::TempDir() << "/cyclone_peer.log";
 
-  const PeerReport report = read_report(report_path);
   EXPECT_GT(report.detections, 0u) << "Cyclone read no Detections";
-  // The pose Cyclone decoded is the one Fast DDS delivered.
-  auto pose = poses.wait_for(report.pose_frame, std::chrono::seconds(10));
-  ASSERT_TRUE(pose.has_value()) << "Fast DDS never saw agent 1's pose of frame " << report.pose_frame;
-  EXPECT_EQ(report.pose_world_T_vehicle, protocol::from_msg(pose->world_T_vehicle()));
+  // Every pose both heard is the same. Either reader may skip a pose (agent
+  // 1's writer keeps only its last), so they are compared where both have one.
+  std::optional<msg::AgentPose> pose;  // a pose Fast DDS delivered, for the cameras (fixed on the car)
+  int both_heard = 0;
+  for (const auto& [frame, world_T_vehicle] : report.seen_poses) {
+    auto delivered = poses.wait_for(frame, std::chrono::seconds(0));
+    if (!delivered) continue;
+    ++both_heard;
+    EXPECT_EQ(world_T_vehicle, protocol::from_msg(delivered->world_T_vehicle())) << "frame " << frame;
+    pose = delivered;
+  }
+  ASSERT_GT(both_heard, 0) << "Fast DDS heard none of the " << report.seen_poses.size() << " poses Cyclone kept";
   // The agent answered Cyclone's request; Fast DDS heard the same sample.
-  auto response = responses.wait_for(report.request_id, std::chrono::seconds(10));
   ASSERT_TRUE(response.has_value()) << "Fast DDS never saw the response to Cyclone's request";
   ASSERT_EQ(report.status, msg::RESPONSE_OK);
   ASSERT_EQ(response->cameras().size(), 1u);
@@ -150,7 +169,7 @@ TEST(CycloneInterop, ForeignEgoReadsPosesAndDetectionsAndGetsFeatures) {
   EXPECT_EQ(report.validity, cam.validity());
   // The project's own geometry gives the same validity for Cyclone's request.
   const msg::CameraInfo& info = pose->cameras()[0];
-  auto projector = geometry::CameraProjector::create(protocol::camera_of(info), protocol::from_msg(pose->world_T_vehicle()), report.world_T_ego);
+  auto projector = geometry::CameraProjector::create(protocol::camera_of(info), report.pose_world_T_vehicle, report.world_T_ego);
   ASSERT_TRUE(projector.is_ok());
   const sampling::PillarSamples expected = sampling::project_pillars(testing::grid_50(), *projector, peer_cells());
   EXPECT_EQ(report.validity, expected.validity);
