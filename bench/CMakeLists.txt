@@ -28,3 +28,8 @@ add_executable(bench_faults fault_bench.cc)
 target_compile_options(bench_faults PRIVATE ${ACTFORMER_WARNINGS})
 target_link_libraries(bench_faults PRIVATE actformer_launcher CLI11::CLI11)
 add_dependencies(bench_faults actformer_world actformer_agent_bin actformer_ego_bin)
+
+# What recording one camera image costs: downscale and JPEG (recording/run/camera_images.h).
+add_executable(bench_recording_images recording_images_bench.cc)
+target_compile_options(bench_recording_images PRIVATE ${ACTFORMER_WARNINGS})
+target_link_libraries(bench_recording_images PRIVATE actformer_run_recording actformer_sim_sensors actformer_scenarios benchmark::benchmark)

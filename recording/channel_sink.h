@@ -38,6 +38,13 @@ class ChannelSink {
   // One message on a channel this sink gave out, stamped with its log time
   // (nanoseconds since the Unix epoch); an error for an unknown channel.
   virtual Status write(uint16_t channel_id, uint64_t log_time_ns, std::string_view payload) = 0;
+  // Whether a message on the channel would reach anyone now (a file: always;
+  // a live view: while a client subscribes to it), so that a writer may
+  // skip making a costly one (an image) nobody takes.
+  virtual bool wants(uint16_t channel_id) const {
+    (void)channel_id;
+    return true;
+  }
 };
 
 }  // namespace actformer::recording

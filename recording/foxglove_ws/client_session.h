@@ -45,6 +45,7 @@ class ClientSession {
   uint64_t id() const { return id_; }
   const std::string& remote() const { return remote_; }
   std::size_t subscriptions() const { return channel_of_.size(); }
+  bool subscribes(uint16_t channel_id) const { return subscription_of_.count(channel_id) > 0; }
   std::size_t queued() const { return queue_.size(); }
   uint64_t sent() const { return sent_; }
   uint64_t dropped() const { return dropped_; }

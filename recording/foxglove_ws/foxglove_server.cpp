@@ -166,6 +166,15 @@ Status FoxgloveServer::write(uint16_t channel_id, uint64_t log_time_ns, std::str
   return Status::ok();
 }
 
+bool FoxgloveServer::wants(uint16_t channel_id) const {
+  const Impl& s = *impl_;
+  std::lock_guard lock(s.mu);
+  for (const auto& [hdl, client] : s.clients) {
+    if (client->session.subscribes(channel_id)) return true;
+  }
+  return false;
+}
+
 FoxgloveServerCounters FoxgloveServer::counters() const {
   const Impl& s = *impl_;
   std::lock_guard lock(s.mu);

@@ -88,6 +88,9 @@ class FoxgloveServer final : public ChannelSink {
   // with log_time_ns; an error for a channel this server did not give out.
   Status write(uint16_t channel_id, uint64_t log_time_ns, std::string_view payload) override;
 
+  // True while some client subscribes to the channel.
+  bool wants(uint16_t channel_id) const override;
+
   FoxgloveServerCounters counters() const;
 
   struct Impl;

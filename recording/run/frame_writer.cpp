@@ -31,7 +31,7 @@ FrameWriter::FrameWriter(std::vector<std::shared_ptr<ChannelSink>> sinks, FrameW
 
 FrameWriter::~FrameWriter() { flush(); }
 
-RecordingCounters FrameWriter::counters() const { return {frames_, messages_, write_errors_ + image_errors_, dropped_}; }
+RecordingCounters FrameWriter::counters() const { return {frames_, messages_, write_errors_ + image_errors_, dropped_, images_unwatched_}; }
 
 void FrameWriter::flush() {
   if (!worker_) return;
@@ -62,18 +62,23 @@ void FrameWriter::publish(const std::string& topic, const google::protobuf::Mess
   }
 }
 
+bool FrameWriter::publish_image(const RecordedItem& item, uint64_t stamp_ns) {
+  if (!channels_.wanted(item.topic)) {
+    ++images_unwatched_;
+    return true;
+  }
+  auto image = jpeg_image(item.image, options_.images, item.image_frame, stamp_ns);
+  if (image.is_ok()) publish(item.topic, *image, stamp_ns);
+  return image.is_ok();
+}
+
 void FrameWriter::write(const RecordedFrame& frame) {
   for (const RecordedItem& item : frame.items) {
     if (item.message) {
       publish(item.topic, *item.message, frame.stamp_ns);
       continue;
     }
-    auto image = jpeg_image(item.image, options_.images, item.image_frame, frame.stamp_ns);
-    if (image.is_ok()) {
-      publish(item.topic, *image, frame.stamp_ns);
-    } else {
-      ++image_errors_;
-    }
+    if (!publish_image(item, frame.stamp_ns)) ++image_errors_;
   }
   messages_ = channels_.counters().messages;
   write_errors_ = channels_.counters().write_errors;

@@ -14,7 +14,9 @@
 // the node's threads leave rather than a share of their frame. Without `background`, submit() writes before it
 // returns.
 // An image that cannot be encoded and a write a sink refuses are counted
-// (write_errors) and the first is logged; recording goes on.
+// (write_errors) and the first is logged; recording goes on. An image no
+// sink wants (MessageChannels::wanted: only live views, none watching it)
+// is not encoded at all, and counted (images_unwatched).
 
 #include <atomic>
 #include <cstdint>
@@ -48,6 +50,7 @@ struct RecordedFrame {
 
 struct RecordingCounters {
   uint64_t frames = 0, messages = 0, write_errors = 0, frames_dropped = 0;
+  uint64_t images_unwatched = 0;  // not encoded: no sink wanted them (a live view nobody watched)
 };
 
 struct FrameWriterOptions {
@@ -72,13 +75,14 @@ class FrameWriter {
  private:
   void write(const RecordedFrame& frame);  // the writer's thread (or the caller's)
   void publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns);
+  bool publish_image(const RecordedItem& item, uint64_t stamp_ns);  // false: the image could not be encoded
 
   std::vector<std::shared_ptr<ChannelSink>> sinks_;  // owned here, borrowed by channels_
   MessageChannels channels_;                         // write() only
   FrameWriterOptions options_;
   // Counters the caller reads while the writer's thread writes; messages
   // and write errors are channels_' as of the last frame written.
-  std::atomic<uint64_t> frames_{0}, image_errors_{0}, dropped_{0}, messages_{0}, write_errors_{0};
+  std::atomic<uint64_t> frames_{0}, image_errors_{0}, dropped_{0}, messages_{0}, write_errors_{0}, images_unwatched_{0};
   bool failure_logged_ = false;  // write() only
   std::atomic<std::size_t> pending_{0};
   std::unique_ptr<Worker> worker_;  // last: stops first

@@ -29,4 +29,13 @@ Status MessageChannels::publish(const std::string& topic, const google::protobuf
   return first;
 }
 
+bool MessageChannels::wanted(const std::string& topic) const {
+  const auto it = channel_ids_.find(topic);
+  if (it == channel_ids_.end()) return true;
+  for (std::size_t s = 0; s < sinks_.size(); ++s) {
+    if (it->second[s] >= 0 && sinks_[s]->wants(static_cast<uint16_t>(it->second[s]))) return true;
+  }
+  return false;
+}
+
 }  // namespace actformer::recording

@@ -26,6 +26,9 @@ class MessageChannels {
   // Ok when every sink took the message; otherwise the first refusal (of
   // the channel or of the write); the other sinks still get it.
   Status publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns);
+  // Whether a message on `topic` would reach any sink now (ChannelSink::
+  // wants); true for a topic not published yet, whose channel publish adds.
+  bool wanted(const std::string& topic) const;
   const MessageChannelCounters& counters() const { return counters_; }
 
  private:

@@ -42,7 +42,8 @@ nlohmann::json RecordingSinks::stats(const RecordingCounters& writer) const {
   nlohmann::json out = {{"frames", writer.frames},
                         {"messages", writer.messages},
                         {"write_errors", writer.write_errors},
-                        {"frames_dropped", writer.frames_dropped}};
+                        {"frames_dropped", writer.frames_dropped},
+                        {"images_unwatched", writer.images_unwatched}};
   if (mcap_) {
     const McapWriterCounters& m = mcap_->counters();
     out["mcap"] = {{"messages", m.messages}, {"chunks", m.chunks}, {"bytes", m.bytes_written}};

@@ -37,7 +37,7 @@ class RecordingSinks {
   // Closes the file (its summary written); idempotent; ok without one.
   Status close();
   // The recording's stats: the writer's counters (frames, messages, write
-  // errors, frames dropped), then "mcap" (messages, chunks, bytes) and
+  // errors, frames dropped, images no sink wanted), then "mcap" (messages, chunks, bytes) and
   // "foxglove_ws" (port, clients, sent, dropped, protocol errors, refused
   // handshakes), where open.
   nlohmann::json stats(const RecordingCounters& writer) const;

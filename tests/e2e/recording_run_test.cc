@@ -4,8 +4,8 @@
 //   - a 3-car run's run.mcap: every channel, every frame, decodable with the
 //     schema the file carries, log times in order, and the detection cubes
 //     equal to records.pb's boxes; both partners' cameras and poses merged
-//     in, one image per camera per frame at the ego's frame stamps (and the
-//     partners' own files gone); `actformer_records --mcap` of the same
+//     in, one JPEG image per camera per frame at the ego's frame stamps
+//     (and the partners' own files gone); `actformer_records --mcap` of the same
 //     records reads the same way;
 //   - a live 3-car run: a viewer subscribed to everything receives every channel;
 //   - a run whose ego is killed at frame 10 leaves a file read up to its
@@ -63,6 +63,10 @@ nlohmann::json expectations(const std::vector<config::FrameRecord>& records, boo
     const std::vector<std::string> per_frame = {"/tf", "/ego_0/camera/CAM_FRONT", "/agent_1/tf", "/agent_1/camera/CAM_FRONT", "/agent_2/tf",
                                                 "/agent_2/camera/CAM_FRONT"};
     for (const std::string& topic : per_frame) channels[topic] = {{"messages", n}};
+    // The ego's and the partners' images, all JPEG.
+    for (const char* topic : {"/ego_0/camera/CAM_FRONT", "/agent_1/camera/CAM_FRONT", "/agent_2/camera/CAM_FRONT"}) {
+      channels[topic]["schema"] = "foxglove.CompressedImage";
+    }
     for (const char* topic : {"/ego_0/fused_bev", "/ego_0/interest/agent_1", "/ego_0/interest/agent_2"}) channels[topic] = {{"messages", n}};
     expect["aligned"] = {{"reference", "/ego_0/stats"}, {"topics", per_frame}};
   }

@@ -50,7 +50,9 @@ class KeepingSink final : public ChannelSink {
     }
     return -1;
   }
+  bool wants(uint16_t) const override { return wanted; }
   bool hold = false;
+  bool wanted = true;  // false: as a live view nobody watches
   std::vector<std::string> topics, schemas;
   std::vector<std::vector<std::pair<uint64_t, std::string>>> messages;
 
@@ -131,6 +133,29 @@ TEST(AgentRecorder, AWriterThatCannotKeepUpDropsWholeFramesAndNeverBlocksTheCall
   ASSERT_EQ(sink->messages[front].size(), 2u);
   EXPECT_EQ(sink->messages[front][0].first, 1000u);
   EXPECT_EQ(sink->messages[front][1].first, 1001u);
+}
+
+TEST(AgentRecorder, AnImageNoSinkWantsIsNotEncodedAndIsCounted) {
+  auto unwatched = std::make_shared<KeepingSink>();
+  unwatched->wanted = false;
+  AgentRecorder recorder(1, {unwatched}, FrameWriterOptions{ImageEncoding{}, /*background=*/false});
+  const vehicle::FrameFeatures frame = captured_frame();
+  for (uint64_t f = 0; f < 3; ++f) recorder.on_frame({f, 1000 + f, false, 0}, frame);
+  recorder.flush();
+  // The first image of a topic is written, so that its channel exists; after that, none.
+  const int front = unwatched->index_of("/agent_1/camera/CAM_FRONT");
+  ASSERT_GE(front, 0);
+  EXPECT_EQ(unwatched->messages[front].size(), 1u);
+  EXPECT_EQ(recorder.counters().images_unwatched, 4u);  // 2 cameras x frames 1, 2
+  EXPECT_EQ(recorder.counters().write_errors, 0u);
+  EXPECT_EQ(unwatched->messages[unwatched->index_of("/agent_1/tf")].size(), 3u) << "the small messages all go";
+
+  auto file = std::make_shared<KeepingSink>();  // beside a file, the images are made for the file
+  AgentRecorder both(1, {file, unwatched}, FrameWriterOptions{ImageEncoding{}, /*background=*/false});
+  for (uint64_t f = 0; f < 3; ++f) both.on_frame({f, 1000 + f, false, 0}, frame);
+  both.flush();
+  EXPECT_EQ(file->messages[file->index_of("/agent_1/camera/CAM_FRONT")].size(), 3u);
+  EXPECT_EQ(both.counters().images_unwatched, 0u);
 }
 
 }  // namespace

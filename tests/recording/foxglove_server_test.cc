@@ -182,6 +182,24 @@ TEST(FoxgloveServer, SubscribedClientGetsMessageDataFrames) {
   EXPECT_EQ(server->counters().messages_dropped, 0u);
 }
 
+TEST(FoxgloveServer, WantsAChannelWhileAClientSubscribesToIt) {
+  auto server = start_server();
+  ASSERT_TRUE(server);
+  uint16_t a = *server->add_channel(channel("/a"));
+  uint16_t b = *server->add_channel(channel("/b"));
+  EXPECT_FALSE(server->wants(a)) << "nobody is connected";
+  auto client = connect_ready(*server);
+  EXPECT_FALSE(server->wants(a)) << "connected, not subscribed";
+  client->send_text(subscribe(1, a));
+  ASSERT_TRUE(subscriptions_become(*server, 1));
+  EXPECT_TRUE(server->wants(a));
+  EXPECT_FALSE(server->wants(b));
+  EXPECT_FALSE(server->wants(99)) << "no such channel";
+  client->send_text(json{{"op", "unsubscribe"}, {"subscriptionIds", {1}}}.dump());
+  ASSERT_TRUE(subscriptions_become(*server, 0));
+  EXPECT_FALSE(server->wants(a));
+}
+
 TEST(FoxgloveServer, UnsubscribeStopsFrames) {
   auto server = start_server();
   ASSERT_TRUE(server);

@@ -12,7 +12,7 @@
 // killed recorder left: records are read until the data runs out, a
 // missing footer is no error ("truncated": true), and only the messages of
 // whole chunks are counted (a chunk is yielded once whole, its CRC checked).
-// --expect-json: {"channels": {topic: {"messages": n}}, "min_messages": n,
+// --expect-json: {"channels": {topic: {"messages": n, "schema": name}}, "min_messages": n,
 // "detections": {"topic": t, "frames": [[{x, y, z, length, width, height,
 // yaw}, ...], ...]}}: the last compares the cubes of t's SceneUpdates,
 // message by message, with the boxes (within 1e-3); "aligned":
@@ -336,8 +336,11 @@ function checkExpectations(expect, tally, summary) {
   for (const [topic, want] of Object.entries(expect.channels ?? {})) {
     const got = summary.channels[topic];
     if (got === undefined) tally.error(`expected: channel ${topic}, which the file does not have`);
-    else if (want.messages !== undefined && got.messages !== want.messages) {
-      tally.error(`expected: ${want.messages} messages on ${topic}, the file has ${got.messages}`);
+    else {
+      if (want.messages !== undefined && got.messages !== want.messages) {
+        tally.error(`expected: ${want.messages} messages on ${topic}, the file has ${got.messages}`);
+      }
+      if (want.schema !== undefined && got.schema !== want.schema) tally.error(`expected: ${topic} in ${want.schema}, the file has ${got.schema}`);
     }
   }
   if (expect.min_messages !== undefined && summary.messages < expect.min_messages) {
