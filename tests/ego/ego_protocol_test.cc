@@ -173,7 +173,9 @@ TEST_F(EgoProtocol, GarbageIsRejectedByReasonAndTheFrameCompletes) {
       // Refused at the first part, the frame ends: the others arrive after it, strays too.
       else strays += p.cameras_asked() - 1;
     }
-    if (c.outcome != "timeout") EXPECT_LE(ms, 1.0) << c.outcome << ": the frame should not wait for the deadline";
+    if (c.outcome != "timeout") {
+      EXPECT_LE(ms, 1.0) << c.outcome << ": the frame should not wait for the deadline";
+    }
   }
   EXPECT_GT(strays, 0u);
   EXPECT_EQ(ego_->counters().stray_responses, strays);
