@@ -103,8 +103,19 @@ TEST(Faults, RestartedPartnerContributesAgainAndNoStaleRequestIsAnswered) {
   // their lifespan (the frame deadline) drops them from the ego's
   // transient-local history before the new agent matches, and one that
   // still reaches it is stale to it (not announced, unit-tested in
-  // tests/agent): the ego got no stray response.
-  EXPECT_EQ(run.ego_stats["stray_responses"], 0);
+  // tests/agent). So no stray response of agent_2 that arrived after the
+  // restart is of a frame before it. (On a loaded machine the new agent's
+  // first answers can come after the ego gave up on their frame: strays,
+  // but of frames it captured itself.)
+  const nlohmann::json& restart = run.summary["process_faults"][0];
+  const auto restart_frame = restart["frame"].get<double>();
+  const auto restart_ns = restart["wall_time_ns"].get<uint64_t>();
+  const nlohmann::json& strays = run.ego_stats["recent_strays"];
+  ASSERT_EQ(run.ego_stats["stray_responses"].get<std::size_t>(), strays.size()) << "every stray is listed (at most 64)";
+  for (const nlohmann::json& stray : strays) {
+    if (stray["agent_id"] != 2 || stray["arrived_ns"].get<uint64_t>() < restart_ns) continue;
+    EXPECT_GT(stray["frame_id"].get<double>(), restart_frame) << stray.dump() << ": an answer to a request of agent_2's earlier life";
+  }
 }
 
 TEST(Faults, FrozenPartnerIsBackAtOnceWithoutABacklog) {
