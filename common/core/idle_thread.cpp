@@ -14,4 +14,11 @@ bool run_this_thread_when_idle() {
   return ::setpriority(PRIO_PROCESS, static_cast<id_t>(tid), 19) == 0;
 }
 
+bool run_this_thread_normally() {
+  const auto tid = static_cast<pid_t>(::gettid());
+  sched_param param{};
+  param.sched_priority = 0;
+  return ::sched_setscheduler(tid, SCHED_OTHER, &param) == 0 && ::setpriority(PRIO_PROCESS, static_cast<id_t>(tid), 0) == 0;
+}
+
 }  // namespace actformer

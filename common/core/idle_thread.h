@@ -8,9 +8,14 @@
 // policy is refused, the thread falls back to the lowest nice value (19).
 // Returns false if neither could be set (the thread keeps its priority);
 // work on the thread is unaffected either way.
+//
+// run_this_thread_normally() moves it back to SCHED_OTHER at nice 0, for
+// work that has fallen behind; false where that is refused (an
+// unprivileged thread whose RLIMIT_NICE does not allow nice 0).
 
 namespace actformer {
 
 bool run_this_thread_when_idle();
+bool run_this_thread_normally();
 
 }  // namespace actformer

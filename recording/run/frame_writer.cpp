@@ -22,8 +22,9 @@ FrameWriter::FrameWriter(std::vector<std::shared_ptr<ChannelSink>> sinks, FrameW
   if (options_.background) {
     worker_ = std::make_unique<Worker>();
     if (options_.background_idle) {
-      worker_->post([] {
-        if (!run_this_thread_when_idle()) spdlog::debug("recording: the writer's thread keeps its priority");
+      worker_->post([this] {
+        idle_ = run_this_thread_when_idle();
+        if (!idle_) spdlog::debug("recording: the writer's thread keeps its priority");
       });
     }
   }
@@ -31,7 +32,22 @@ FrameWriter::FrameWriter(std::vector<std::shared_ptr<ChannelSink>> sinks, FrameW
 
 FrameWriter::~FrameWriter() { flush(); }
 
-RecordingCounters FrameWriter::counters() const { return {frames_, messages_, write_errors_ + image_errors_, dropped_, images_unwatched_}; }
+RecordingCounters FrameWriter::counters() const {
+  return {frames_, messages_, write_errors_ + image_errors_, dropped_, images_unwatched_, raised_};
+}
+
+void FrameWriter::keep_up() {
+  if (!options_.background_idle) return;
+  const std::size_t waiting = pending_.load();
+  if (idle_ && waiting >= options_.catch_up_at) {
+    if (run_this_thread_normally()) {
+      idle_ = false;
+      ++raised_;
+    }
+  } else if (!idle_ && waiting <= 1) {
+    idle_ = run_this_thread_when_idle();
+  }
+}
 
 void FrameWriter::flush() {
   if (!worker_) return;
@@ -49,6 +65,7 @@ void FrameWriter::submit(std::shared_ptr<const RecordedFrame> frame) {
   }
   ++pending_;
   worker_->post([this, frame = std::move(frame)] {
+    keep_up();
     write(*frame);
     --pending_;
   });

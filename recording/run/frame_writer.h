@@ -11,8 +11,12 @@
 // dropped and counted (frames_dropped). flush() waits until every frame
 // handed over is written. With background_idle the writer's thread runs
 // at idle priority (common/core/idle_thread.h), so encoding takes the CPU
-// the node's threads leave rather than a share of their frame. Without `background`, submit() writes before it
-// returns.
+// the node's threads leave rather than a share of their frame; when the
+// machine leaves it too little and catch_up_at frames wait, it runs at
+// normal priority until at most one waits (counted as priority_raised), so
+// a busy machine costs the recording no frames, and a process killed on
+// one loses at most the few frames still waiting. Without
+// `background`, submit() writes before it returns.
 // An image that cannot be encoded and a write a sink refuses are counted
 // (write_errors) and the first is logged; recording goes on. An image no
 // sink wants (MessageChannels::wanted: only live views, none watching it)
@@ -51,6 +55,7 @@ struct RecordedFrame {
 struct RecordingCounters {
   uint64_t frames = 0, messages = 0, write_errors = 0, frames_dropped = 0;
   uint64_t images_unwatched = 0;  // not encoded: no sink wanted them (a live view nobody watched)
+  uint64_t priority_raised = 0;   // times the writer fell behind and ran at normal priority
 };
 
 struct FrameWriterOptions {
@@ -58,6 +63,7 @@ struct FrameWriterOptions {
   bool background = false;
   std::size_t max_pending = 16;  // frames; a pending frame holds its camera images
   bool background_idle = true;  // false: the process's priority
+  std::size_t catch_up_at = 3;  // frames waiting (one written, two more) that raise an idle writer's priority
 };
 
 class FrameWriter {
@@ -74,6 +80,7 @@ class FrameWriter {
 
  private:
   void write(const RecordedFrame& frame);  // the writer's thread (or the caller's)
+  void keep_up();                          // the writer's thread: its priority for the queue it has
   void publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns);
   bool publish_image(const RecordedItem& item, uint64_t stamp_ns);  // false: the image could not be encoded
 
@@ -82,7 +89,8 @@ class FrameWriter {
   FrameWriterOptions options_;
   // Counters the caller reads while the writer's thread writes; messages
   // and write errors are channels_' as of the last frame written.
-  std::atomic<uint64_t> frames_{0}, image_errors_{0}, dropped_{0}, messages_{0}, write_errors_{0}, images_unwatched_{0};
+  std::atomic<uint64_t> frames_{0}, image_errors_{0}, dropped_{0}, messages_{0}, write_errors_{0}, images_unwatched_{0}, raised_{0};
+  bool idle_ = false;  // keep_up only: the writer's thread runs at idle priority
   bool failure_logged_ = false;  // write() only
   std::atomic<std::size_t> pending_{0};
   std::unique_ptr<Worker> worker_;  // last: stops first

@@ -43,7 +43,8 @@ nlohmann::json RecordingSinks::stats(const RecordingCounters& writer) const {
                         {"messages", writer.messages},
                         {"write_errors", writer.write_errors},
                         {"frames_dropped", writer.frames_dropped},
-                        {"images_unwatched", writer.images_unwatched}};
+                        {"images_unwatched", writer.images_unwatched},
+                        {"priority_raised", writer.priority_raised}};
   if (mcap_) {
     const McapWriterCounters& m = mcap_->counters();
     out["mcap"] = {{"messages", m.messages}, {"chunks", m.chunks}, {"bytes", m.bytes_written}};

@@ -109,7 +109,9 @@ TEST(RecordingRun, McapOfARunReadsInAnIndependentReader) {
 TEST(RecordingRun, KilledEgoLeavesAFileReadUpToItsLastCompleteChunk) {
   const std::string out = ::testing::TempDir() + "/recording_killed";
   std::filesystem::remove_all(out);
-  std::vector<std::string> args = launch_args(out, 40, "84");
+  // Frames enough that the run cannot end before the launcher has seen
+  // frame 10 and fired the kill, on a loaded machine too (40 did, once).
+  std::vector<std::string> args = launch_args(out, 400, "84");
   for (const char* a : {"--mcap", "--ego-arg=--mcap-chunk-kb=64", "--fault-schedule", "kill ego@frame=10"}) args.push_back(a);
   {
     // Once the ego is killed the run cannot finish: stop the launcher then.

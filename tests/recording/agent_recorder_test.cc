@@ -1,13 +1,18 @@
 // The AgentRecorder on a hand-made captured frame: its channels and frames
 // are the partner's own (frame_names.h), nothing of the ego's; every
 // message carries the tick's stamp; the images are downscaled JPEG that
-// OpenCV decodes; the poses are the captured ones; and a writer that
-// cannot keep up drops whole frames and counts them, never blocking the
-// caller.
+// OpenCV decodes; the poses are the captured ones; a writer that cannot
+// keep up drops whole frames and counts them, never blocking the caller;
+// one that falls behind runs at normal priority until it catches up; and
+// an image no sink wants is not encoded.
 
 #include "recording/run/agent_recorder.h"
 
 #include <gtest/gtest.h>
+
+#include <sched.h>
+
+#include <algorithm>
 
 #include <condition_variable>
 #include <mutex>
@@ -33,8 +38,11 @@ class KeepingSink final : public ChannelSink {
   }
   Status write(uint16_t id, uint64_t log_time_ns, std::string_view payload) override {
     std::unique_lock lock(mutex_);
+    ++writes_started;
+    started_.notify_all();
     released_.wait(lock, [this] { return !hold; });
     messages.at(id).emplace_back(log_time_ns, std::string(payload));
+    policies.push_back(sched_getscheduler(0));
     return Status::ok();
   }
   void release() {
@@ -43,6 +51,11 @@ class KeepingSink final : public ChannelSink {
       hold = false;
     }
     released_.notify_all();
+  }
+  // Waits until a write has begun (and is held, with `hold`).
+  void wait_for_a_write() {
+    std::unique_lock lock(mutex_);
+    started_.wait(lock, [this] { return writes_started > 0; });
   }
   int index_of(const std::string& topic) const {
     for (std::size_t i = 0; i < topics.size(); ++i) {
@@ -55,10 +68,12 @@ class KeepingSink final : public ChannelSink {
   bool wanted = true;  // false: as a live view nobody watches
   std::vector<std::string> topics, schemas;
   std::vector<std::vector<std::pair<uint64_t, std::string>>> messages;
+  std::vector<int> policies;  // the scheduling policy of the thread of each write
+  int writes_started = 0;
 
  private:
   std::mutex mutex_;
-  std::condition_variable released_;
+  std::condition_variable released_, started_;
 };
 
 vehicle::FrameFeatures captured_frame() {
@@ -156,6 +171,27 @@ TEST(AgentRecorder, AnImageNoSinkWantsIsNotEncodedAndIsCounted) {
   both.flush();
   EXPECT_EQ(file->messages[file->index_of("/agent_1/camera/CAM_FRONT")].size(), 3u);
   EXPECT_EQ(both.counters().images_unwatched, 0u);
+}
+
+// At idle priority while it keeps up; 3 frames behind, the writer runs
+// normally until the queue is drained, and no frame is lost.
+TEST(AgentRecorder, AWriterThatFallsBehindRunsAtNormalPriorityUntilItCatchesUp) {
+  auto sink = std::make_shared<KeepingSink>();
+  sink->hold = true;
+  AgentRecorder recorder(1, {sink}, FrameWriterOptions{ImageEncoding{}, /*background=*/true, /*max_pending=*/16});
+  const vehicle::FrameFeatures frame = captured_frame();
+  recorder.on_frame({0, 1000, false, 0}, frame);
+  sink->wait_for_a_write();  // frame 0 began alone: at idle priority
+  for (uint64_t f = 1; f < 12; ++f) recorder.on_frame({f, 1000 + f, false, 0}, frame);
+  sink->release();
+  recorder.flush();
+  ASSERT_FALSE(sink->policies.empty());
+  if (sink->policies.front() != SCHED_IDLE) GTEST_SKIP() << "this machine refuses SCHED_IDLE";
+  EXPECT_EQ(recorder.counters().frames, 12u);
+  EXPECT_EQ(recorder.counters().frames_dropped, 0u);
+  EXPECT_EQ(recorder.counters().priority_raised, 1u);
+  EXPECT_NE(std::find(sink->policies.begin(), sink->policies.end(), SCHED_OTHER), sink->policies.end()) << "it never caught up at normal priority";
+  EXPECT_EQ(sink->policies.back(), SCHED_IDLE) << "drained, it is back at idle priority";
 }
 
 }  // namespace
