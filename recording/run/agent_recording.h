@@ -43,7 +43,7 @@ class AgentRecording {
   void on_frame(const vehicle::FrameTick& tick, const vehicle::FrameFeatures& frame) { recorder_->on_frame(tick, frame); }
   // Writes what is queued and closes the file, if any (its summary written); idempotent.
   Status finish();
-  // frames, messages, write errors, frames dropped, images unwatched, and the sinks' counters.
+  // frames, messages, write errors, frames dropped, images unwatched, priority raised, and the sinks' counters.
   nlohmann::json stats() const;
 
  private:

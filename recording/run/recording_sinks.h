@@ -37,9 +37,9 @@ class RecordingSinks {
   // Closes the file (its summary written); idempotent; ok without one.
   Status close();
   // The recording's stats: the writer's counters (frames, messages, write
-  // errors, frames dropped, images no sink wanted), then "mcap" (messages, chunks, bytes) and
-  // "foxglove_ws" (port, clients, sent, dropped, protocol errors, refused
-  // handshakes), where open.
+  // errors, frames dropped, images no sink wanted, priority raised), then
+  // "mcap" (messages, chunks, bytes) and "foxglove_ws" (port, clients,
+  // sent, dropped, protocol errors, refused handshakes), where open.
   nlohmann::json stats(const RecordingCounters& writer) const;
 
  private:
