@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
 
   static uint8_t mask[(GRID * GRID + 7) / 8];
   actformer_msg_AgentPose pose_copy, asked_pose; /* the newest pose, the pose of the request */
-  int have_pose = 0, sent = 0, ok = 0;
+  int sent = 0, ok = 0;
   uint64_t detections = 0, det_frame = 0, request_id = 0;
   uint32_t det_boxes = 0;
   actformer_msg_QueryRequest rq;
@@ -226,7 +226,6 @@ int main(int argc, char** argv) {
         pose_copy = *p; /* the scalars and Mat4 only: cameras are not kept */
         pose_copy.cameras._buffer = NULL;
         pose_copy.cameras._length = pose_copy.cameras._maximum = 0;
-        have_pose = 1;
       }
     }
     if (n > 0) dds_return_loan(poses, samples, n);
@@ -244,7 +243,7 @@ int main(int argc, char** argv) {
      * only a few frames, so a request for an evicted one is simply retried. */
     /* Asked once a few poses are kept, so that the report holds frames the
      * other vendor's reader heard too. */
-    if (have_pose && detections > 0 && seen_count >= POSES_BEFORE_ASKING && (!sent || now_s() - last_send > 1.0)) {
+    if (detections > 0 && seen_count >= POSES_BEFORE_ASKING && (!sent || now_s() - last_send > 1.0)) {
       asked_pose = pose_copy;
       make_request(&rq, &asked_pose, o.ego, ++request_id, mask, sizeof mask);
       dds_return_t w = dds_write(requests, &rq);
@@ -272,8 +271,8 @@ int main(int argc, char** argv) {
     if (n > 0) dds_return_loan(responses, samples, n);
     dds_sleepfor(DDS_MSECS(10));
   }
-  if (!ok) fprintf(stderr, "cyclone_peer: no OK response within %.0f s (pose %d, detections %" PRIu64 ", requests %" PRIu64 ")\n",
-                   o.timeout_s, have_pose, detections, request_id);
+  if (!ok) fprintf(stderr, "cyclone_peer: no OK response within %.0f s (poses %" PRIu64 ", detections %" PRIu64 ", requests %" PRIu64 ")\n",
+                   o.timeout_s, seen_count, detections, request_id);
   dds_delete(participant);
   return ok ? 0 : 1;
 }
