@@ -11,6 +11,11 @@ each):
             (tools/node/check_foxglove_ws.mjs, reading all the time)
   stalled   --foxglove-ws with a viewer that subscribes, then stops reading
             (tools/node/stalled_viewer.mjs)
+  mcap_at_capture  --mcap, the partners writing each frame as soon as they
+            captured it (--agent-record-at-capture), not once the ego
+            published its detections of it
+  mcap@W    --mcap with images at most W pixels wide (--record-image-width W,
+            which every partner is given too): e.g. mcap@200
 
 Per arm, the median over its runs of:
   frame p50      the ego's frame latency (records' total_ms: tick to detections)
@@ -36,7 +41,7 @@ import sys
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-ARMS = ["plain", "mcap", "ego_mcap", "live", "stalled"]
+ARMS = ["plain", "mcap", "mcap_at_capture", "ego_mcap", "live", "stalled"]
 
 
 def records(build, run):
@@ -56,14 +61,24 @@ def viewer(arm, port, log):
     return subprocess.Popen(["node", os.path.join(ROOT, "tools", "node", script[0])] + script[1:], stdout=log, stderr=subprocess.STDOUT)
 
 
+def arm_kind(arm):
+    """An arm's name without its width: mcap@200 is an mcap arm."""
+    return arm.split("@")[0]
+
+
 def one_run(a, arm, index):
-    out = os.path.join(a.out, "%s_%d" % (arm, index))
-    port = a.port + index * len(ARMS) + ARMS.index(arm)
+    out = os.path.join(a.out, "%s_%d" % (arm.replace("@", "_w"), index))
+    port = a.port + index * len(a.arms) + a.arms.index(arm)
+    width, arm = (arm.split("@") + [None])[:2][1], arm_kind(arm)
     command = [os.path.join(a.build, "sim_harness", "actformer_launch"), "--cars", str(a.cars), "--frames", str(a.frames),
                "--modes", "active", "--domain", str(a.domain + index % 50), "--out", out]
     ego_only = os.path.join(a.out, "%s_%d.run.mcap" % (arm, index))
-    if arm == "mcap":
+    if arm in ("mcap", "mcap_at_capture"):
         command.append("--mcap")
+    if arm == "mcap_at_capture":
+        command.append("--agent-arg=--agent-record-at-capture")
+    if width:
+        command.append("--ego-arg=--record-image-width=" + width)
     if arm == "ego_mcap":
         command.append("--ego-arg=--mcap=" + ego_only)
     if arm in ("live", "stalled"):
@@ -85,7 +100,7 @@ def one_run(a, arm, index):
     stats = json.load(open(os.path.join(run, "ego_stats.json")))
     live = stats.get("recording", {}).get("foxglove_ws", {})
     mcap = ego_only if arm == "ego_mcap" else os.path.join(run, "run.mcap")
-    return {"arm": arm, "frame_p50": statistics.median(r["latency"]["totalMs"] for r in recs),
+    return {"arm": arm if not width else "%s@%s" % (arm, width), "frame_p50": statistics.median(r["latency"]["totalMs"] for r in recs),
             "period_p50": statistics.median(periods), "mb": os.path.getsize(mcap) / 1e6 if os.path.exists(mcap) else 0.0,
             "sent": live.get("sent", 0), "dropped": live.get("dropped", 0)}
 
@@ -101,9 +116,9 @@ def main():
     p.add_argument("--port", type=int, default=28700)
     p.add_argument("--arms", default=",".join(ARMS), help="the arms to run, of " + ",".join(ARMS) + " (plain first)")
     a = p.parse_args()
-    arms = a.arms.split(",")
-    if arms[0] != "plain" or any(arm not in ARMS for arm in arms):
-        sys.exit("--arms: plain first, then any of " + ",".join(ARMS))
+    arms = a.arms = a.arms.split(",")
+    if arms[0] != "plain" or any(arm_kind(arm) not in ARMS or (arm_kind(arm) != arm and not arm.split("@")[1].isdigit()) for arm in arms):
+        sys.exit("--arms: plain first, then any of " + ",".join(ARMS) + " (mcap@W: at most W pixels wide)")
     results = []
     for i in range(a.repeats):
         for arm in arms:

@@ -18,6 +18,7 @@ AgentRecorder::AgentRecorder(uint32_t agent_id, std::vector<std::shared_ptr<Chan
 
 void AgentRecorder::on_frame(const vehicle::FrameTick& tick, const vehicle::FrameFeatures& frame) {
   auto recorded = std::make_shared<RecordedFrame>();
+  recorded->frame_id = tick.frame_id;
   recorded->stamp_ns = tick.stamp_ns;
   const std::string own = agent_own_frame(agent_id_);
   auto tf = std::make_shared<foxglove::FrameTransforms>();

@@ -11,7 +11,8 @@
 // Composing shares the images and copies the poses; the encoding and the
 // writes run on a FrameWriter's own thread (bounded: a frame beyond
 // max_pending is dropped and counted), so the agent's perception thread,
-// which calls on_frame, never waits for them.
+// which calls on_frame, never waits for them. With hold_until_done, a frame
+// is written once an ego is done with it (frame_done: its Detections).
 
 #include <cstdint>
 #include <memory>
@@ -29,6 +30,8 @@ class AgentRecorder {
   // options.background is forced on: the agent's hot thread must not encode.
   AgentRecorder(uint32_t agent_id, std::vector<std::shared_ptr<ChannelSink>> sinks, FrameWriterOptions options = {});
   void on_frame(const vehicle::FrameTick& tick, const vehicle::FrameFeatures& frame);
+  // The run is done with frames up to frame_id (FrameWriterOptions::hold_until_done).
+  void frame_done(uint64_t frame_id) { writer_.frame_done(frame_id); }
   // Returns once every frame handed over so far is written.
   void flush() { writer_.flush(); }
   RecordingCounters counters() const { return writer_.counters(); }

@@ -9,6 +9,8 @@ void add_agent_recording_flags(CLI::App& app, AgentRecordingFlags& flags, bool w
   app.add_option("--agent-foxglove-ws", flags.sinks.ws_port, "serve this partner's own camera images and poses live (Foxglove WebSocket; 0: any port)")
       ->check(CLI::Range(0, 65535));
   app.add_option("--agent-foxglove-host", flags.sinks.ws_host, "address the partner's live view binds");
+  app.add_flag("--agent-record-at-capture", flags.at_capture,
+               "write each frame as soon as it is captured, not once an ego published its detections of it (between frames)");
   if (with_format) add_recording_format_flags(app, flags.sinks.chunk_kb, flags.images);
 }
 
@@ -18,7 +20,9 @@ Result<std::unique_ptr<AgentRecording>> AgentRecording::open(const AgentRecordin
   auto sinks = RecordingSinks::open(flags.sinks, "agent_" + std::to_string(agent_id));
   if (!sinks.is_ok()) return sinks.status();
   recording->sinks_ = std::move(sinks).value();
-  recording->recorder_ = std::make_unique<AgentRecorder>(agent_id, recording->sinks_.all(), FrameWriterOptions{flags.images, /*background=*/true});
+  FrameWriterOptions writing{flags.images, /*background=*/true};
+  writing.hold_until_done = !flags.at_capture;
+  recording->recorder_ = std::make_unique<AgentRecorder>(agent_id, recording->sinks_.all(), writing);
   return recording;
 }
 

@@ -9,6 +9,8 @@
 //   --agent-mcap PATH        write the partner's own cameras and poses to PATH
 //   --agent-foxglove-ws PORT serve them live (0: any free port, logged)
 //   --agent-foxglove-host H  the address it binds (default 127.0.0.1)
+//   --agent-record-at-capture  write each frame as soon as it is captured,
+//                            not once an ego published its Detections of it
 //   --mcap-chunk-kb, --record-image-width, --record-jpeg-quality: as the
 //                            ego's (recording_flags.h); a vehicle process
 //                            has them once, from its ego's flags.
@@ -28,6 +30,7 @@ namespace actformer::recording {
 struct AgentRecordingFlags {
   SinkFlags sinks;
   ImageEncoding images;
+  bool at_capture = false;  // else held until an ego is done with the frame (frame_done)
   bool enabled() const { return sinks.any(); }
 };
 
@@ -41,9 +44,14 @@ class AgentRecording {
   ~AgentRecording();
   // For AgentOptions::on_captured (the perception thread).
   void on_frame(const vehicle::FrameTick& tick, const vehicle::FrameFeatures& frame) { recorder_->on_frame(tick, frame); }
+  // An ego published its Detections of frame_id (any thread): a frame is
+  // encoded and written once an ego is done with it, between frames, not
+  // while the egos wait for this partner's answers or fuse them
+  // (frame_writer.h, hold_until_done).
+  void frame_done(uint64_t frame_id) { recorder_->frame_done(frame_id); }
   // Writes what is queued and closes the file, if any (its summary written); idempotent.
   Status finish();
-  // frames, messages, write errors, frames dropped, images unwatched, priority raised, and the sinks' counters.
+  // frames, messages, write errors, frames dropped, images unwatched, priority raised, written before done, and the sinks' counters.
   nlohmann::json stats() const;
 
  private:

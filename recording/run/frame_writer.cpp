@@ -1,5 +1,6 @@
 #include "recording/run/frame_writer.h"
 
+#include <algorithm>
 #include <future>
 
 #include <spdlog/spdlog.h>
@@ -33,7 +34,7 @@ FrameWriter::FrameWriter(std::vector<std::shared_ptr<ChannelSink>> sinks, FrameW
 FrameWriter::~FrameWriter() { flush(); }
 
 RecordingCounters FrameWriter::counters() const {
-  return {frames_, messages_, write_errors_ + image_errors_, dropped_, images_unwatched_, raised_};
+  return {frames_, messages_, write_errors_ + image_errors_, dropped_, images_unwatched_, raised_, held_until_done_, written_before_done_};
 }
 
 void FrameWriter::keep_up() {
@@ -51,6 +52,10 @@ void FrameWriter::keep_up() {
 
 void FrameWriter::flush() {
   if (!worker_) return;
+  {
+    std::lock_guard lock(hold_mutex_);
+    if (held_) enqueue(std::move(held_));
+  }
   std::promise<void> drained;
   std::future<void> done = drained.get_future();
   worker_->post([&drained] { drained.set_value(); });
@@ -59,6 +64,29 @@ void FrameWriter::flush() {
 
 void FrameWriter::submit(std::shared_ptr<const RecordedFrame> frame) {
   if (!worker_) return write(*frame);
+  if (!options_.hold_until_done) return enqueue(std::move(frame));
+  // Under the lock, so that frames reach the writer in the order they came.
+  std::lock_guard lock(hold_mutex_);
+  if (!saw_done_ || frame->frame_id <= last_done_) return enqueue(std::move(frame));
+  if (held_) {
+    ++written_before_done_;
+    enqueue(std::move(held_));
+  }
+  held_ = std::move(frame);
+}
+
+void FrameWriter::frame_done(uint64_t frame_id) {
+  if (!worker_ || !options_.hold_until_done) return;
+  std::lock_guard lock(hold_mutex_);
+  saw_done_ = true;
+  last_done_ = std::max(last_done_, frame_id);
+  if (held_ && held_->frame_id <= last_done_) {
+    ++held_until_done_;
+    enqueue(std::move(held_));
+  }
+}
+
+void FrameWriter::enqueue(std::shared_ptr<const RecordedFrame> frame) {
   if (pending_.load() >= options_.max_pending) {
     ++dropped_;
     return;

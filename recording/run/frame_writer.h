@@ -17,6 +17,13 @@
 // a busy machine costs the recording no frames, and a process killed on
 // one loses at most the few frames still waiting. Without
 // `background`, submit() writes before it returns.
+// With hold_until_done (a partner's recorder), a frame waits until an ego
+// is done with it, so that its encoding does not compete with the frame
+// in flight: once frame_done() was called (an ego published its
+// Detections; with no ego, none come, and frames go at once), a frame
+// submitted is held until frame_done(f) for f >= its frame_id, the next
+// frame's submit (counted: written_before_done) or flush(). One frame at
+// most is held.
 // An image that cannot be encoded and a write a sink refuses are counted
 // (write_errors) and the first is logged; recording goes on. An image no
 // sink wants (MessageChannels::wanted: only live views, none watching it)
@@ -25,6 +32,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -48,6 +56,7 @@ struct RecordedItem {
 };
 
 struct RecordedFrame {
+  uint64_t frame_id = 0;
   uint64_t stamp_ns = 0;
   std::vector<RecordedItem> items;
 };
@@ -56,6 +65,8 @@ struct RecordingCounters {
   uint64_t frames = 0, messages = 0, write_errors = 0, frames_dropped = 0;
   uint64_t images_unwatched = 0;  // not encoded: no sink wanted them (a live view nobody watched)
   uint64_t priority_raised = 0;   // times the writer fell behind and ran at normal priority
+  uint64_t held_until_done = 0;      // frames held, then let go by frame_done
+  uint64_t written_before_done = 0;  // held frames let go by the next frame, not by frame_done
 };
 
 struct FrameWriterOptions {
@@ -64,6 +75,7 @@ struct FrameWriterOptions {
   std::size_t max_pending = 16;  // frames; a pending frame holds its camera images
   bool background_idle = true;  // false: the process's priority
   std::size_t catch_up_at = 3;  // frames waiting (one written, two more) that raise an idle writer's priority
+  bool hold_until_done = false;  // background only: hold a frame until frame_done (above)
 };
 
 class FrameWriter {
@@ -74,11 +86,14 @@ class FrameWriter {
   FrameWriter& operator=(const FrameWriter&) = delete;
 
   void submit(std::shared_ptr<const RecordedFrame> frame);
-  // Returns once every frame handed over so far is written.
+  // The run is done with frames up to frame_id (any thread).
+  void frame_done(uint64_t frame_id);
+  // Returns once every frame handed over so far (a held one too) is written.
   void flush();
   RecordingCounters counters() const;
 
  private:
+  void enqueue(std::shared_ptr<const RecordedFrame> frame);  // to the writer's thread, or dropped
   void write(const RecordedFrame& frame);  // the writer's thread (or the caller's)
   void keep_up();                          // the writer's thread: its priority for the queue it has
   void publish(const std::string& topic, const google::protobuf::Message& message, uint64_t stamp_ns);
@@ -93,6 +108,12 @@ class FrameWriter {
   bool idle_ = false;  // keep_up only: the writer's thread runs at idle priority
   bool failure_logged_ = false;  // write() only
   std::atomic<std::size_t> pending_{0};
+  // hold_until_done: the frame held, whether frame_done was called, the newest frame done.
+  std::mutex hold_mutex_;
+  std::shared_ptr<const RecordedFrame> held_;
+  bool saw_done_ = false;
+  uint64_t last_done_ = 0;
+  std::atomic<uint64_t> held_until_done_{0}, written_before_done_{0};
   std::unique_ptr<Worker> worker_;  // last: stops first
 };
 

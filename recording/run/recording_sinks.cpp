@@ -44,7 +44,9 @@ nlohmann::json RecordingSinks::stats(const RecordingCounters& writer) const {
                         {"write_errors", writer.write_errors},
                         {"frames_dropped", writer.frames_dropped},
                         {"images_unwatched", writer.images_unwatched},
-                        {"priority_raised", writer.priority_raised}};
+                        {"priority_raised", writer.priority_raised},
+                        {"held_until_done", writer.held_until_done},
+                        {"written_before_done", writer.written_before_done}};
   if (mcap_) {
     const McapWriterCounters& m = mcap_->counters();
     out["mcap"] = {{"messages", m.messages}, {"chunks", m.chunks}, {"bytes", m.bytes_written}};

@@ -31,6 +31,11 @@ Result<std::unique_ptr<AgentRole>> AgentRole::create(const agent::AgentFlags& fl
     options.on_captured = [r = role->recording_.get()](const vehicle::FrameTick& tick, const vehicle::FrameFeatures& frame) {
       r->on_frame(tick, frame);
     };
+    auto detected = dds.bus->subscribe(pubsub::topics::kDetections, [r = role->recording_.get()](const msg::Detections& d, const pubsub::SampleInfo&) {
+      r->frame_done(d.frame_id());
+    });
+    if (!detected.is_ok()) return detected.status();
+    role->detections_ = std::make_unique<pubsub::Subscription>(std::move(detected).value());
   }
   auto node = agent::AgentNode::create(*dds.bus, options, agent::with_faults(std::move(sensors), *faults, options.agent_id, clock));
   if (!node.is_ok()) return node.status();

@@ -3,7 +3,8 @@
 // on a DDS node over the vehicle's sensors (with the application faults
 // its flags ask for), ticked by a world feed of its own; with --agent-mcap,
 // an AgentRecording of the partner's own cameras and poses (its sensors
-// then keep their images). actformer_agent runs one alone; actformer_vehicle
+// then keep their images), told of every ego's Detections so that it
+// writes between frames. actformer_agent runs one alone; actformer_vehicle
 // runs one beside an EgoRole over the same (shared) sensors.
 
 #include <memory>
@@ -37,6 +38,7 @@ class AgentRole {
   agent::AgentFlags flags_;
   pubsub::DdsNode& dds_;
   std::unique_ptr<recording::AgentRecording> recording_;  // before the node: it outlives the node's calls
+  std::unique_ptr<pubsub::Subscription> detections_;      // the egos' Detections, for the recording
   std::unique_ptr<agent::AgentNode> node_;
   sim::FeedWiring wiring_;  // last: its callbacks stop first
 };

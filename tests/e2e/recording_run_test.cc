@@ -98,6 +98,13 @@ TEST(RecordingRun, McapOfARunReadsInAnIndependentReader) {
   const nlohmann::json summary = nlohmann::json::parse(testing::slurp(run + "/summary.json"), nullptr, false);
   EXPECT_EQ(summary["recording"].value("errors", -1), 0) << summary["recording"].dump();
   EXPECT_EQ(summary["recording"]["per_ego"]["ego_0"]["merged"], nlohmann::json({"agent_1", "agent_2"})) << summary["recording"].dump();
+  // Each partner held its frames until it read the ego's Detections of them (over DDS), and wrote every one.
+  for (const char* agent : {"agent_1", "agent_2"}) {
+    const nlohmann::json stats = nlohmann::json::parse(testing::slurp(run + "/" + agent + "_stats.json"), nullptr, false);
+    const nlohmann::json& recording = stats["recording"];
+    EXPECT_EQ(recording.value("frames", -1), kFrames) << agent << ": " << recording.dump();
+    EXPECT_GE(recording.value("held_until_done", -1), 1) << agent << ": " << recording.dump();
+  }
 
   const std::string converted = run + "/records.mcap";
   ASSERT_EQ(run_to_end({ACTFORMER_RECORDS, run + "/records.pb", "--mcap", converted}, out + ".convert.log"), 0)

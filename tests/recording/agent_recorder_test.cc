@@ -3,8 +3,9 @@
 // message carries the tick's stamp; the images are downscaled JPEG that
 // OpenCV decodes; the poses are the captured ones; a writer that cannot
 // keep up drops whole frames and counts them, never blocking the caller;
-// one that falls behind runs at normal priority until it catches up; and
-// an image no sink wants is not encoded.
+// one that falls behind runs at normal priority until it catches up; an
+// image no sink wants is not encoded; and one that holds its frames until
+// an ego is done with them writes each once frame_done says so.
 
 #include "recording/run/agent_recorder.h"
 
@@ -16,6 +17,7 @@
 
 #include <condition_variable>
 #include <mutex>
+#include <thread>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -192,6 +194,61 @@ TEST(AgentRecorder, AWriterThatFallsBehindRunsAtNormalPriorityUntilItCatchesUp) 
   EXPECT_EQ(recorder.counters().priority_raised, 1u);
   EXPECT_NE(std::find(sink->policies.begin(), sink->policies.end(), SCHED_OTHER), sink->policies.end()) << "it never caught up at normal priority";
   EXPECT_EQ(sink->policies.back(), SCHED_IDLE) << "drained, it is back at idle priority";
+}
+
+std::size_t front_images(KeepingSink& sink) {
+  const int front = sink.index_of("/agent_1/camera/CAM_FRONT");
+  return front < 0 ? 0 : sink.messages[front].size();
+}
+
+// Written at once until frame_done shows an ego runs; then each frame
+// waits for its own, or for the next frame if its frame_done never comes;
+// flush() lets the last one go.
+TEST(AgentRecorder, AHoldingWriterWritesEachFrameOnceTheRunIsDoneWithIt) {
+  auto sink = std::make_shared<KeepingSink>();
+  FrameWriterOptions options{ImageEncoding{}, /*background=*/true};
+  options.hold_until_done = true;
+  AgentRecorder recorder(1, {sink}, options);
+  const vehicle::FrameFeatures frame = captured_frame();
+  recorder.on_frame({0, 1000, false, 0}, frame);
+  recorder.flush();
+  EXPECT_EQ(front_images(*sink), 1u) << "no frame_done yet: written at once";
+
+  recorder.frame_done(0);
+  recorder.on_frame({1, 1001, false, 0}, frame);  // held: frame 1 is not done
+  recorder.on_frame({2, 1002, false, 0}, frame);  // lets 1 go, holds 2
+  EXPECT_EQ(recorder.counters().written_before_done, 1u);
+  recorder.frame_done(2);                         // lets 2 go
+  recorder.on_frame({3, 1003, false, 0}, frame);  // held
+  recorder.frame_done(5);                         // a later frame's frame_done covers it too
+  recorder.on_frame({4, 1004, false, 0}, frame);  // already done (4 <= 5): at once
+  recorder.on_frame({6, 1006, false, 0}, frame);  // held
+  recorder.flush();                               // lets 6 go
+  EXPECT_EQ(front_images(*sink), 6u);
+  EXPECT_EQ(recorder.counters().written_before_done, 1u);
+  EXPECT_EQ(recorder.counters().held_until_done, 2u) << "frames 2 and 3";
+  EXPECT_EQ(recorder.counters().frames_dropped, 0u);
+  const int front = sink->index_of("/agent_1/camera/CAM_FRONT");
+  std::vector<uint64_t> stamps;
+  for (const auto& m : sink->messages[front]) stamps.push_back(m.first);
+  EXPECT_EQ(stamps, (std::vector<uint64_t>{1000, 1001, 1002, 1003, 1004, 1006})) << "in the order submitted";
+}
+
+// A frame held is not written before its frame_done (the writer's thread is idle meanwhile).
+TEST(AgentRecorder, AHeldFrameIsNotWrittenBeforeAnEgoIsDoneWithIt) {
+  auto sink = std::make_shared<KeepingSink>();
+  FrameWriterOptions options{ImageEncoding{}, /*background=*/true};
+  options.hold_until_done = true;
+  AgentRecorder recorder(1, {sink}, options);
+  recorder.frame_done(0);
+  recorder.on_frame({1, 1001, false, 0}, captured_frame());
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(recorder.counters().frames, 0u);
+  recorder.frame_done(1);
+  for (int i = 0; i < 500 && recorder.counters().frames == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(recorder.counters().frames, 1u) << "written on its frame_done, without a flush";
+  EXPECT_EQ(recorder.counters().written_before_done, 0u);
+  EXPECT_EQ(recorder.counters().held_until_done, 1u);
 }
 
 }  // namespace
