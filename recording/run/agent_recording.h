@@ -51,7 +51,7 @@ class AgentRecording {
   void frame_done(uint64_t frame_id) { recorder_->frame_done(frame_id); }
   // Writes what is queued and closes the file, if any (its summary written); idempotent.
   Status finish();
-  // frames, messages, write errors, frames dropped, images unwatched, priority raised, written before done, and the sinks' counters.
+  // frames, messages, write errors, frames dropped, images unwatched, priority raised, held until done, written before done, and the sinks' counters.
   nlohmann::json stats() const;
 
  private:
