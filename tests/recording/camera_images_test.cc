@@ -1,6 +1,9 @@
 // jpeg_image's downscale (recording/run/camera_images.h) against OpenCV's
 // area averaging straight to the target size, the oracle: same size, and
-// within a few grey levels once both went through the same JPEG encoding.
+// within three grey levels (mean) once both went through the same JPEG
+// encoding: 1.6 at most, measured. A resize that skips pixels (nearest
+// neighbour, at every stage) is off by 8.9 to 12.7 here, for the aliasing in
+// the fence; without the fence it passed at 800 -> 320.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -11,12 +14,16 @@
 namespace actformer::recording {
 namespace {
 
-// A smooth colour ramp with a few edges: what a rendered street looks like to a resize.
+// A smooth colour ramp with a few edges, what a rendered street looks
+// like to a resize, and a band of pixel-fine stripes (a distant fence),
+// where a resize that skips pixels instead of averaging them aliases.
 cv::Mat scene(int cols, int rows) {
   cv::Mat bgr(rows, cols, CV_8UC3);
   for (int y = 0; y < rows; ++y) {
     for (int x = 0; x < cols; ++x) {
-      bgr.at<cv::Vec3b>(y, x) = {static_cast<uchar>(255 * x / cols), static_cast<uchar>(255 * y / rows), static_cast<uchar>((x / 40 + y / 40) % 2 ? 200 : 60)};
+      const bool fence = y > rows / 2 && y < rows * 3 / 4;
+      const uchar red = fence ? static_cast<uchar>((x + y) % 3 == 0 ? 255 : 0) : static_cast<uchar>((x / 40 + y / 40) % 2 ? 200 : 60);
+      bgr.at<cv::Vec3b>(y, x) = {static_cast<uchar>(255 * x / cols), static_cast<uchar>(255 * y / rows), red};
     }
   }
   return bgr;
@@ -45,7 +52,7 @@ void expect_like_area_averaging(int cols, int rows, int max_width) {
   cv::resize(image, oracle, got.size(), 0, 0, cv::INTER_AREA);
   std::vector<uint8_t> oracle_jpeg;
   ASSERT_TRUE(cv::imencode(".jpg", oracle, oracle_jpeg, {cv::IMWRITE_JPEG_QUALITY, 95}));
-  EXPECT_LT(mean_abs_difference(got, cv::imdecode(oracle_jpeg, cv::IMREAD_COLOR)), 1.0) << cols << " x " << rows << " -> " << max_width;
+  EXPECT_LT(mean_abs_difference(got, cv::imdecode(oracle_jpeg, cv::IMREAD_COLOR)), 3.0) << cols << " x " << rows << " -> " << max_width;
 }
 
 TEST(CameraImages, DownscalesLikeAreaAveragingAtWholeAndFractionalFactors) {
