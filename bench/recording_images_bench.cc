@@ -105,7 +105,7 @@ void BM_ImageIntoMcap(benchmark::State& state) {
 }
 
 BENCHMARK(BM_ImageIntoMcap)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_JpegImage)->Arg(160)->Arg(320)->Arg(400)->Arg(800)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_JpegImage)->Arg(160)->Arg(200)->Arg(240)->Arg(320)->Arg(400)->Arg(800)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DownscaleOnly)->Arg(320)->Arg(400)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EncodeOnly)->Arg(320)->Arg(400)->Unit(benchmark::kMicrosecond);
 

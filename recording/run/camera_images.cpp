@@ -11,25 +11,27 @@
 namespace actformer::recording {
 namespace {
 
-// At most max_width wide, aspect kept, by area averaging. Where the image
-// divides by a whole factor, OpenCV's fast path for it goes first and
-// bilinear does the rest (below 2x, where it does not alias): five times
-// cheaper than area averaging by a fractional factor, and within a grey
-// level of it (tests/recording/camera_images_test.cc).
+// At most max_width wide, aspect kept, by area averaging. OpenCV's fast
+// path is for whole factors that divide both sides; its general area
+// averaging is four to ten times dearer (800 x 450 to 200 px: 0.85 ms).
+// So while the image stays at least twice the target and its sides are
+// even, it is halved by area; bilinear does the rest where that is at most
+// 2x (at 2x it is the same 2 x 2 box), and general area averaging only
+// where more is left (odd sides). Within three grey levels of area
+// averaging straight to the size (tests/recording/camera_images_test.cc).
 cv::Mat downscaled(const cv::Mat& bgr, int max_width) {
   if (bgr.cols <= max_width) return bgr;
   const double scale = static_cast<double>(max_width) / bgr.cols;
   const cv::Size target(max_width, std::max(1, static_cast<int>(std::lround(bgr.rows * scale))));
-  const int factor = bgr.cols / max_width;
-  cv::Mat out;
-  if (factor < 2 || bgr.cols % factor != 0 || bgr.rows % factor != 0) {
-    cv::resize(bgr, out, target, 0, 0, factor < 2 ? cv::INTER_LINEAR : cv::INTER_AREA);
-    return out;
+  cv::Mat image = bgr;
+  while (image.cols >= 2 * max_width && image.cols % 2 == 0 && image.rows % 2 == 0) {
+    cv::Mat half;
+    cv::resize(image, half, {image.cols / 2, image.rows / 2}, 0, 0, cv::INTER_AREA);
+    image = half;
   }
-  cv::Mat whole_factor;
-  cv::resize(bgr, whole_factor, {bgr.cols / factor, bgr.rows / factor}, 0, 0, cv::INTER_AREA);
-  if (whole_factor.cols == max_width) return whole_factor;
-  cv::resize(whole_factor, out, target, 0, 0, cv::INTER_LINEAR);
+  if (image.size() == target) return image;
+  cv::Mat out;
+  cv::resize(image, out, target, 0, 0, image.cols > 2 * max_width ? cv::INTER_AREA : cv::INTER_LINEAR);
   return out;
 }
 

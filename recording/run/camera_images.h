@@ -15,7 +15,7 @@
 namespace actformer::recording {
 
 struct ImageEncoding {
-  int max_width = 320;
+  int max_width = 240;  // 240 keeps a 5-car recording within 5% of the frame time on 2 cores (README)
   int quality = 75;
 };
 

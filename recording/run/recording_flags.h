@@ -9,7 +9,7 @@
 //   --foxglove-ws PORT       serve them live (0: any free port, logged)
 //   --foxglove-host HOST     the address it binds (default 127.0.0.1)
 //   --foxglove-queue N       messages queued per viewer before the oldest go
-//   --record-image-width W   recorded images at most W pixels wide (320)
+//   --record-image-width W   recorded images at most W pixels wide (240)
 //   --record-jpeg-quality Q  1..100 (75)
 
 #include <memory>

@@ -1,7 +1,7 @@
 // jpeg_image's downscale (recording/run/camera_images.h) against OpenCV's
 // area averaging straight to the target size, the oracle: same size, and
 // within three grey levels (mean) once both went through the same JPEG
-// encoding: 1.6 at most, measured. A resize that skips pixels (nearest
+// encoding: 2.6 at most, measured. A resize that skips pixels (nearest
 // neighbour, at every stage) is off by 8.9 to 12.7 here, for the aliasing in
 // the fence; without the fence it passed at 800 -> 320.
 #include <gtest/gtest.h>
@@ -56,9 +56,12 @@ void expect_like_area_averaging(int cols, int rows, int max_width) {
 }
 
 TEST(CameraImages, DownscalesLikeAreaAveragingAtWholeAndFractionalFactors) {
-  expect_like_area_averaging(800, 450, 320);   // 2x by area, then 0.8 bilinear
-  expect_like_area_averaging(1600, 900, 320);  // 5x by area alone
-  expect_like_area_averaging(803, 451, 320);   // no whole factor: area averaging alone
+  expect_like_area_averaging(800, 450, 320);   // halved, then 0.8 bilinear
+  expect_like_area_averaging(1600, 900, 320);  // halved twice, then 0.8 bilinear
+  expect_like_area_averaging(800, 450, 200);   // halved (225 is odd), then 2x bilinear
+  expect_like_area_averaging(1600, 900, 200);  // halved twice, then 2x bilinear
+  expect_like_area_averaging(1200, 674, 200);  // halved (337 is odd), then 3x by area
+  expect_like_area_averaging(803, 451, 320);   // odd sides: area averaging alone
   expect_like_area_averaging(400, 225, 320);   // bilinear alone
   expect_like_area_averaging(1000, 563, 333);
 }
