@@ -1,9 +1,10 @@
 // jpeg_image's downscale (recording/run/camera_images.h) against OpenCV's
 // area averaging straight to the target size, the oracle: same size, and
 // within three grey levels (mean) once both went through the same JPEG
-// encoding: 2.6 at most, measured. A resize that skips pixels (nearest
-// neighbour, at every stage) is off by 8.9 to 12.7 here, for the aliasing in
-// the fence; without the fence it passed at 800 -> 320.
+// encoding (measured from 800 x 450: 1.6 at 320 px, 2.6 at 200 px). A
+// resize that skips pixels (nearest neighbour, at every stage) is off by
+// 8.9 or more here, for the aliasing in the fence; without the fence it
+// passed at 800 -> 320.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
