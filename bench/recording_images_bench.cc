@@ -5,7 +5,7 @@
 // cheaper stages, 2x by area then bilinear); the encoding alone of an image
 // already small; and what a writer does per image into an MCAP file. One
 // core. A 5-car run records 6 such images per vehicle-frame: 30 at about
-// 0.3 ms, some 9 ms of CPU a frame.
+// 0.2 ms at the default 240 px (0.3 ms at 320), some 6 ms of CPU a frame.
 //
 //   build/bench/bench_recording_images
 
