@@ -17,7 +17,11 @@ Then, side by side in one invocation:
   - the agents' serve p99 at the largest N in active mode with one ego
     (--egos 0) against every vehicle an ego (from the sweep): how serving
     grows with the egos asking.
---skip-sweep reads an earlier sweep from OUT/sweep instead of running it.
+--receive-budget BYTES adds a sweep of active mode with every ego's receive
+budget at BYTES (what all its partners' responses may cost a frame; rows
+"active@<kB>k"), and its ratios beside active's.
+--skip-sweep reads earlier sweeps from OUT/sweep (and OUT/sweep_budget)
+instead of running them; --skip-compare leaves out the side-by-side runs.
 The tables are printed and written to OUT/all_egos.md.
 
   /usr/bin/python3 bench/all_egos_scale.py build runs/all_egos --cars 2,3,5,10 --frames 10
@@ -66,13 +70,24 @@ def main():
     p.add_argument("--compare-cars", type=int, default=3)
     p.add_argument("--compare-backbone", default="net")
     p.add_argument("--compare-frames", type=int, default=20)
+    p.add_argument("--receive-budget", type=int, default=0)
     p.add_argument("--skip-sweep", action="store_true")
+    p.add_argument("--skip-compare", action="store_true")
     a = p.parse_args()
     common = ["--frames", str(a.frames), "--image-size", str(a.image_size)]
     sweep = os.path.join(a.out, "sweep")
     if not a.skip_sweep:
         launch(a.build, sweep, ["--sweep-cars", a.cars, "--modes", a.modes] + common)
     runs = summaries(sweep)
+    if a.receive_budget > 0:
+        budgeted = os.path.join(a.out, "sweep_budget")
+        if not a.skip_sweep:
+            launch(a.build, budgeted, ["--sweep-cars", a.cars, "--modes", "active", f"--ego-arg=--receive-budget={a.receive_budget}"] + common)
+        label = f"active@{a.receive_budget // 1000}k"
+        for r in summaries(budgeted):
+            r["mode"] = label
+            runs.append(r)
+        runs.sort(key=lambda r: r["n_cars"])
     single = {r["n_cars"]: {e["ego_id"]: e["ap50"] for e in r["per_ego"] if "ap50" in e} for r in runs if r["mode"] == "single"}
     say(f"\n{'N':>3} {'mode':<12} {'mean AP':>8} {'worst AP':>8} {'>= single':>9} {'total/f':>12} {'per vehicle/f':>13} "
           f"{'serve p99':>9} {'CPU s/veh-frame':>15}")
@@ -91,10 +106,13 @@ def main():
                 ratios.setdefault(r["n_cars"], {})[mode] = r["all_egos"]["bytes_per_frame"]
     say(f"\n{'N':>3} {'active / all_hit':>17} {'active / feature_map':>21}")
     for r in runs:
-        if r["mode"] == "active" and r["n_cars"] in ratios:
+        if r["mode"].startswith("active") and r["n_cars"] in ratios:
             base = ratios[r["n_cars"]]
             act = r["all_egos"]["bytes_per_frame"]
-            say(f"{r['n_cars']:>3} {act / base.get('all_hit', float('nan')):>17.3f} {act / base.get('feature_map', float('nan')):>21.4f}")
+            say(f"{r['n_cars']:>3} {act / base.get('all_hit', float('nan')):>17.3f} {act / base.get('feature_map', float('nan')):>21.4f}  {r['mode']}")
+    if a.skip_compare:
+        write_report(a.out)
+        return
 
     arms = {}
     compare = ["--cars", str(a.compare_cars), "--modes", "active", "--frames", str(a.compare_frames), "--image-size", str(a.image_size),
@@ -120,8 +138,13 @@ def main():
         say(f"  {label:<16} serve {st['agent_serve']['p99']:.2f} / {st['agent_serve']['p50']:.2f}   queue {st['agent_queue']['p99']:.2f}")
     ratio = all_egos["all_egos"]["stages_ms"]["agent_serve"]["p99"] / single_ego["all_egos"]["stages_ms"]["agent_serve"]["p99"]
     say(f"  serve p99 ratio {ratio:.2f} (goal <= {n - 1})")
-    with open(os.path.join(a.out, "all_egos.md"), "w") as f:
+    write_report(a.out)
+
+
+def write_report(out):
+    with open(os.path.join(out, "all_egos.md"), "w") as f:
         f.write("```\n" + "\n".join(LINES).strip("\n") + "\n```\n")
+
 
 if __name__ == "__main__":
     main()

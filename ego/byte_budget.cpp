@@ -18,28 +18,26 @@ struct KeptPair {
   std::size_t selection, index;
 };
 
-}  // namespace
-
-std::size_t keep_within_budget(std::vector<CameraSelection>& selections, uint32_t agent, std::size_t budget_bytes, int n_ref,
-                               const std::map<uint32_t, int>& served_channels, std::size_t bytes_per_value) {
+// Keeps the highest-scoring of the kept pairs of `selections[i]` for i in
+// `which` while their cost fits the budget; `channels_of` gives a
+// selection's served channels.
+template <class ChannelsOf>
+std::size_t keep_best_within(std::vector<CameraSelection>& selections, const std::vector<std::size_t>& which, std::size_t budget_bytes,
+                             int n_ref, std::size_t bytes_per_value, ChannelsOf channels_of) {
   std::vector<KeptPair> pairs;
-  for (std::size_t s = 0; s < selections.size(); ++s) {
-    if (selections[s].camera.agent_id != agent) continue;
+  for (std::size_t s : which) {
     for (std::size_t i = 0; i < selections[s].kept_cells.size(); ++i) pairs.push_back({selections[s].kept_scores[i], s, i});
   }
   std::stable_sort(pairs.begin(), pairs.end(), [](const KeptPair& a, const KeptPair& b) { return a.score > b.score; });
   std::map<std::size_t, std::vector<bool>> keep;
+  for (std::size_t s : which) keep[s].assign(selections[s].kept_cells.size(), false);
   std::size_t spent = 0;
   for (const KeptPair& p : pairs) {
-    CameraSelection& sel = selections[p.selection];
-    const auto channels = served_channels.find(sel.camera.camera_id);
-    const int c = channels == served_channels.end() ? 0 : channels->second;
-    const std::size_t cost = pair_cost_bytes(sel.kept_ref_valid[p.index], n_ref, c, bytes_per_value);
-    std::vector<bool>& flags = keep[p.selection];
-    flags.resize(sel.kept_cells.size(), false);
+    const CameraSelection& sel = selections[p.selection];
+    const std::size_t cost = pair_cost_bytes(sel.kept_ref_valid[p.index], n_ref, channels_of(sel), bytes_per_value);
     if (spent + cost > budget_bytes) continue;  // a cheaper pair further down may still fit
     spent += cost;
-    flags[p.index] = true;
+    keep[p.selection][p.index] = true;
   }
   for (auto& [s, flags] : keep) {
     CameraSelection& sel = selections[s];
@@ -56,6 +54,33 @@ std::size_t keep_within_budget(std::vector<CameraSelection>& selections, uint32_
     sel.kept_ref_valid.resize(out);
   }
   return spent;
+}
+
+int channels_in(const std::map<uint32_t, int>& channels, uint32_t camera_id) {
+  const auto it = channels.find(camera_id);
+  return it == channels.end() ? 0 : it->second;
+}
+
+}  // namespace
+
+std::size_t keep_within_budget(std::vector<CameraSelection>& selections, uint32_t agent, std::size_t budget_bytes, int n_ref,
+                               const std::map<uint32_t, int>& served_channels, std::size_t bytes_per_value) {
+  std::vector<std::size_t> of_agent;
+  for (std::size_t s = 0; s < selections.size(); ++s) {
+    if (selections[s].camera.agent_id == agent) of_agent.push_back(s);
+  }
+  return keep_best_within(selections, of_agent, budget_bytes, n_ref, bytes_per_value,
+                          [&](const CameraSelection& sel) { return channels_in(served_channels, sel.camera.camera_id); });
+}
+
+std::size_t keep_within_receive_budget(std::vector<CameraSelection>& selections, std::size_t budget_bytes, int n_ref,
+                                       const WireChannelsByAgent& served_channels, std::size_t bytes_per_value) {
+  std::vector<std::size_t> every(selections.size());
+  for (std::size_t s = 0; s < selections.size(); ++s) every[s] = s;
+  return keep_best_within(selections, every, budget_bytes, n_ref, bytes_per_value, [&](const CameraSelection& sel) {
+    const auto agent = served_channels.find(sel.camera.agent_id);
+    return agent == served_channels.end() ? 0 : channels_in(agent->second, sel.camera.camera_id);
+  });
 }
 
 std::map<uint32_t, int> wire_channels(const msg::AgentPose& pose, msg::FeatureCodec codec, int projection_rank) {

@@ -1,6 +1,7 @@
 #pragma once
-// A per-partner byte budget for one frame's response, and keeping the
-// highest-I pairs that fit it.
+// A per-partner byte budget for one frame's response, a receive budget for
+// all of a frame's responses together, and keeping the highest-I pairs that
+// fit them.
 //
 // The cost of a kept pair is what its samples add to the response: one
 // feature vector per valid pillar point (served channels x the codec's
@@ -33,6 +34,16 @@ std::size_t pair_cost_bytes(uint8_t ref_valid, int n_ref, int served_channels, s
 // camera id to its served channel count. Returns the cost kept.
 std::size_t keep_within_budget(std::vector<CameraSelection>& selections, uint32_t agent, std::size_t budget_bytes, int n_ref,
                                const std::map<uint32_t, int>& served_channels, std::size_t bytes_per_value);
+
+// Served channels by agent, then by camera.
+using WireChannelsByAgent = std::map<uint32_t, std::map<uint32_t, int>>;
+
+// The receive budget: keeps the highest-I pairs over every partner's
+// cameras within budget_bytes, what all responses of a frame together may
+// cost the ego (its downlink's share of a frame). Ties and the cost as
+// keep_within_budget. Returns the cost kept.
+std::size_t keep_within_receive_budget(std::vector<CameraSelection>& selections, std::size_t budget_bytes, int n_ref,
+                                       const WireChannelsByAgent& served_channels, std::size_t bytes_per_value);
 
 // Values per feature vector on the wire, by camera of `pose`: the
 // projection's rank for the projected codec, the camera's feature_dim otherwise.

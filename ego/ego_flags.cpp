@@ -83,6 +83,10 @@ void add_ego_flags(CLI::App& app, EgoFlags& flags) {
   app.add_option("--byte-budget", flags.byte_budget,
                  "active: bytes each partner's response may cost per frame, or 'auto' to derive it from the link and the frame deadline")
       ->check(config::name_check([](const std::string& v) { return v == "auto" ? Result<std::size_t>(0) : parse_byte_count(v); }));
+  app.add_option("--receive-budget", o.receive_budget_bytes,
+                 "active: bytes all partners' responses together may cost per frame (the ego's downlink share); "
+                 "the highest-I pairs over every partner are kept (default: unlimited)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40));
   app.add_option("--selector", flags.selector, "active: learned (the selection head) or prior (the geometric prior)")
       ->check(config::name_check(config::parse_selector_kind));
   app.add_option("--selector-weights", flags.weights_path, "learned: SelectorWeights (binary Protobuf) instead of the shipped ones");

@@ -97,6 +97,9 @@ struct EgoOptions {
   double reliable_range_m = kDefaultReliableRangeM;  // the geometric prior's (selection.h)
   // Active mode: the bytes each partner's response may cost (byte_budget.h).
   LinkBudgetOptions budget;
+  // Active mode: what all partners' responses of a frame may cost together
+  // (0: unlimited), applied after the per-partner budgets (byte_budget.h).
+  std::size_t receive_budget_bytes = 0;
   FusionOptions fusion;  // how cars' evidence combines (psa_fusion.h)
   uint64_t pose_window_frames = 8;       // poses further than this from the current frame are refused
   double max_partner_age_ms = 250;        // a partner's capture this much older (or newer) than the ego's is not asked

@@ -1,6 +1,7 @@
 // The byte budget: the highest-I pairs that fit are kept, over all of a
 // partner's cameras and no other partner's; a cheaper pair further down
-// still fits; and the automatic budget follows the link.
+// still fits; the receive budget does the same over every partner; and the
+// automatic budget follows the link.
 
 #include <gtest/gtest.h>
 
@@ -47,6 +48,26 @@ TEST(ByteBudget, ACheaperPairFurtherDownStillFits) {
   std::vector<CameraSelection> sels = {camera(1, 0, {1, 2, 3}, {0.9f, 0.8f, 0.7f}, {0b1, 0b1111, 0b1})};
   keep_within_budget(sels, 1, 50, 4, {{0, 10}}, 2);  // 21 + (81: no) + 21
   EXPECT_EQ(sels[0].kept_cells, (std::vector<uint32_t>{1, 3}));
+}
+
+TEST(ByteBudget, TheReceiveBudgetKeepsTheHighestScoresOverEveryPartner) {
+  // Partner 1 serves 10 channels (21 bytes a point at fp16), partner 2 serves 4 (9 bytes).
+  std::vector<CameraSelection> sels = {
+      camera(1, 0, {3, 5}, {0.9f, 0.2f}, {0b1, 0b1}),
+      camera(2, 0, {1, 2, 6}, {0.7f, 0.3f, 0.1f}, {0b1, 0b11, 0b1}),
+      camera(2, 1, {4}, {0.5f}, {0b1}),
+  };
+  const WireChannelsByAgent channels = {{1, {{0, 10}}}, {2, {{0, 4}, {1, 4}}}};
+  // Budget 50: 0.9 (21), 0.7 (9), 0.5 (9) -> 39; 0.3 costs 17, no; 0.2 costs 21, no; 0.1 (9) -> 48.
+  const std::size_t spent = keep_within_receive_budget(sels, 50, 2, channels, 2);
+  EXPECT_EQ(spent, 48u);
+  EXPECT_EQ(sels[0].kept_cells, (std::vector<uint32_t>{3}));
+  EXPECT_EQ(sels[1].kept_cells, (std::vector<uint32_t>{1, 6})) << "ascending, as requests need";
+  EXPECT_EQ(sels[1].kept_scores, (std::vector<float>{0.7f, 0.1f}));
+  EXPECT_EQ(sels[2].kept_cells, (std::vector<uint32_t>{4}));
+  // A partner whose channels are unknown costs only its validity bits.
+  std::vector<CameraSelection> unknown = {camera(3, 0, {1}, {0.5f}, {0b1})};
+  EXPECT_EQ(keep_within_receive_budget(unknown, 1, 2, channels, 2), 1u);
 }
 
 TEST(ByteBudget, FixedBudgetIsTheFlag) {

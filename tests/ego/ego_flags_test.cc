@@ -69,7 +69,7 @@ TEST(EgoFlags, ThePriorTakesTwoCamerasAndTheDefaultEps) {
 TEST(EgoFlags, ExplicitSettingsWin) {
   EgoFlags flags;
   ASSERT_TRUE(parse(flags, {"--eps", "0.3", "--max-cameras-per-cell", "5", "--codec", "int8", "--byte-budget", "4096",
-                            "--fusion", "sum", "--mode", "all_hit"}));
+                            "--receive-budget", "675000", "--fusion", "sum", "--mode", "all_hit"}));
   auto options = resolve_ego_options(flags);
   ASSERT_TRUE(options.is_ok());
   EXPECT_DOUBLE_EQ(*options->selector.eps, 0.3);
@@ -77,6 +77,7 @@ TEST(EgoFlags, ExplicitSettingsWin) {
   EXPECT_EQ(options->codec, msg::CODEC_INT8);
   EXPECT_EQ(options->budget.fixed_bytes, 4096u);
   EXPECT_FALSE(options->budget.automatic);
+  EXPECT_EQ(options->receive_budget_bytes, 675000u);
   EXPECT_EQ(options->fusion.rule, FusionRule::kSum);
   EXPECT_EQ(options->mode, config::MODE_ALL_HIT);
   EgoFlags automatic;
@@ -87,7 +88,8 @@ TEST(EgoFlags, ExplicitSettingsWin) {
 TEST(EgoFlags, BadNamesAreRefusedWhenParsed) {
   for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
            {"--mode", "bogus"}, {"--selector", "greedy"}, {"--codec", "fp8"}, {"--fusion", "max"}, {"--byte-budget", "-3"},
-           {"--byte-budget", "12kb"}, {"--max-cameras-per-cell", "0"}}) {
+           {"--byte-budget", "12kb"}, {"--max-cameras-per-cell", "0"}, {"--receive-budget", "0"},
+           {"--receive-budget", "-5"}}) {
     EgoFlags flags;
     EXPECT_FALSE(parse(flags, args)) << args[0] << " " << args[1];
   }
