@@ -2,8 +2,12 @@
 // and fake sensors: no world, no simulator, no ground truth. A silent
 // partner costs at most the deadline per frame; a dead partner (no pose) at
 // most the pose deadline plus that; garbage is rejected by reason and the
-// frame still completes.
+// frame still completes; the receive budget caps what all partners are
+// asked for together.
 
+#include <set>
+
+#include "ego/byte_budget.h"
 #include "ego/ego_run.h"
 #include "tests/ego/ego_protocol_fixture.h"
 
@@ -32,6 +36,57 @@ TEST_F(EgoProtocol, MlpSelectorDrivesActiveRequests) {
   options.selector.head = selection::ActiveMlp::random(100, 64, 32, true, 21);  // query_dim must equal the model's channels
   EXPECT_FALSE(EgoNode::create(mlp_ego_bus, options, ego_sensors_).is_ok());
   ego_.reset();  // before mlp_ego_bus goes
+}
+
+// What the kept pairs of every partner camera cost together (byte_budget.h).
+struct KeptCost final : FrameObserver {
+  explicit KeptCost(int channels) : channels(channels) {}
+  void on_frame(const FrameResult& result, config::FrameRecord&) override {
+    bytes = 0;
+    asked_agents.clear();
+    for (const CameraSelection& sel : result.selections) {
+      for (uint8_t valid : sel.kept_ref_valid) bytes += pair_cost_bytes(valid, result.grid.n_ref, channels, 2);
+      if (!sel.kept_cells.empty()) asked_agents.insert(sel.camera.agent_id);
+    }
+  }
+  int channels;
+  std::size_t bytes = 0;
+  std::set<uint32_t> asked_agents;
+};
+
+TEST_F(EgoProtocol, TheReceiveBudgetCapsWhatAllPartnersAreAskedForTogether) {
+  EgoOptions options = base_options();
+  options.mode = config::MODE_ACTIVE;
+  options.selector.eps = 1e-3;
+  options.selector.head = selection::ActiveMlp::random(model_.channels(), 64, 32, true, 21);
+  auto cost = std::make_shared<KeptCost>(model_.channels());
+  options.observers = {cost};
+  pubsub::InProcessBus agent2_bus{"agent_2", hub_};
+  auto a1 = make_agent(agent1_bus_, 1);
+  auto a2 = make_agent(agent2_bus, 2);
+  std::size_t unbudgeted = 0;
+  uint64_t unbudgeted_pairs = 0;
+  {
+    pubsub::InProcessBus bus{"ego_0", hub_};
+    ego_.reset();
+    ego_ = make_ego(bus, options);
+    ASSERT_TRUE(ego_);
+    run_frame();
+    unbudgeted = cost->bytes;
+    unbudgeted_pairs = ego_->last_record().n_act_partners();
+    ASSERT_EQ(cost->asked_agents.size(), 2u) << "both partners worth asking, unbudgeted";
+    ego_.reset();
+  }
+  options.receive_budget_bytes = unbudgeted / 3;
+  pubsub::InProcessBus bus{"ego_0", hub_};
+  ego_ = make_ego(bus, options);
+  ASSERT_TRUE(ego_);
+  run_frame();
+  EXPECT_LE(cost->bytes, options.receive_budget_bytes);
+  EXPECT_GT(cost->bytes, options.receive_budget_bytes / 2) << "the budget is filled, not emptied";
+  EXPECT_LT(ego_->last_record().n_act_partners(), unbudgeted_pairs);
+  for (const auto& p : ego_->last_record().partners()) EXPECT_TRUE(p.outcome() == "ok" || p.outcome() == "not_asked") << p.outcome();
+  ego_.reset();  // before bus goes
 }
 
 TEST_F(EgoProtocol, BothPartnersAnswerWithoutWaitingForDeadlines) {
