@@ -5,6 +5,10 @@
 
 namespace actformer::ego {
 
+bool within_own_footprint(const Eigen::Vector3f& center, const HeadOptions& options) {
+  return std::abs(center.x()) <= 0.5f * options.own_length_m && std::abs(center.y()) <= 0.5f * options.own_width_m;
+}
+
 std::vector<BevBox> detect(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& fused, const HeadOptions& options) {
   std::vector<BevBox> candidates;
   for (int h = 0; h < grid.rows; ++h) {
@@ -30,7 +34,7 @@ std::vector<BevBox> detect(const geometry::BevGridSpec& grid, const std::vector<
       box.size = cell.size;
       box.yaw = std::atan2(cell.heading.y(), cell.heading.x());
       box.score = 1.f - std::exp(-score);  // monotone in the summed evidence, in (0, 1)
-      candidates.push_back(box);
+      if (!within_own_footprint(box.center, options)) candidates.push_back(box);
     }
   }
   std::sort(candidates.begin(), candidates.end(), [](const BevBox& a, const BevBox& b) { return a.score > b.score; });

@@ -4,6 +4,11 @@
 // objectness is a local maximum (3 x 3) above `min_score` become boxes with
 // the cell's fused class, centre, heading and size; overlapping boxes of one
 // class are suppressed by BEV rotated IoU (non-maximum suppression).
+// The ego is not an object of its own scene: a partner that sees the ego
+// car puts evidence on the ego's own cells, so candidates whose centre
+// lies within the ego's footprint (length x width, centred on the ego
+// frame's origin, which is under the vehicle centre) are dropped before the
+// suppression.
 
 #include <vector>
 
@@ -15,7 +20,12 @@ namespace actformer::ego {
 struct HeadOptions {
   float min_score = 0.2f;
   float nms_iou = 0.1f;
+  float own_length_m = 5.0f;  // the ego's footprint, with a margin round the simulator's cars (<= 0: none)
+  float own_width_m = 2.2f;
 };
+
+// Whether a box centred at `center` (ego frame) lies within the ego's own footprint.
+bool within_own_footprint(const Eigen::Vector3f& center, const HeadOptions& options);
 
 std::vector<BevBox> detect(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& fused,
                            const HeadOptions& options = {});

@@ -364,7 +364,7 @@ void EgoNode::finish() {
   for (CameraSamples& s : f.samples) fusion.add(std::move(s));
   const std::vector<FusedCell> fused = fusion.fuse();
   const int64_t t_fused = now();
-  const std::vector<BevBox> boxes = detect(options_.grid, fused);
+  const std::vector<BevBox> boxes = detect(options_.grid, fused, options_.detection);
   const int64_t t_head = now();
   const msg::Detections detections = detections_message(options_.ego_id, f.tick.frame_id, boxes);
   (void)detections_writer_->write(detections);

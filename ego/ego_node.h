@@ -71,6 +71,7 @@
 #include "ego/frame_observer.h"
 #include "ego/age_gate.h"
 #include "ego/byte_budget.h"
+#include "ego/detection_head.h"
 #include "ego/clock_estimator.h"
 #include "ego/frame_state.h"
 #include "ego/mode.h"
@@ -101,6 +102,7 @@ struct EgoOptions {
   // (0: unlimited), applied after the per-partner budgets (byte_budget.h).
   std::size_t receive_budget_bytes = 0;
   FusionOptions fusion;  // how cars' evidence combines (psa_fusion.h)
+  HeadOptions detection;  // the detection head's thresholds and the ego's own footprint (detection_head.h)
   uint64_t pose_window_frames = 8;       // poses further than this from the current frame are refused
   double max_partner_age_ms = 250;        // a partner's capture this much older (or newer) than the ego's is not asked
   double max_clock_offset_ms = 5000;      // without a clock estimate, the age gate's bound is widened by this much
