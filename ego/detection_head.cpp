@@ -6,6 +6,7 @@
 namespace actformer::ego {
 
 bool within_own_footprint(const Eigen::Vector3f& center, const HeadOptions& options) {
+  if (options.own_length_m <= 0 || options.own_width_m <= 0) return false;
   return std::abs(center.x()) <= 0.5f * options.own_length_m && std::abs(center.y()) <= 0.5f * options.own_width_m;
 }
 

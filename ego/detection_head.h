@@ -20,7 +20,7 @@ namespace actformer::ego {
 struct HeadOptions {
   float min_score = 0.2f;
   float nms_iou = 0.1f;
-  float own_length_m = 5.0f;  // the ego's footprint, with a margin round the simulator's cars (<= 0: none)
+  float own_length_m = 5.0f;  // the ego's footprint, with a margin round the simulator's cars (either <= 0: none)
   float own_width_m = 2.2f;
 };
 

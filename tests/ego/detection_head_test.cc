@@ -46,6 +46,9 @@ TEST(DetectionHead, TheFootprintIsARectangleAtTheOrigin) {
   EXPECT_TRUE(within_own_footprint({-2.4f, -1.0f, 0.8f}, options));
   EXPECT_FALSE(within_own_footprint({2.6f, 0.f, 0.8f}, options)) << "a car just ahead";
   EXPECT_FALSE(within_own_footprint({0.f, 1.2f, 0.8f}, options)) << "beside, not on, the ego";
+  HeadOptions none;
+  none.own_width_m = 0;
+  EXPECT_FALSE(within_own_footprint({0.f, 0.f, 0.8f}, none)) << "no footprint: nothing is the ego";
 }
 
 }  // namespace
