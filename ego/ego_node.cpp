@@ -273,18 +273,18 @@ void EgoNode::select_and_request() {
 }
 
 void EgoNode::apply_budgets(FrameState& f) {
-  WireChannelsByAgent channels;
-  for (const auto& [agent, pose] : f.poses) channels[agent] = wire_channels(pose, options_.codec, model_of(pose)->projection_rank());
+  const bool receive_budget = options_.receive_budget_bytes > 0;
   const std::size_t bytes_per_value = codec::bytes_per_value(options_.codec);
+  WireChannelsByAgent channels;  // only of the partners some budget applies to
   for (const auto& [agent, pose] : f.poses) {
     const std::size_t budget = budget_.budget_for(agent);
+    if (budget == 0 && !receive_budget) continue;
+    channels[agent] = wire_channels(pose, options_.codec, model_of(pose)->projection_rank());
     if (budget == 0) continue;
     keep_within_budget(f.selections, agent, budget, options_.grid.n_ref, channels[agent], bytes_per_value);
     f.budget_bytes[agent] = budget;
   }
-  if (options_.receive_budget_bytes > 0) {
-    keep_within_receive_budget(f.selections, options_.receive_budget_bytes, options_.grid.n_ref, channels, bytes_per_value);
-  }
+  if (receive_budget) keep_within_receive_budget(f.selections, options_.receive_budget_bytes, options_.grid.n_ref, channels, bytes_per_value);
 }
 
 void EgoNode::send_request(uint32_t agent, FrameState& f) {
