@@ -63,8 +63,8 @@ actformer_layer(actformer_config OWNS common/config "actformer/config/*"
 target_include_directories(actformer_config SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 actformer_layer(actformer_features OWNS common/features
-  SOURCES features/feature_model.cpp features/projection_fit.cpp
-  USES actformer_config actformer_core EXTERNAL Eigen)
+  SOURCES features/feature_model.cpp features/projection_fit.cpp features/object_frame.cpp
+  USES actformer_config actformer_geometry actformer_core EXTERNAL Eigen)
 
 # Shipped files (models/), embedded: embed_bytes(OUT_VAR INPUT NAMESPACE FUNCTION)
 # defines `const std::string& NAMESPACE::FUNCTION()` in a generated source.

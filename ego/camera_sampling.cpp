@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include "common/features/object_frame.h"
 #include "common/features/semantic_layout.h"
 #include "common/sampling/bilinear_sampler.h"
 #include "common/sampling/pillar_samples.h"
@@ -30,6 +31,10 @@ std::optional<CameraSamples> sample_camera(const geometry::BevGridSpec& grid, co
       Eigen::Map<Eigen::VectorXf>(out_point, features::kSemanticChannels) =
           model.basis->transpose() * Eigen::Map<const Eigen::VectorXf>(point.data(), cam.map.channels);
     }
+  }
+  if (!semantic) {
+    features::to_camera_frame(model.config.object_frame(), cam.camera, points.points, samples.semantic);
+    samples.axial_heading = model.config.object_frame() == config::OBJECT_FRAME_RAY;
   }
   return samples;
 }

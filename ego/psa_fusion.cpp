@@ -79,8 +79,8 @@ std::vector<FusedCell> PsaFusion::fuse() const {
         const float wa = point_weight * attn;
         if (wa <= 0) continue;
         for (int c = 0; c < features::kNumClasses; ++c) a.objectness[c] += wa * std::max(0.f, s[c]);
-        const Eigen::Vector3f heading =
-            rotation * Eigen::Vector3f(s[features::kHeadingX], s[features::kHeadingY], s[features::kHeadingZ]);
+        Eigen::Vector3f heading = rotation * Eigen::Vector3f(s[features::kHeadingX], s[features::kHeadingY], s[features::kHeadingZ]);
+        if (cam.axial_heading && heading.head<2>().dot(a.heading) < 0) heading = -heading;
         a.center += wa * o * center.head<2>();
         a.heading += wa * heading.head<2>();
         a.size += wa * Eigen::Vector3f(s[features::kLength], s[features::kWidth], s[features::kHeight]) * features::kSizeScale;

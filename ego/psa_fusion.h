@@ -48,6 +48,9 @@ struct CameraSamples {
   std::vector<float> scores;       // I per kept cell
   std::vector<uint8_t> ref_valid;  // per kept cell: valid pillar points (bit j)
   std::vector<float> semantic;     // valid points x kSemanticChannels, mask order
+  // The headings are axes (common/features/object_frame.h, OBJECT_FRAME_RAY):
+  // each is turned to agree with what its cell has gathered before it is added.
+  bool axial_heading = false;
 };
 
 struct FusedCell {

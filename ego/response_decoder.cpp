@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/codec/feature_codec.h"
+#include "common/features/object_frame.h"
 #include "common/protocol/messages_io.h"
 #include "common/sampling/bilinear_sampler.h"
 #include "common/sampling/pillar_samples.h"
@@ -121,6 +122,8 @@ Result<CameraSamples> decode_camera(const msg::CameraFeatures& cam, const FrameS
   samples.scores = pending.full_weight ? std::vector<float>(cells.size(), 1.f) : sel->kept_scores;
   samples.ref_valid = pending.whole_maps ? sel->hits.ref_valid : sel->kept_ref_valid;
   samples.semantic = std::move(semantic).value();
+  features::to_camera_frame(model.config.object_frame(), camera, expected.points, samples.semantic);
+  samples.axial_heading = model.config.object_frame() == config::OBJECT_FRAME_RAY;
   return samples;
 }
 

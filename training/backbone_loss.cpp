@@ -64,11 +64,19 @@ torch::Tensor backbone_loss(BackboneLoss loss, const torch::Tensor& decoded, con
   return loss == BackboneLoss::kSquared ? squared_loss(decoded, target) : fusion_units_loss(decoded, target);
 }
 
-CentreError centre_error(const torch::Tensor& decoded, const torch::Tensor& target) {
+// The premultiplied centre channels [B, 3, h, w] in the camera frame.
+torch::Tensor camera_frame_centres(const torch::Tensor& semantic, const torch::Tensor& rays) {
+  const torch::Tensor centre = semantic.narrow(1, F::kCenterX, 3);
+  if (!rays.defined()) return centre;
+  const torch::Tensor z = centre.narrow(1, 2, 1);
+  return torch::cat({centre.narrow(1, 0, 2) + z * rays, z}, 1);
+}
+
+CentreError centre_error(const torch::Tensor& decoded, const torch::Tensor& target, const torch::Tensor& rays) {
   const torch::Tensor o_t = target.narrow(1, F::kObjCar, F::kNumClasses).sum(1, true);
   const torch::Tensor o_d = objectness_of(decoded).clamp_min(0.05);
-  const torch::Tensor d = decoded.narrow(1, F::kCenterX, 3) / o_d * F::kPositionScale;
-  const torch::Tensor t = target.narrow(1, F::kCenterX, 3) / o_t.clamp_min(1e-3) * F::kPositionScale;
+  const torch::Tensor d = camera_frame_centres(decoded, rays) / o_d * F::kPositionScale;
+  const torch::Tensor t = camera_frame_centres(target, rays) / o_t.clamp_min(1e-3) * F::kPositionScale;
   const torch::Tensor ground = torch::stack({d.select(1, 0) - t.select(1, 0), d.select(1, 2) - t.select(1, 2)}, 1);
   const torch::Tensor distance = ground.pow(2).sum(1).sqrt();
   const torch::Tensor object = (o_t.squeeze(1) >= 0.5);

@@ -42,10 +42,13 @@ torch::Tensor backbone_loss(BackboneLoss loss, const torch::Tensor& decoded, con
 // Mean distance (metres, ground plane of the camera: x and z) between the
 // decoded and the target object centre, over pixels with target objectness
 // >= 0.5, decoded as the fusion does; and how many such pixels there were.
+// `rays` ([B, 2, h, w], each pixel's (x / z, y / z)) given: both are in
+// OBJECT_FRAME_RAY (common/features/object_frame.h), brought back to the
+// camera frame first.
 struct CentreError {
   double metres_sum = 0;
   double pixels = 0;
 };
-CentreError centre_error(const torch::Tensor& decoded, const torch::Tensor& target);
+CentreError centre_error(const torch::Tensor& decoded, const torch::Tensor& target, const torch::Tensor& rays = {});
 
 }  // namespace actformer::training

@@ -1,11 +1,13 @@
 #include "training/backbone_trainer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numeric>
 #include <random>
 
+#include "common/features/object_frame.h"
 #include "common/vehicle/onnx_backbone.h"
 #include "training/backbone_loss.h"
 
@@ -19,6 +21,7 @@ struct Tensors {
   torch::Tensor targets;  // float [N, 16, h, w]
   std::vector<const BackboneSample*> samples;
   vehicle::NetworkGeometry geometry;
+  torch::Tensor rays;  // float [N, 2, h, w], each target pixel's ray; OBJECT_FRAME_RAY only
 };
 
 torch::Tensor rgb_of(const cv::Mat& bgr) {
@@ -31,11 +34,44 @@ torch::Tensor geometry_of(const BackboneSample& s, vehicle::NetworkGeometry geom
   return torch::from_blob(planes.data(), {geometry.planes(), s.bgr.rows, s.bgr.cols}, torch::kFloat32).clone();
 }
 
-Tensors tensors_of(const std::vector<BackboneSample>& samples, vehicle::NetworkGeometry geometry) {
+// Each target pixel's ray (x / z, y / z): [2, h, w]. Target pixel (i, j) is image point ((j + 0.5) s, (i + 0.5) s), s the stride.
+torch::Tensor target_rays(const BackboneSample& s) {
+  torch::Tensor rays = torch::empty({2, s.height, s.width});
+  auto r = rays.accessor<float, 3>();
+  const double stride = BackboneNetImpl::kStride;
+  for (int i = 0; i < s.height; ++i) {
+    for (int j = 0; j < s.width; ++j) {
+      const Eigen::Vector2d ray = features::ray_of(s.camera, {(j + 0.5) * stride, (i + 0.5) * stride});
+      r[0][i][j] = static_cast<float>(ray.x());
+      r[1][i][j] = static_cast<float>(ray.y());
+    }
+  }
+  return rays;
+}
+
+// The target of `s` ([16, h, w]) with its attributes in `frame`.
+torch::Tensor target_in(const BackboneSample& s, config::ObjectFrame frame, const torch::Tensor& rays) {
+  const torch::Tensor camera = torch::from_blob(const_cast<float*>(s.target.data()), {F::kSemanticChannels, s.height, s.width}, torch::kFloat32);
+  if (frame == config::OBJECT_FRAME_CAMERA) return camera;
+  torch::Tensor out = camera.clone();
+  float* channels = out.data_ptr<float>();
+  const float* ray = rays.data_ptr<float>();
+  const std::size_t plane = static_cast<std::size_t>(s.height) * s.width;
+  std::array<float, F::kSemanticChannels> pixel;
+  for (std::size_t p = 0; p < plane; ++p) {
+    for (int c = 0; c < F::kSemanticChannels; ++c) pixel[c] = channels[c * plane + p];
+    features::camera_to_ray_frame(pixel.data(), ray[p], ray[plane + p]);
+    for (int c = 0; c < F::kSemanticChannels; ++c) channels[c * plane + p] = pixel[c];
+  }
+  return out;
+}
+
+Tensors tensors_of(const std::vector<BackboneSample>& samples, vehicle::NetworkGeometry geometry, config::ObjectFrame frame) {
   const int64_t n = static_cast<int64_t>(samples.size());
-  if (n == 0) return {torch::empty({0, 3, 1, 1}, torch::kUInt8), torch::empty({0, F::kSemanticChannels, 1, 1}), {}, geometry};
+  if (n == 0) return {torch::empty({0, 3, 1, 1}, torch::kUInt8), torch::empty({0, F::kSemanticChannels, 1, 1}), {}, geometry, {}};
   const int64_t h = samples[0].bgr.rows, w = samples[0].bgr.cols, th = samples[0].height, tw = samples[0].width;
-  Tensors t{torch::empty({n, 3, h, w}, torch::kUInt8), torch::empty({n, F::kSemanticChannels, th, tw}), {}, geometry};
+  Tensors t{torch::empty({n, 3, h, w}, torch::kUInt8), torch::empty({n, F::kSemanticChannels, th, tw}), {}, geometry, {}};
+  if (frame != config::OBJECT_FRAME_CAMERA) t.rays = torch::empty({n, 2, th, tw});
   for (int64_t i = 0; i < n; ++i) {
     const BackboneSample& s = samples[static_cast<std::size_t>(i)];
     if (s.bgr.rows != h || s.bgr.cols != w || s.height != th || s.width != tw || !s.bgr.isContinuous()) {
@@ -43,7 +79,9 @@ Tensors tensors_of(const std::vector<BackboneSample>& samples, vehicle::NetworkG
     }
     t.images[i] = rgb_of(s.bgr);
     t.samples.push_back(&s);
-    t.targets[i] = torch::from_blob(const_cast<float*>(s.target.data()), {F::kSemanticChannels, th, tw}, torch::kFloat32);
+    const torch::Tensor rays = t.rays.defined() ? target_rays(s) : torch::Tensor();
+    if (rays.defined()) t.rays[i] = rays;
+    t.targets[i] = target_in(s, frame, rays);
   }
   return t;
 }
@@ -85,7 +123,7 @@ BackboneQuality quality_of(BackboneNet& net, const torch::Tensor& decoder, const
     const torch::Tensor decoded = torch::conv2d(net->forward(batch_images(t, index)), decoder);
     const torch::Tensor target = t.targets.index_select(0, index);
     loss += backbone_loss(kind, decoded, target).item<double>() * index.size(0);
-    const CentreError c = centre_error(decoded, target);
+    const CentreError c = centre_error(decoded, target, t.rays.defined() ? t.rays.index_select(0, index) : torch::Tensor());
     centre.metres_sum += c.metres_sum;
     centre.pixels += c.pixels;
     const torch::Tensor pv = (decoded.select(1, F::kObjCar) + decoded.select(1, F::kObjTruck)) >= 0.5;
@@ -152,8 +190,9 @@ double ground_prior_depth_error(const std::vector<BackboneSample>& samples) {
   return pixels > 0 ? error / pixels : 0;
 }
 
-BackboneQuality evaluate_backbone(BackboneNet& net, const Eigen::MatrixXf& decoder, const std::vector<BackboneSample>& samples, BackboneLoss loss) {
-  return quality_of(net, decoder_weight(decoder), tensors_of(samples, net->options.geometry()), loss);
+BackboneQuality evaluate_backbone(BackboneNet& net, const Eigen::MatrixXf& decoder, const std::vector<BackboneSample>& samples, BackboneLoss loss,
+                                  config::ObjectFrame frame) {
+  return quality_of(net, decoder_weight(decoder), tensors_of(samples, net->options.geometry(), frame), loss);
 }
 
 TrainedBackbone train_backbone(const std::vector<BackboneSample>& train, const std::vector<BackboneSample>& heldout,
@@ -162,7 +201,8 @@ TrainedBackbone train_backbone(const std::vector<BackboneSample>& train, const s
   TrainedBackbone result;
   result.net = BackboneNet(options.net);
   torch::nn::Conv2d decoder(torch::nn::Conv2dOptions(options.net.channels, F::kSemanticChannels, 1).bias(false));
-  const Tensors train_set = tensors_of(train, options.net.geometry()), heldout_set = tensors_of(heldout, options.net.geometry());
+  const Tensors train_set = tensors_of(train, options.net.geometry(), options.object_frame),
+                heldout_set = tensors_of(heldout, options.net.geometry(), options.object_frame);
   std::vector<torch::Tensor> parameters = result.net->parameters();
   for (const torch::Tensor& p : decoder->parameters()) parameters.push_back(p);
   torch::optim::Adam adam(parameters, torch::optim::AdamOptions(options.learning_rate));

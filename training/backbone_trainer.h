@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "actformer/config/model.pb.h"
 #include "common/features/semantic_layout.h"
 #include "training/backbone_loss.h"
 #include "training/backbone_net.h"
@@ -29,6 +30,10 @@ struct BackboneTrainOptions {
   double final_learning_rate = 2e-4;  // cosine decay to this over the epochs
   uint64_t seed = 1;
   BackboneLoss loss = BackboneLoss::kSquared;
+  // The frame the network learns object attributes in: the targets are
+  // brought to it (common/features/object_frame.h), and the feature model
+  // names it.
+  config::ObjectFrame object_frame = config::OBJECT_FRAME_CAMERA;
 };
 
 // What the network gets right on some samples.
@@ -69,8 +74,8 @@ TrainedBackbone train_backbone(const std::vector<BackboneSample>& train, const s
 // pixel's block): what a network that only copied that input would reach.
 double ground_prior_depth_error(const std::vector<BackboneSample>& samples);
 
-// The quality of `net` and `decoder` (16 x C) on `samples`.
+// The quality of `net` and `decoder` (16 x C) on `samples`, its attributes in `frame`.
 BackboneQuality evaluate_backbone(BackboneNet& net, const Eigen::MatrixXf& decoder, const std::vector<BackboneSample>& samples,
-                                  BackboneLoss loss = BackboneLoss::kSquared);
+                                  BackboneLoss loss = BackboneLoss::kSquared, config::ObjectFrame frame = config::OBJECT_FRAME_CAMERA);
 
 }  // namespace actformer::training

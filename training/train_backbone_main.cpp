@@ -52,7 +52,7 @@ features::ProjectionFit::Fit projection_of(training::BackboneNet& net, const std
   return fit.fit(rank);
 }
 
-config::FeatureModel model_of(const training::TrainedBackbone& trained, const std::string& name, int input_width) {
+config::FeatureModel model_of(const training::TrainedBackbone& trained, const std::string& name, int input_width, config::ObjectFrame frame) {
   config::FeatureModel model;
   model.set_name(name);
   model.set_channels(trained.net->options.channels);
@@ -60,6 +60,7 @@ config::FeatureModel model_of(const training::TrainedBackbone& trained, const st
   model.set_network_input_width(input_width);
   model.set_network_input_rays(trained.net->options.rays);
   model.set_network_input_ground_depth(trained.net->options.ground_depth);
+  model.set_object_frame(frame);
   for (Eigen::Index r = 0; r < trained.decoder.rows(); ++r) {
     for (Eigen::Index c = 0; c < trained.decoder.cols(); ++c) model.add_decoder(trained.decoder(r, c));
   }
@@ -96,6 +97,8 @@ int main(int argc, char** argv) {
   app.add_option("--loss", options.loss, "squared (the shipped network's) or fusion_units (the error the fusion reads; training/backbone_loss.h)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, training::BackboneLoss>{
           {"squared", training::BackboneLoss::kSquared}, {"fusion_units", training::BackboneLoss::kFusionUnits}}));
+  app.add_option("--object-frame", options.object_frame, "the frame of the learned centre and heading: camera, or ray (common/features/object_frame.h)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, config::ObjectFrame>{{"camera", config::OBJECT_FRAME_CAMERA}, {"ray", config::OBJECT_FRAME_RAY}}));
   app.add_flag("--ground-depth", options.net.ground_depth, "feed the network each pixel's ground-plane depth (one channel after RGB and the rays)");
   app.add_option("--epochs", options.epochs, "passes over the training images")->check(CLI::Range(0, 100000));
   app.add_option("--batch", options.batch, "images per step")->check(CLI::Range(1, 4096));
@@ -124,7 +127,7 @@ int main(int argc, char** argv) {
     spdlog::info("epoch {:3d}  train loss {:.5f}  held-out loss {:.5f}  vehicle IoU {:.3f}  depth error within 30 m {:.1f}%  centre error {:.2f} m  ({:.1f} s)", e.epoch,
                  e.train_loss, e.heldout.loss, e.heldout.vehicle_iou, 100 * e.heldout.depth_error_30m, e.heldout.centre_error_m, e.seconds);
   });
-  config::FeatureModel model = model_of(trained, name, shape.image_width);
+  config::FeatureModel model = model_of(trained, name, shape.image_width, options.object_frame);
   const features::ProjectionFit::Fit pca = projection_of(trained.net, *train, rank);
   features::set_projection(model, pca.projection);
   std::string text;

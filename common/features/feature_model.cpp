@@ -26,6 +26,10 @@ uint64_t digest_of(const config::FeatureModel& config, const Eigen::MatrixXf& co
   mix(layout, sizeof layout);
   mix(coding.data(), sizeof(float) * static_cast<std::size_t>(coding.size()));
   if (projection) mix(projection->data(), sizeof(float) * static_cast<std::size_t>(projection->size()));
+  if (config.object_frame() != config::OBJECT_FRAME_CAMERA) {
+    const int32_t frame = config.object_frame();
+    mix(&frame, sizeof frame);
+  }
   return hash;
 }
 
@@ -118,6 +122,9 @@ Eigen::MatrixXf generated_embedding(int channels, uint64_t seed) {
 Result<FeatureModel> make_feature_model(config::FeatureModel config, const std::string& source) {
   if (Status s = check_common_fields(config, source); !s.is_ok()) return s;
   const bool learned = config.decoder_size() > 0;
+  if (config.object_frame() != config::OBJECT_FRAME_CAMERA && !learned) {
+    return Status::invalid_argument(source + ": object_frame: a simulated model's attributes are in the camera frame (only a decoder may set it)");
+  }
   auto coding = learned ? decoder_basis_of(config, source) : embedding_of(config, source);
   if (!coding.is_ok()) return coding.status();
   auto projection = projection_of(config, source);

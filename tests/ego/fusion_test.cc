@@ -1,6 +1,6 @@
-// PSA fusion on hand-made cases: the normaliser and occlusion under the
-// summing rule, negative evidence, duplicates and range under the
-// evidence-mean rule.
+// PSA fusion on hand-made cases: the normaliser, occlusion and axial
+// headings under the summing rule, negative evidence, duplicates and range
+// under the evidence-mean rule.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 #include "common/geometry/pinhole_camera.h"
 #include "ego/psa_fusion.h"
 #include "common/features/feature_model.h"
+#include "common/features/object_frame.h"
 #include "common/features/semantic_layout.h"
 #include "ego/frame_outputs.h"
 #include "ego/selection.h"
@@ -110,6 +111,35 @@ TEST(PsaFusion, EvidenceFarFromTheCellIsGatedOut) {
 // The ego's own cameras through a network: maps of the own model's C
 // channels (no embedding) must give the same semantic samples as the
 // semantic maps they were served from.
+// Two views of one car whose headings (axes, from a ray-frame model) point
+// opposite ways: aligned, they average to the car's axis; as directions
+// they would cancel.
+TEST(PsaFusion, AxialHeadingsAreAlignedBeforeTheyAverage) {
+  const geometry::BevGridSpec grid = tiny_grid();
+  const uint32_t cell = 5;
+  const Eigen::Vector3f center(float(grid.cell_center_x(1)), float(grid.cell_center_y(1)), 0.8f);
+  std::vector<float> forward = car_sample(1.f, center), backward = forward;
+  forward[features::kHeadingX] = 0.8f;
+  forward[features::kHeadingY] = 0.6f;
+  backward[features::kHeadingX] = -0.8f;
+  backward[features::kHeadingY] = -0.6f;
+  for (const bool axial : {true, false}) {
+    PsaFusion fusion(grid, FusionOptions{.rule = FusionRule::kSum});
+    CameraSamples a{1, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, forward};
+    CameraSamples b{2, geometry::Mat4::Identity(), {cell}, {1.f}, {1}, backward};
+    a.axial_heading = b.axial_heading = axial;
+    fusion.add(a);
+    fusion.add(b);
+    const Eigen::Vector2f heading = fusion.fuse()[cell].heading;
+    if (axial) {
+      EXPECT_NEAR(std::abs(heading.normalized().dot(Eigen::Vector2f(0.8f, 0.6f))), 1.f, 1e-5);
+      EXPECT_GT(heading.norm(), 0.5f);
+    } else {
+      EXPECT_LT(heading.norm(), 1e-5f) << "directions cancel: the test would not see a missing alignment";
+    }
+  }
+}
+
 TEST(OwnSamples, NetworkFeaturesAreDecodedWithTheOwnModel) {
   const features::FeatureModel model = *features::load_feature_model();
   const geometry::BevGridSpec grid = testing::grid_50();
@@ -142,6 +172,79 @@ TEST(OwnSamples, NetworkFeaturesAreDecodedWithTheOwnModel) {
   // Maps of another channel count are not the own model's: skipped.
   for (vehicle::CameraFeatures& cam : network.own.cameras) cam.map = sampling::FeatureMap(32, cam.map.height, cam.map.width);
   EXPECT_TRUE(own_samples(grid, network, model).empty());
+}
+
+// A learned model whose attributes are in the ray frame (decoder [I | 0],
+// 17 channels): its maps hold the simulated semantic vectors turned into
+// each feature pixel's ray frame. The ego's own samples come back in the
+// camera frame, as the simulated maps give them; the headings as axes.
+TEST(OwnSamples, ARayFrameModelsSamplesComeBackInTheCameraFrame) {
+  const features::FeatureModel simulated = *features::load_feature_model();
+  const geometry::BevGridSpec grid = testing::grid_50();
+  const geometry::Mat4 world_T_ego = geometry::Mat4::Identity();
+  testing::FakeSensors sensors(0, world_T_ego, simulated);
+  FrameState semantic;
+  semantic.own = *sensors.capture({0, 0, false});
+  for (vehicle::CameraFeatures& cam : semantic.own.cameras) {
+    semantic.own_selections.push_back(score_camera(grid, PartnerCamera{0, 0, cam.camera_id, cam.camera, world_T_ego}, world_T_ego, nullptr));
+    // Every pixel sees one car, 2 m right of and 20 m ahead of the camera (its attributes do not change from pixel to pixel).
+    for (int y = 0; y < cam.map.height; ++y) {
+      for (int x = 0; x < cam.map.width; ++x) {
+        float* s = cam.map.pixel(x, y);
+        const std::vector<float> car = car_sample(0.8f, {2.f, 0.5f, 20.f});
+        std::copy(car.begin(), car.end(), s);
+        s[features::kHeadingX] = 0.8f * 0.6f;
+        s[features::kHeadingZ] = 0.8f * 0.8f;
+      }
+    }
+  }
+  constexpr int kC = features::kSemanticChannels + 1;
+  config::FeatureModel ray_config;
+  ray_config.set_name("ray_identity");
+  ray_config.set_channels(kC);
+  ray_config.set_object_frame(config::OBJECT_FRAME_RAY);
+  for (int r = 0; r < features::kSemanticChannels; ++r) {
+    for (int c = 0; c < kC; ++c) ray_config.add_decoder(r == c ? 1.f : 0.f);
+  }
+  const features::FeatureModel ray_model = *features::make_feature_model(ray_config, "test");
+  FrameState network = semantic;
+  for (vehicle::CameraFeatures& cam : network.own.cameras) {
+    sampling::FeatureMap served(kC, cam.map.height, cam.map.width);
+    for (int y = 0; y < cam.map.height; ++y) {
+      for (int x = 0; x < cam.map.width; ++x) {
+        float* out = served.pixel(x, y);
+        std::copy_n(cam.map.pixel(x, y), features::kSemanticChannels, out);
+        out[kC - 1] = 0.f;
+        const Eigen::Vector2d ray = features::ray_of(cam.camera, {(x + 0.5) * cam.stride, (y + 0.5) * cam.stride});
+        features::camera_to_ray_frame(out, ray.x(), ray.y());
+      }
+    }
+    cam.map = std::move(served);
+    cam.embedding = nullptr;
+  }
+  const std::vector<CameraSamples> want = own_samples(grid, semantic, simulated), got = own_samples(grid, network, ray_model);
+  ASSERT_FALSE(want.empty());
+  ASSERT_EQ(got.size(), want.size());
+  int object_points = 0;
+  for (std::size_t c = 0; c < want.size(); ++c) {
+    EXPECT_TRUE(got[c].axial_heading);
+    EXPECT_FALSE(want[c].axial_heading);
+    for (std::size_t p = 0; p * features::kSemanticChannels < want[c].semantic.size(); ++p) {
+      const float* w = &want[c].semantic[p * features::kSemanticChannels];
+      const float* g = &got[c].semantic[p * features::kSemanticChannels];
+      for (int ch : {features::kObjCar, features::kSurfaceDepth, features::kLength, features::kVisibility}) ASSERT_NEAR(g[ch], w[ch], 1e-5);
+      float o = 0;
+      for (int k = 0; k < features::kNumClasses; ++k) o += w[k];
+      if (std::abs(o - 0.8f) > 1e-5f) continue;  // a point near the border: some of its taps fall outside the map
+      ++object_points;
+      // Blending pixels of different rays is exact where the attributes do not change: bilinear weights reproduce the ray.
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(g[features::kCenterX + k], w[features::kCenterX + k], 1e-5);
+      const Eigen::Vector2f gh(g[features::kHeadingX], g[features::kHeadingZ]), wh(w[features::kHeadingX], w[features::kHeadingZ]);
+      // The doubled angle is not linear: blended over pixels of slightly different rays it shrinks a little.
+      EXPECT_NEAR(std::abs(gh.dot(wh)), wh.squaredNorm(), 0.005f * wh.squaredNorm());
+    }
+  }
+  EXPECT_GT(object_points, 0) << "no object in view: the test checks nothing";
 }
 
 }  // namespace

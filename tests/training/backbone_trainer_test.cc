@@ -1,8 +1,11 @@
 // The backbone trainer on a tiny simulated set: the samples pair each
 // camera image with the teacher's noise-free semantic target; the loss
-// falls; the same seed gives the same weights bit for bit.
+// falls, also with the targets in the ray frame; the same seed gives the
+// same weights bit for bit.
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "common/features/semantic_layout.h"
 #include "training/backbone_trainer.h"
@@ -114,6 +117,37 @@ TEST(BackboneLoss, CentreErrorIsTheGroundPlaneDistanceOnObjectPixels) {
   const CentreError e = centre_error(decoded, target);
   EXPECT_EQ(e.pixels, 1);
   EXPECT_NEAR(e.metres_sum, 5.0, 1e-4);  // (3, 4) m
+}
+
+TEST(BackboneLoss, CentreErrorInTheRayFrameIsMeasuredInTheCameraFrame) {
+  // The car, 2 m to the right at 10 m, is on the object pixel's ray (u = 0.2):
+  // in the ray frame its centre is 0 beside the ray (two_pixel_target's X).
+  const torch::Tensor target = two_pixel_target();
+  torch::Tensor rays = torch::zeros({1, 2, 1, 2});
+  rays[0][0][0][0] = 0.2f;
+  torch::Tensor decoded = target.clone();
+  decoded[0][features::kCenterZ][0][0] = 12 / features::kPositionScale;  // 2 m too far along the ray: 0.4 m to the side too
+  const CentreError e = centre_error(decoded, target, rays);
+  EXPECT_EQ(e.pixels, 1);
+  EXPECT_NEAR(e.metres_sum, std::hypot(0.4, 2.0), 1e-4);
+  EXPECT_NEAR(centre_error(decoded, target).metres_sum, 2.0, 1e-4) << "read as the camera frame, the sideways error is missed";
+}
+
+TEST(BackboneTrainer, TheRayFrameLossFallsAndItsModelNamesTheFrame) {
+  auto train = make_backbone_samples(tiny_spec(101));
+  ASSERT_TRUE(train.is_ok());
+  BackboneTrainOptions options;
+  options.net = {.channels = 16, .width = 16, .rays = true};
+  options.epochs = 10;
+  options.batch = 4;
+  options.learning_rate = 3e-3;
+  options.loss = BackboneLoss::kFusionUnits;
+  options.object_frame = config::OBJECT_FRAME_RAY;
+  TrainedBackbone trained = train_backbone(*train, *train, options);
+  EXPECT_LT(trained.curve.back().train_loss, 0.7 * trained.curve.front().train_loss);
+  EXPECT_LT(trained.curve.back().heldout.centre_error_m, trained.curve.front().heldout.centre_error_m);
+  const BackboneQuality camera = evaluate_backbone(trained.net, trained.decoder, *train, options.loss, config::OBJECT_FRAME_CAMERA);
+  EXPECT_NE(camera.loss, trained.curve.back().heldout.loss) << "the targets were not brought to the ray frame";
 }
 
 TEST(BackboneTrainer, TheFusionUnitsLossFallsToo) {
