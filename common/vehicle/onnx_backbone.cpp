@@ -33,17 +33,9 @@ cv::Mat channel_plane(const cv::Mat& blob, int c, int out_h, int out_w) {
   return resized;
 }
 
-// The network's input blob: 1 x 3 x h x w RGB in [0, 1], then the geometry planes if asked.
-cv::Mat input_blob(const cv::Mat& image, const geometry::PinholeCamera& camera, NetworkGeometry geometry) {
-  cv::Mat rgb = cv::dnn::blobFromImage(image, 1.0 / 255.0, cv::Size(), cv::Scalar(), /*swapRB=*/true);
-  if (geometry.planes() == 0) return rgb;
-  const int sizes[] = {1, 3 + geometry.planes(), image.rows, image.cols};
-  cv::Mat blob(4, sizes, CV_32F);
-  const std::size_t plane = static_cast<std::size_t>(image.rows) * image.cols;
-  std::copy(rgb.ptr<float>(), rgb.ptr<float>() + 3 * plane, blob.ptr<float>());
-  const std::vector<float> planes = network_geometry(camera, image.cols, image.rows, geometry);
-  std::copy(planes.begin(), planes.end(), blob.ptr<float>() + 3 * plane);
-  return blob;
+bool same_calibration(const geometry::PinholeCamera& a, const geometry::PinholeCamera& b) {
+  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx && a.cy == b.cy &&
+         a.vehicle_T_camera == b.vehicle_T_camera;
 }
 
 }  // namespace
@@ -81,6 +73,26 @@ Result<std::unique_ptr<OnnxBackbone>> OnnxBackbone::from_bytes(const std::string
   }
 }
 
+// 1 x 3 x h x w RGB in [0, 1], then the geometry planes if asked.
+const cv::Mat& OnnxBackbone::input_blob(const cv::Mat& image, const CameraImage& view) {
+  const NetworkGeometry geometry = shape_.geometry;
+  if (geometry.planes() == 0) {
+    cv::dnn::blobFromImage(image, blob_, 1.0 / 255.0, cv::Size(), cv::Scalar(), /*swapRB=*/true);
+    return blob_;
+  }
+  cv::dnn::blobFromImage(image, rgb_, 1.0 / 255.0, cv::Size(), cv::Scalar(), /*swapRB=*/true);
+  const int sizes[] = {1, 3 + geometry.planes(), image.rows, image.cols};
+  blob_.create(4, sizes, CV_32F);
+  const std::size_t plane = static_cast<std::size_t>(image.rows) * image.cols;
+  std::copy(rgb_.ptr<float>(), rgb_.ptr<float>() + 3 * plane, blob_.ptr<float>());
+  Planes& cached = planes_[view.camera_id];
+  if (cached.width != image.cols || cached.height != image.rows || !same_calibration(cached.camera, view.camera)) {
+    cached = {view.camera, image.cols, image.rows, network_geometry(view.camera, image.cols, image.rows, geometry)};
+  }
+  std::copy(cached.values.begin(), cached.values.end(), blob_.ptr<float>() + 3 * plane);
+  return blob_;
+}
+
 Result<CameraFeatures> OnnxBackbone::run_camera(const CameraImage& view) {
   const int stride = shape_.stride;
   const sampling::FeatureGridShape grid = sampling::feature_grid_for(view.camera.width, view.camera.height, stride);
@@ -90,7 +102,7 @@ Result<CameraFeatures> OnnxBackbone::run_camera(const CameraImage& view) {
   const cv::Mat input = network_input(view.bgr, shape_.input_width);
   cv::Mat result;
   try {
-    net_.setInput(input_blob(input, view.camera, shape_.geometry));
+    net_.setInput(input_blob(input, view));
     result = net_.forward();
   } catch (const cv::Exception& e) {
     return Status::invalid_argument(std::string("ONNX forward failed: ") + e.what());

@@ -12,6 +12,7 @@
 // network_input_rays or network_input_ground_depth, the input has the
 // geometry planes of network_geometry.h after RGB.
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -45,8 +46,20 @@ class OnnxBackbone final : public Backbone {
   OnnxBackbone(cv::dnn::Net net, Shape shape) : net_(std::move(net)), shape_(std::move(shape)) {}
   Result<CameraFeatures> run_camera(const CameraImage& view);
 
+  // The input blob of `image` (network-sized) from `camera`, in blob_; the
+  // geometry planes are computed once per camera calibration and size.
+  const cv::Mat& input_blob(const cv::Mat& image, const CameraImage& view);
+
+  struct Planes {
+    geometry::PinholeCamera camera;
+    int width = 0, height = 0;
+    std::vector<float> values;
+  };
+
   cv::dnn::Net net_;
   Shape shape_;
+  cv::Mat rgb_, blob_;                 // reused from frame to frame: no fresh pages per camera
+  std::map<uint32_t, Planes> planes_;  // by camera id
 };
 
 }  // namespace actformer::vehicle
