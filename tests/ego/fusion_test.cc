@@ -140,16 +140,22 @@ TEST(PsaFusion, AxialHeadingsAreAlignedBeforeTheyAverage) {
   }
 }
 
+// The ego's own frame from fake sensors at the world origin, each camera scored on `grid`.
+FrameState own_frame(const geometry::BevGridSpec& grid, const features::FeatureModel& model) {
+  const geometry::Mat4 world_T_ego = geometry::Mat4::Identity();
+  testing::FakeSensors sensors(0, world_T_ego, model);
+  FrameState frame;
+  frame.own = *sensors.capture({0, 0, false});
+  for (const vehicle::CameraFeatures& cam : frame.own.cameras) {
+    frame.own_selections.push_back(score_camera(grid, PartnerCamera{0, 0, cam.camera_id, cam.camera, world_T_ego}, world_T_ego, nullptr));
+  }
+  return frame;
+}
+
 TEST(OwnSamples, NetworkFeaturesAreDecodedWithTheOwnModel) {
   const features::FeatureModel model = *features::load_feature_model();
   const geometry::BevGridSpec grid = testing::grid_50();
-  const geometry::Mat4 world_T_ego = geometry::Mat4::Identity();
-  testing::FakeSensors sensors(0, world_T_ego, model);
-  FrameState semantic;
-  semantic.own = *sensors.capture({0, 0, false});
-  for (const vehicle::CameraFeatures& cam : semantic.own.cameras) {
-    semantic.own_selections.push_back(score_camera(grid, PartnerCamera{0, 0, cam.camera_id, cam.camera, world_T_ego}, world_T_ego, nullptr));
-  }
+  FrameState semantic = own_frame(grid, model);
   FrameState network = semantic;
   for (vehicle::CameraFeatures& cam : network.own.cameras) {
     sampling::FeatureMap served(model.channels(), cam.map.height, cam.map.width);
@@ -181,12 +187,8 @@ TEST(OwnSamples, NetworkFeaturesAreDecodedWithTheOwnModel) {
 TEST(OwnSamples, ARayFrameModelsSamplesComeBackInTheCameraFrame) {
   const features::FeatureModel simulated = *features::load_feature_model();
   const geometry::BevGridSpec grid = testing::grid_50();
-  const geometry::Mat4 world_T_ego = geometry::Mat4::Identity();
-  testing::FakeSensors sensors(0, world_T_ego, simulated);
-  FrameState semantic;
-  semantic.own = *sensors.capture({0, 0, false});
+  FrameState semantic = own_frame(grid, simulated);
   for (vehicle::CameraFeatures& cam : semantic.own.cameras) {
-    semantic.own_selections.push_back(score_camera(grid, PartnerCamera{0, 0, cam.camera_id, cam.camera, world_T_ego}, world_T_ego, nullptr));
     // Every pixel sees one car, 2 m right of and 20 m ahead of the camera (its attributes do not change from pixel to pixel).
     for (int y = 0; y < cam.map.height; ++y) {
       for (int x = 0; x < cam.map.width; ++x) {
