@@ -32,11 +32,14 @@ std::optional<CameraSamples> sample_camera(const geometry::BevGridSpec& grid, co
           model.basis->transpose() * Eigen::Map<const Eigen::VectorXf>(point.data(), cam.map.channels);
     }
   }
-  if (!semantic) {
-    features::to_camera_frame(model.config.object_frame(), cam.camera, points.points, samples.semantic);
-    samples.axial_heading = model.config.object_frame() == config::OBJECT_FRAME_RAY;
-  }
+  if (!semantic) to_camera_frame(model, cam.camera, points.points, samples);
   return samples;
+}
+
+void to_camera_frame(const features::FeatureModel& model, const geometry::PinholeCamera& camera, const std::vector<Eigen::Vector2d>& points,
+                     CameraSamples& samples) {
+  features::to_camera_frame(model.config.object_frame(), camera, points, samples.semantic);
+  samples.axial_heading = model.config.object_frame() == config::OBJECT_FRAME_RAY;
 }
 
 }  // namespace actformer::ego

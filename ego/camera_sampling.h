@@ -25,4 +25,10 @@ std::optional<CameraSamples> sample_camera(const geometry::BevGridSpec& grid, co
                                            const std::vector<uint32_t>& cells, const std::vector<uint8_t>& ref_valid,
                                            const features::FeatureModel& model, int car);
 
+// Samples `model` decoded, each at its image point of `camera`, brought to
+// the camera frame (features/object_frame.h); a ray-frame model's headings
+// are axes, and the samples say so (CameraSamples::axial_heading).
+void to_camera_frame(const features::FeatureModel& model, const geometry::PinholeCamera& camera, const std::vector<Eigen::Vector2d>& points,
+                     CameraSamples& samples);
+
 }  // namespace actformer::ego

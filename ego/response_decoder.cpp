@@ -3,10 +3,10 @@
 #include <algorithm>
 
 #include "common/codec/feature_codec.h"
-#include "common/features/object_frame.h"
 #include "common/protocol/messages_io.h"
 #include "common/sampling/bilinear_sampler.h"
 #include "common/sampling/pillar_samples.h"
+#include "ego/camera_sampling.h"
 
 namespace actformer::ego {
 namespace {
@@ -122,8 +122,7 @@ Result<CameraSamples> decode_camera(const msg::CameraFeatures& cam, const FrameS
   samples.scores = pending.full_weight ? std::vector<float>(cells.size(), 1.f) : sel->kept_scores;
   samples.ref_valid = pending.whole_maps ? sel->hits.ref_valid : sel->kept_ref_valid;
   samples.semantic = std::move(semantic).value();
-  features::to_camera_frame(model.config.object_frame(), camera, expected.points, samples.semantic);
-  samples.axial_heading = model.config.object_frame() == config::OBJECT_FRAME_RAY;
+  to_camera_frame(model, camera, expected.points, samples);
   return samples;
 }
 
