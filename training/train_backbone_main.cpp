@@ -43,7 +43,7 @@ Result<std::vector<training::BackboneSample>> samples_of(const std::vector<std::
 features::ProjectionFit::Fit projection_of(training::BackboneNet& net, const std::vector<training::BackboneSample>& samples, int rank) {
   torch::NoGradGuard no_grad;
   net->eval();
-  features::ProjectionFit fit(net->options.channels);
+  features::ProjectionFit fit = features::ProjectionFit::energy(net->options.channels);
   for (std::size_t i = 0; i < samples.size(); i += 4) {
     const torch::Tensor served = net->forward(training::network_input({&samples[i]}, net->options.geometry()))[0];  // C x h x w
     const torch::Tensor vectors = served.reshape({served.size(0), -1}).t().contiguous();  // pixels x C
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   });
   config::FeatureModel model = model_of(trained, name, shape.image_width, options.object_frame);
   const features::ProjectionFit::Fit pca = projection_of(trained.net, *train, rank);
-  features::set_projection(model, pca.projection);
+  features::set_projection(model, pca);
   std::string text;
   google::protobuf::TextFormat::PrintToString(model, &text);
   if (auto check = features::make_feature_model(model, model_out); !check.is_ok()) return fail(check.status().message());

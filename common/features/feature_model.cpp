@@ -16,7 +16,8 @@ namespace {
 
 using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-uint64_t digest_of(const config::FeatureModel& config, const Eigen::MatrixXf& coding, const Eigen::MatrixXf* projection) {
+uint64_t digest_of(const config::FeatureModel& config, const Eigen::MatrixXf& coding, const Eigen::MatrixXf* projection,
+                   const Eigen::MatrixXf* projection_decoder) {
   uint64_t hash = 0xcbf29ce484222325ull;
   auto mix = [&hash](const void* data, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) hash = (hash ^ static_cast<const uint8_t*>(data)[i]) * 0x100000001b3ull;
@@ -26,6 +27,7 @@ uint64_t digest_of(const config::FeatureModel& config, const Eigen::MatrixXf& co
   mix(layout, sizeof layout);
   mix(coding.data(), sizeof(float) * static_cast<std::size_t>(coding.size()));
   if (projection) mix(projection->data(), sizeof(float) * static_cast<std::size_t>(projection->size()));
+  if (projection_decoder) mix(projection_decoder->data(), sizeof(float) * static_cast<std::size_t>(projection_decoder->size()));
   if (config.object_frame() != config::OBJECT_FRAME_CAMERA) {
     const int32_t frame = config.object_frame();
     mix(&frame, sizeof frame);
@@ -46,6 +48,20 @@ Result<std::shared_ptr<const Eigen::MatrixXf>> projection_of(const config::Featu
   const float error = (p * p.transpose() - Eigen::MatrixXf::Identity(k, k)).cwiseAbs().maxCoeff();
   if (!(error < 1e-3f)) return Status::invalid_argument(source + ": projection: rows are not orthonormal");
   return std::make_shared<const Eigen::MatrixXf>(std::move(p));
+}
+
+// The projection's own decoder G, if any: k x 16, for a model with a projection.
+Result<std::shared_ptr<const Eigen::MatrixXf>> projection_decoder_of(const config::FeatureModel& config, const std::string& source) {
+  if (config.projection_decoder_size() == 0) return std::shared_ptr<const Eigen::MatrixXf>();
+  const int k = config.projection_rank();
+  if (config.projection_size() == 0) return Status::invalid_argument(source + ": projection_decoder: the model has no projection");
+  if (config.projection_decoder_size() != k * kSemanticChannels) {
+    return Status::invalid_argument(source + ": projection_decoder: needs projection_rank x 16 = " + std::to_string(k * kSemanticChannels) +
+                                    " values, got " + std::to_string(config.projection_decoder_size()));
+  }
+  Eigen::MatrixXf g = Eigen::Map<const RowMajor>(config.projection_decoder().data(), k, kSemanticChannels);
+  if (!g.allFinite()) return Status::invalid_argument(source + ": projection_decoder: values must be finite");
+  return std::make_shared<const Eigen::MatrixXf>(std::move(g));
 }
 
 // A simulated model's embedding: C x 16, orthonormal columns.
@@ -129,17 +145,20 @@ Result<FeatureModel> make_feature_model(config::FeatureModel config, const std::
   if (!coding.is_ok()) return coding.status();
   auto projection = projection_of(config, source);
   if (!projection.is_ok()) return projection.status();
+  auto projection_decoder = projection_decoder_of(config, source);
+  if (!projection_decoder.is_ok()) return projection_decoder.status();
   FeatureModel model;
   model.config = std::move(config);
   model.projection = std::move(projection).value();
   // The digest mixes the embedding of a simulated model and the decoder
   // (row-major 16 x C, i.e. the basis' column-major bytes) of a learned one.
-  model.digest = digest_of(model.config, *coding, model.projection.get());
+  model.digest = digest_of(model.config, *coding, model.projection.get(), projection_decoder->get());
   model.basis = std::make_shared<const Eigen::MatrixXf>(std::move(coding).value());
   if (!learned) model.embedding = model.basis;
   if (model.projection) {
-    model.projected_basis = std::make_shared<const Eigen::MatrixXf>(*model.projection * *model.basis);
-    if (!learned) model.projected_embedding = model.projected_basis;
+    auto projected = std::make_shared<const Eigen::MatrixXf>(*model.projection * *model.basis);
+    if (!learned) model.projected_embedding = projected;
+    model.projected_basis = *projection_decoder ? std::move(projection_decoder).value() : projected;
   }
   return model;
 }

@@ -37,13 +37,13 @@ struct FeatureModel {
   // codec applies to a simulated backbone's semantic vectors. Null without
   // a projection or an embedding.
   std::shared_ptr<const Eigen::MatrixXf> projected_embedding;
-  // projection * basis (k x kSemanticChannels): the k values y = P f decode
-  // to semantic = (P B)^T y = B^T P^T y, P^T y never formed. Null without a
-  // projection. For a simulated model it is projected_embedding.
+  // k x kSemanticChannels: the k values y = P f decode to semantic = G^T y.
+  // G is the model's projection_decoder when it has one, else P B (so
+  // semantic = B^T P^T y, P^T y never formed). Null without a projection.
   std::shared_ptr<const Eigen::MatrixXf> projected_basis;
-  // FNV-1a 64 over the name, channels, stride, embedding (or decoder) and
-  // projection values: two models with the same digest decode features the
-  // same way.
+  // FNV-1a 64 over the name, channels, stride, embedding (or decoder),
+  // projection and projection decoder values: two models with the same
+  // digest decode features the same way.
   uint64_t digest = 0;
 
   const std::string& name() const { return config.name(); }

@@ -25,7 +25,7 @@ Result<std::unique_ptr<OnnxBackbone>> network_for(config::BackboneKind backbone,
     return OnnxBackbone::load(onnx_path, model);
   }
   if (!onnx_path.empty()) return Status::invalid_argument("--onnx is for --backbone onnx");
-  if (backbone == config::BACKBONE_NET) return shipped_network();
+  if (backbone == config::BACKBONE_NET) return shipped_network(model);
   return Status::invalid_argument("the sim backbone is not a network");
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // What a vehicle's --backbone and --model resolve to (config::BackboneKind):
-//   net:  the shipped network and its feature model (shipped_network.h);
+//   net:  the shipped network and its feature model (shipped_network.h),
+//         or a --model derived from it (its projection is what agents serve);
 //   sim:  the simulator's oracle backbone (made by the simulator, not here)
 //         and the built-in simulated feature model;
 //   onnx: a user's ONNX file, with the feature model its --model names.

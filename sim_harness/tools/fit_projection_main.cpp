@@ -1,10 +1,12 @@
-// actformer_fit_projection: the channel-reducing codec's projection by PCA.
+// actformer_fit_projection: the channel-reducing codec's projection.
 // Runs the scenario's world, captures every connected vehicle's features
-// through its backbone (--backbone: the shipped network by default, or the
-// simulated one) on `--frames` frames, takes the served vectors of every
-// `--pixel-step`-th feature pixel, and writes the feature model with the
-// top `--rank` principal directions (features/projection_fit.h) as its
-// projection. Deterministic for a scenario, model and flags.
+// through its backbone (--backbone) on `--frames` frames, takes the served
+// vectors of every `--pixel-step`-th feature pixel, and writes the feature
+// model with a `--rank` projection fitted to them (features/projection_fit.h):
+// `--objective energy` keeps the most of the served vectors' energy (the
+// default for a simulated model), `decoded` the most of what the ego
+// decodes, with the projection's own decoder (the default for a learned
+// model). Deterministic for a scenario, model and flags.
 //
 //   actformer_fit_projection --rank 8 --out models/backbone_k8.pbtxt
 
@@ -13,6 +15,8 @@
 #include <spdlog/spdlog.h>
 
 #include <fstream>
+#include <map>
+#include <optional>
 
 #include "common/config/name_check.h"
 #include "common/config/vocabulary.h"
@@ -40,6 +44,13 @@ void accumulate(const vehicle::FrameFeatures& frame, int step, features::Project
   }
 }
 
+const std::map<std::string, features::ProjectionObjective> kObjectives = {
+    {"energy", features::ProjectionObjective::kEnergy}, {"decoded", features::ProjectionObjective::kDecoded}};
+
+const char* name_of(features::ProjectionObjective objective) {
+  return objective == features::ProjectionObjective::kEnergy ? "energy" : "decoded";
+}
+
 int fail(const std::string& message) {
   spdlog::error("{}", message);
   return 2;
@@ -55,15 +66,21 @@ int main(int argc, char** argv) {
   app.add_option("--backbone", backbone_name, config::backbone_kind_names())->check(config::name_check(config::parse_backbone_kind));
   app.add_option("--onnx", onnx_path, "ONNX network for --backbone onnx");
   app.add_option("--model", model_path, "feature model to add the projection to (default: the backbone's)");
+  uint64_t seed = 0;
+  app.add_option("--seed", seed, "the world's seed (default: the scenario's); fit on a seed you do not measure on");
   app.add_option("--rank", rank, "k, channels kept")->check(CLI::Range(1, 4096));
   app.add_option("--frames", frames, "frames to fit on")->check(CLI::Range(1, 10000));
   app.add_option("--pixel-step", step, "use every n-th feature pixel")->check(CLI::Range(1, 1000));
+  std::optional<features::ProjectionObjective> objective;
+  app.add_option("--objective", objective, "energy (of the served vectors) or decoded (what the ego decodes); default: energy for a simulated model, decoded for a learned one")
+      ->transform(CLI::CheckedTransformer(kObjectives, CLI::ignore_case));
   app.add_option("--out", out, "the feature model with the projection (Protobuf text)")->required();
   CLI11_PARSE(app, argc, argv);
 
   const config::BackboneKind backbone = *config::parse_backbone_kind(backbone_name);
   auto scenario = sim::load_scenario(scenario_name);
   if (!scenario.is_ok()) return fail(scenario.status().message());
+  if (seed > 0) scenario->set_seed(seed);
   auto model = vehicle::feature_model_for(backbone, model_path);
   if (!model.is_ok()) return fail(model.status().message());
   if (rank > model->channels()) return fail("--rank " + std::to_string(rank) + ": the model serves " + std::to_string(model->channels()) + " channels");
@@ -76,7 +93,8 @@ int main(int argc, char** argv) {
     if (!sensors.is_ok()) return fail(sensors.status().message());
     vehicles.push_back(std::move(sensors).value());
   }
-  features::ProjectionFit fit(model->channels());
+  if (!objective) objective = model->learned() ? features::ProjectionObjective::kDecoded : features::ProjectionObjective::kEnergy;
+  features::ProjectionFit fit = features::ProjectionFit::of(*objective, *model->basis);
   for (int f = 0; f < frames; ++f) {
     auto frame = std::make_shared<sim::WorldFrame>();
     frame->frame_id = static_cast<uint64_t>(f);
@@ -89,15 +107,18 @@ int main(int argc, char** argv) {
     }
     world->step();
   }
-  const features::ProjectionFit::Fit pca = fit.fit(rank);
+  const features::ProjectionFit::Fit projection = fit.fit(rank);
   config::FeatureModel out_model = model->config;
-  features::set_projection(out_model, pca.projection);
-  out_model.set_name(model->name() + "+pca" + std::to_string(rank));
+  features::set_projection(out_model, projection);
+  out_model.set_name(model->name() + (*objective == features::ProjectionObjective::kEnergy ? "+pca" : "+dec") + std::to_string(rank));
   std::string text;
   google::protobuf::TextFormat::PrintToString(out_model, &text);
   std::ofstream(out) << text;
   if (auto check = features::load_feature_model(out); !check.is_ok()) return fail(check.status().message());
-  spdlog::info("wrote {}: rank {} of {} channels keeps {:.6f} of the energy ({} vectors, {} frames)", out, rank, model->channels(),
-               pca.energy_kept, fit.count(), frames);
+  spdlog::info("wrote {}: objective {}, rank {} of {} channels keeps {:.6f} of the fitted energy ({} vectors, {} frames)", out, name_of(*objective), rank,
+               model->channels(), projection.energy_kept, fit.count(), frames);
+  if (*objective == features::ProjectionObjective::kDecoded) {
+    spdlog::info("the decoded semantic channels keep {:.6f} (weighted, scaled squared error {:.6f})", 1 - projection.decoded_error, projection.decoded_error);
+  }
   return 0;
 }

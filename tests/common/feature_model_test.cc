@@ -59,13 +59,14 @@ TEST(FeatureModel, ALearnedModelDecodesWithItsDecoder) {
 
 TEST(FeatureModel, ALearnedModelsProjectedCodecDecodesThroughTheProjection) {
   const Eigen::MatrixXf d = seeded_matrix(kSemanticChannels, kC, 3);
-  ProjectionFit fit(kC);
+  ProjectionFit fit = ProjectionFit::energy(kC);
   const Eigen::MatrixXf vectors = seeded_matrix(kC, 200, 4);
   fit.add(vectors.data(), 200);
-  const Eigen::MatrixXf p = fit.fit(6).projection;  // 6 x C, orthonormal rows
+  const ProjectionFit::Fit fitted = fit.fit(6);
+  const Eigen::MatrixXf p = fitted.projection;  // 6 x C, orthonormal rows
   EXPECT_LT((p * p.transpose() - Eigen::MatrixXf::Identity(6, 6)).cwiseAbs().maxCoeff(), 1e-4f);
   config::FeatureModel config = learned_config(d);
-  set_projection(config, p);
+  set_projection(config, fitted);
   auto model = make_feature_model(config, "test");
   ASSERT_TRUE(model.is_ok()) << model.status().message();
   ASSERT_TRUE(model->projected_basis);

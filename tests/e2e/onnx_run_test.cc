@@ -4,7 +4,11 @@
 // model (--partner-model), decodes and fuses their features; told of none,
 // it refuses them by reason. And a run where every vehicle, the ego too,
 // runs the shipped network (--backbone net): the ego knows its model
-// without being told, and fuses every partner in every frame.
+// without being told, and fuses every partner in every frame. Given a model
+// derived from the shipped one with a projection of its own (what
+// actformer_fit_projection writes), the shipped network serves that
+// projection: the projected codec's partners are fused, not refused for a
+// payload of the wrong size.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +18,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <google/protobuf/text_format.h>
+
+#include "actformer/config/model.pb.h"
 #include "common/config/record_io.h"
 #include "common/process/child_process.h"
 #include "tests/support/slurp.h"
@@ -41,7 +48,7 @@ class OnnxRun : public ::testing::Test {
   // Runs active mode with ONNX agents (or, `shipped`, every vehicle on the
   // shipped network); the ego gets `ego_args`.
   static nlohmann::json run(const std::string& name, const std::string& domain, const std::vector<std::string>& ego_args,
-                            bool shipped = false) {
+                            bool shipped = false, const std::vector<std::string>& launch_args = {}) {
     const std::string out = ::testing::TempDir() + "/onnx_run_" + name;
     std::filesystem::remove_all(out);
     std::vector<std::string> args = {ACTFORMER_LAUNCH, "--scenario", kScenario, "--cars", "3", "--frames", std::to_string(kFrames),
@@ -51,6 +58,7 @@ class OnnxRun : public ::testing::Test {
     const std::vector<std::string> net_everywhere = {"--backbone", "net"};
     for (const std::string& a : shipped ? net_everywhere : onnx_agents) args.push_back(a);
     for (const std::string& a : ego_args) args.push_back("--ego-arg=" + a);
+    args.insert(args.end(), launch_args.begin(), launch_args.end());
     auto launcher = process::ChildProcess::spawn(args, out + ".log");
     EXPECT_TRUE(launcher.is_ok());
     if (!launcher.is_ok()) return {};
@@ -92,6 +100,27 @@ TEST_F(OnnxRun, EveryVehicleRunsTheShippedNetwork) {
   for (const config::FrameRecord& r : *records) EXPECT_GT(r.n_act_partners(), 0u) << "frame " << r.frame_id();
   const std::string agent_log = testing::slurp(::testing::TempDir() + "/onnx_run_shipped/3cars_active/agent_1.log");
   EXPECT_EQ(agent_log.find("error"), std::string::npos) << agent_log;
+}
+
+TEST_F(OnnxRun, TheShippedNetworkServesTheProjectionOfTheModelItIsGiven) {
+  config::FeatureModel model;
+  ASSERT_TRUE(google::protobuf::TextFormat::ParseFromString(testing::slurp(std::string(ACTFORMER_SOURCE_DIR) + "/models/backbone.pbtxt"), &model));
+  constexpr int kRank = 4;
+  ASSERT_NE(model.projection_rank(), kRank) << "the test needs a rank other than the shipped one";
+  model.clear_projection();
+  model.set_projection_rank(kRank);
+  for (int r = 0; r < kRank; ++r) {
+    for (int c = 0; c < model.channels(); ++c) model.add_projection(r == c ? 1.f : 0.f);
+  }
+  model.set_name("shipped_unit_rows_k4");
+  std::string text;
+  ASSERT_TRUE(google::protobuf::TextFormat::PrintToString(model, &text));
+  const std::string path = ::testing::TempDir() + "/onnx_run_k4.pbtxt";
+  std::ofstream(path) << text;
+  const nlohmann::json stats = run("refitted", "86", {"--model", path}, /*shipped=*/true,
+                                   {"--codec", "projected", "--agent-arg=--model", "--agent-arg=" + path});
+  ASSERT_FALSE(stats.is_discarded());
+  EXPECT_EQ(stats["partner_outcomes"].value("ok", 0), 2 * kFrames) << stats.dump();
 }
 
 }  // namespace
