@@ -7,10 +7,9 @@ curve.png into OUT. Uses Debian's python3-matplotlib.
 
   /usr/bin/python3 bench/bandwidth_curve.py build runs/bandwidth-curve [--cars 5] [--frames 20]
 
-The features are the shipped network's (32 channels; the default
-backbone): k = 32 keeps all of them (a rotation), lower k is a real
-trade-off. (The simulated backbone's features are rank 16 by construction,
-so for them k = 16 was lossless.)
+The features are the simulated backbone's (the default): they are rank 16
+by construction, so k = 16 is lossless. bench/projection_curve.py measures
+the projected codec on the shipped network's features.
 """
 import argparse
 import csv
@@ -35,22 +34,23 @@ ARMS = [("fp16", 0, b) for b in (UNLIMITED, 100_000, 50_000)] + \
        [("projected", 4, UNLIMITED)]
 
 
-def fit(build, out, k):
-    path = os.path.join(out, "models", f"k{k}.pbtxt")
+def fit(build, out, k, fit_args=(), tag=""):
+    """The feature model with a rank-k projection (actformer_fit_projection with fit_args), fitted once."""
+    path = os.path.join(out, "models", f"k{k}{tag}.pbtxt")
     if not os.path.exists(path):
         os.makedirs(os.path.dirname(path), exist_ok=True)
-        subprocess.run([os.path.join(build, "sim_harness", "actformer_fit_projection"), "--rank", str(k), "--out", path],
+        subprocess.run([os.path.join(build, "sim_harness", "actformer_fit_projection"), "--rank", str(k), "--out", path, *fit_args],
                        check=True, stdout=subprocess.DEVNULL)
     return path
 
 
-def run_arm(build, out, codec, k, budget, cars, frames):
-    name = f"{codec}{k or ''}_b{budget // 1000 if budget else 'none'}"
+def run_arm(build, out, codec, k, budget, cars, frames, launch_args=(), fit_args=(), tag=""):
+    name = f"{codec}{k or ''}{tag}_b{budget // 1000 if budget else 'none'}"
     folder = os.path.join(out, name)
     args = [os.path.join(build, "sim_harness", "actformer_launch"), "--modes", "active", "--cars", str(cars), "--frames",
-            str(frames), "--out", folder, "--codec", codec]
+            str(frames), "--out", folder, "--codec", codec, *launch_args]
     if k:
-        model = fit(build, out, k)
+        model = fit(build, out, k, fit_args, tag)
         args += [f"--ego-arg=--model={model}", f"--agent-arg=--model={model}"]
     if budget:
         args.append(f"--ego-arg=--byte-budget={budget}")

@@ -10,7 +10,7 @@
 // kDecoded: keeps what the ego decodes, the semantic vector s = B^T f
 //   (B the model's C x 16 decoding basis). Each semantic channel is scaled
 //   to unit root mean square over the vectors, times its importance
-//   (kChannelImportance: 0 for the two the fusion does not read), each
+//   (kChannelImportance), each
 //   vector counts
 //   (1 + kObjectVectorWeight * objectness), objectness the sum of its
 //   decoded class shares clamped to [0, 1], as the backbone's loss counts
@@ -35,8 +35,10 @@ enum class ProjectionObjective { kEnergy, kDecoded };
 
 inline constexpr float kObjectVectorWeight = 4.f;
 // Per semantic channel (semantic_layout.h): the fusion (ego/psa_fusion.cpp)
-// reads neither the visible fraction nor the bias.
-inline constexpr double kChannelImportance[16] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0};
+// reads neither the visible fraction nor the bias; the object's centre and
+// size count 3x (chosen among six weightings by the shipped network's
+// projected AP at k = 8 on intersection seed 7, which no table reports).
+inline constexpr double kChannelImportance[16] = {1, 1, 1, 1, 1, 3, 3, 3, 1, 1, 1, 3, 3, 3, 0, 0};
 
 class ProjectionFit {
  public:
