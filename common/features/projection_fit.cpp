@@ -78,8 +78,11 @@ ProjectionFit::Fit ProjectionFit::fit_decoded(int rank, const Eigen::MatrixXd& m
   if (rank > top.cols()) span.rightCols(rank - top.cols()) = top_directions(moment, rank).first.rightCols(rank - top.cols());
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(span);
   const Eigen::MatrixXd p = (qr.householderQ() * Eigen::MatrixXd::Identity(channels(), rank)).transpose();  // k x C
-  // G = (P M P^T)^-1 P M B: least squares of s = B^T f on y = P f.
-  const Eigen::MatrixXd gram = p * moment * p.transpose();
+  // G = (P M P^T)^-1 P M B: least squares of s = B^T f on y = P f; a ridge
+  // of 1e-9 of the mean variance keeps it finite where a direction of P
+  // carries nothing.
+  Eigen::MatrixXd gram = p * moment * p.transpose();
+  gram.diagonal().array() += 1e-9 * std::max(gram.trace() / rank, 1e-30);
   const Eigen::MatrixXd g = gram.ldlt().solve(p * moment * basis_);  // k x 16
   const Eigen::MatrixXd r = scale.asDiagonal() * (basis_.transpose() - g.transpose() * p);  // 16 x C
   const double error = (r * moment * r.transpose()).trace() / std::max((scaled_basis.transpose() * moment * scaled_basis).trace(), 1e-30);

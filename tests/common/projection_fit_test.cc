@@ -105,6 +105,10 @@ TEST(ProjectionFit, TheDecodedFitKeepsWhatTheDecoderReadsWhereTheEnergyFitLosesI
   EXPECT_LT(decoded_error(c, decoded), 1e-4) << "rank 4 holds a rank-4 decoded signal";
   EXPECT_NEAR(decoded.decoded_error, decoded_error(c, decoded), 1e-4);
 
+  const ProjectionFit::Fit eight = fitted(ProjectionFit::decoded(c.basis), c, 8);
+  EXPECT_TRUE(eight.decoder.allFinite()) << "directions beyond the decoded signal's rank carry nothing, and G stays finite";
+  EXPECT_LT(decoded_error(c, eight), 1e-4);
+
   const ProjectionFit::Fit two = fitted(ProjectionFit::decoded(c.basis), c, 2);
   EXPECT_GT(two.decoded_error, 0.05) << "rank 2 cannot hold it";
   EXPECT_NEAR(two.decoded_error, decoded_error(c, two), 1e-4);
