@@ -7,13 +7,19 @@
 //                         resizing to the model's network_input_width);
 //   BM_SimulatedBackbone: sim::SimulatedBackbone::run on the same rendered
 //                         camera (SimulatedSensors::capture minus render).
+//   BM_GivenNetwork:      the same for a network of your own, with
+//                         --onnx FILE --model FILE (only then), e.g. one
+//                         from actformer_train_backbone, before shipping it.
 // Time = ms per camera.
 //
 //   build/bench/bench_backbone --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+//   build/bench/bench_backbone --onnx my.onnx --model my.pbtxt --benchmark_filter=Given
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <map>
+#include <string>
 #include <memory>
 
 #include <opencv2/core.hpp>
@@ -69,9 +75,17 @@ void report_map(benchmark::State& state, const vehicle::CameraFeatures& cam) {
   state.counters["map_w"] = cam.map.width;
 }
 
-void BM_ShippedNetwork(benchmark::State& state) {
+// --onnx and --model, when given.
+std::string given_onnx, given_model;
+
+Result<std::unique_ptr<vehicle::OnnxBackbone>> given_network() {
+  auto model = features::load_feature_model(given_model);
+  if (!model.is_ok()) return model.status();
+  return vehicle::OnnxBackbone::load(given_onnx, *model);
+}
+
+void run_network(benchmark::State& state, Result<std::unique_ptr<vehicle::OnnxBackbone>> net) {
   const RenderedFixture& f = fixture(static_cast<int>(state.range(0)));
-  auto net = vehicle::shipped_network();
   if (!net.is_ok()) return state.SkipWithError(net.status().to_string().c_str());
   auto warm = (*net)->run(f.frame);  // first forward allocates
   if (!warm.is_ok()) return state.SkipWithError(warm.status().to_string().c_str());
@@ -81,6 +95,9 @@ void BM_ShippedNetwork(benchmark::State& state) {
   }
   report_map(state, warm->front());
 }
+
+void BM_ShippedNetwork(benchmark::State& state) { run_network(state, vehicle::shipped_network()); }
+void BM_GivenNetwork(benchmark::State& state) { run_network(state, given_network()); }
 
 void BM_SimulatedBackbone(benchmark::State& state) {
   const RenderedFixture& f = fixture(static_cast<int>(state.range(0)));
@@ -100,8 +117,32 @@ BENCHMARK(BM_SimulatedBackbone)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecon
 }  // namespace
 }  // namespace actformer
 
+// Takes "--onnx X" / "--onnx=X" and "--model ..." out of argv.
+void take_network_flags(int& argc, char** argv) {
+  int out = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    std::string* target = arg.rfind("--onnx", 0) == 0 ? &actformer::given_onnx : arg.rfind("--model", 0) == 0 ? &actformer::given_model : nullptr;
+    if (target == nullptr) {
+      argv[out++] = argv[i];
+    } else if (const auto eq = arg.find('='); eq != std::string::npos) {
+      *target = arg.substr(eq + 1);
+    } else if (i + 1 < argc) {
+      *target = argv[++i];
+    }
+  }
+  argc = out;
+}
+
 int main(int argc, char** argv) {
   cv::setNumThreads(1);
+  take_network_flags(argc, argv);
+  if (!actformer::given_onnx.empty() && !actformer::given_model.empty()) {
+    benchmark::RegisterBenchmark("BM_GivenNetwork", actformer::BM_GivenNetwork)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond);
+  } else if (!actformer::given_onnx.empty() || !actformer::given_model.empty()) {
+    std::fprintf(stderr, "bench_backbone: --onnx and --model go together\n");
+    return 2;
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -39,11 +39,14 @@ Result<std::vector<training::BackboneSample>> samples_of(const std::vector<std::
   return all;
 }
 
-// The PCA projection of the served features of every 4th training image's every 7th pixel.
-features::ProjectionFit::Fit projection_of(training::BackboneNet& net, const std::vector<training::BackboneSample>& samples, int rank) {
+// The projection fitted to the served features of every 4th training
+// image's every 7th pixel, keeping what the model's decoder reads
+// (features::ProjectionObjective::kDecoded).
+features::ProjectionFit::Fit projection_of(training::BackboneNet& net, const features::FeatureModel& model,
+                                           const std::vector<training::BackboneSample>& samples, int rank) {
   torch::NoGradGuard no_grad;
   net->eval();
-  features::ProjectionFit fit = features::ProjectionFit::energy(net->options.channels);
+  features::ProjectionFit fit = features::ProjectionFit::decoded(*model.basis);
   for (std::size_t i = 0; i < samples.size(); i += 4) {
     const torch::Tensor served = net->forward(training::network_input({&samples[i]}, net->options.geometry()))[0];  // C x h x w
     const torch::Tensor vectors = served.reshape({served.size(0), -1}).t().contiguous();  // pixels x C
@@ -128,8 +131,10 @@ int main(int argc, char** argv) {
                  e.train_loss, e.heldout.loss, e.heldout.vehicle_iou, 100 * e.heldout.depth_error_30m, e.heldout.centre_error_m, e.seconds);
   });
   config::FeatureModel model = model_of(trained, name, shape.image_width, options.object_frame);
-  const features::ProjectionFit::Fit pca = projection_of(trained.net, *train, rank);
-  features::set_projection(model, pca);
+  auto decoder = features::make_feature_model(model, model_out);
+  if (!decoder.is_ok()) return fail(decoder.status().message());
+  const features::ProjectionFit::Fit projection = projection_of(trained.net, *decoder, *train, rank);
+  features::set_projection(model, projection);
   std::string text;
   google::protobuf::TextFormat::PrintToString(model, &text);
   if (auto check = features::make_feature_model(model, model_out); !check.is_ok()) return fail(check.status().message());
@@ -143,7 +148,7 @@ int main(int argc, char** argv) {
           << e.seconds << '\n';
     }
   }
-  spdlog::info("wrote {} and {} (projection rank {} keeps {:.4f} of the energy); images {:.1f} s, training {:.1f} s", onnx_out, model_out,
-               rank, pca.energy_kept, data_s, trained.curve.empty() ? 0.0 : trained.curve.back().seconds);
+  spdlog::info("wrote {} and {} (projection rank {} keeps {:.4f} of the decoded channels); images {:.1f} s, training {:.1f} s", onnx_out, model_out,
+               rank, 1 - projection.decoded_error, data_s, trained.curve.empty() ? 0.0 : trained.curve.back().seconds);
   return 0;
 }

@@ -108,6 +108,7 @@ TEST_F(OnnxRun, TheShippedNetworkServesTheProjectionOfTheModelItIsGiven) {
   constexpr int kRank = 4;
   ASSERT_NE(model.projection_rank(), kRank) << "the test needs a rank other than the shipped one";
   model.clear_projection();
+  model.clear_projection_decoder();
   model.set_projection_rank(kRank);
   for (int r = 0; r < kRank; ++r) {
     for (int c = 0; c < model.channels(); ++c) model.add_projection(r == c ? 1.f : 0.f);
