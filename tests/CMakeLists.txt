@@ -31,7 +31,7 @@ endfunction()
 actformer_test(actformer_common_tests
   SOURCES common/projection_test.cc common/hit_set_test.cc common/bilinear_sampler_test.cc
           common/geometry_validation_test.cc common/bandwidth_meter_test.cc common/inproc_bus_test.cc
-          common/onnx_backbone_test.cc common/network_geometry_test.cc common/hostile_input_test.cc common/faulty_sensor_source_test.cc
+          common/onnx_backbone_test.cc common/shipped_network_test.cc common/network_geometry_test.cc common/hostile_input_test.cc common/faulty_sensor_source_test.cc
           common/copy_filter_test.cc common/codec_test.cc common/frame_ring_test.cc common/vocabulary_test.cc common/feature_model_test.cc common/projection_fit_test.cc common/object_frame_test.cc common/shared_capture_test.cc
   LIBS actformer_vehicle actformer_pubsub_inproc actformer_codec actformer_config ${OpenCV_LIBS})
 
