@@ -71,7 +71,8 @@ ProjectionFit::Fit ProjectionFit::fit_decoded(int rank, const Eigen::MatrixXd& m
   Eigen::VectorXd scale = decoded.diagonal().cwiseMax(1e-12).cwiseSqrt().cwiseInverse();
   for (int c = 0; c < kSemanticChannels; ++c) scale(c) *= kChannelImportance[c];
   const Eigen::MatrixXd scaled_basis = basis_ * scale.asDiagonal();  // C x 16: f to scaled semantic
-  const auto [top, kept] = top_directions(scale.asDiagonal() * decoded * scale.asDiagonal(), std::min<int>(rank, kSemanticChannels));
+  const Eigen::MatrixXd scaled_decoded = scale.asDiagonal() * decoded * scale.asDiagonal();  // 16 x 16
+  const auto [top, kept] = top_directions(scaled_decoded, std::min<int>(rank, kSemanticChannels));
   // P: the row space of U^T S B^T, orthonormal; beyond 16 rows, the energy's next directions.
   Eigen::MatrixXd span(channels(), rank);
   span.leftCols(top.cols()) = scaled_basis * top;
@@ -85,7 +86,7 @@ ProjectionFit::Fit ProjectionFit::fit_decoded(int rank, const Eigen::MatrixXd& m
   gram.diagonal().array() += 1e-9 * std::max(gram.trace() / rank, 1e-30);
   const Eigen::MatrixXd g = gram.ldlt().solve(p * moment * basis_);  // k x 16
   const Eigen::MatrixXd r = scale.asDiagonal() * (basis_.transpose() - g.transpose() * p);  // 16 x C
-  const double error = (r * moment * r.transpose()).trace() / std::max((scaled_basis.transpose() * moment * scaled_basis).trace(), 1e-30);
+  const double error = (r * moment * r.transpose()).trace() / std::max(scaled_decoded.trace(), 1e-30);
   Fit fit;
   fit.projection = p.cast<float>();
   fit.decoder = g.cast<float>();

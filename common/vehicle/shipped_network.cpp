@@ -1,5 +1,7 @@
 #include "common/vehicle/shipped_network.h"
 
+#include <utility>
+
 namespace actformer::vehicle {
 
 Result<features::FeatureModel> shipped_feature_model() {
@@ -17,18 +19,21 @@ Result<std::unique_ptr<OnnxBackbone>> shipped_network(const features::FeatureMod
   auto shipped = shipped_feature_model();
   if (!shipped.is_ok()) return shipped.status();
   const config::FeatureModel &a = model.config, &b = shipped->config;
-  const auto refuse = [&model](const std::string& field, int32_t got, int32_t want) {
-    return Status::invalid_argument("feature model '" + model.name() + "' does not describe the shipped network: " + field + " " +
-                                    std::to_string(got) + ", the network's " + std::to_string(want));
+  // What the network's weights fix: the model's value, then the network's.
+  const std::pair<const char*, std::pair<int32_t, int32_t>> fields[] = {
+      {"channels", {a.channels(), b.channels()}},
+      {"stride", {a.stride(), b.stride()}},
+      {"network_input_width", {a.network_input_width(), b.network_input_width()}},
+      {"network_input_rays", {a.network_input_rays(), b.network_input_rays()}},
+      {"network_input_ground_depth", {a.network_input_ground_depth(), b.network_input_ground_depth()}},
+      {"object_frame", {a.object_frame(), b.object_frame()}},
   };
-  if (a.channels() != b.channels()) return refuse("channels", a.channels(), b.channels());
-  if (a.stride() != b.stride()) return refuse("stride", a.stride(), b.stride());
-  if (a.network_input_width() != b.network_input_width()) return refuse("network_input_width", a.network_input_width(), b.network_input_width());
-  if (a.network_input_rays() != b.network_input_rays()) return refuse("network_input_rays", a.network_input_rays(), b.network_input_rays());
-  if (a.network_input_ground_depth() != b.network_input_ground_depth()) {
-    return refuse("network_input_ground_depth", a.network_input_ground_depth(), b.network_input_ground_depth());
+  for (const auto& [field, values] : fields) {
+    if (values.first != values.second) {
+      return Status::invalid_argument("feature model '" + model.name() + "' does not describe the shipped network: " + field + " " +
+                                      std::to_string(values.first) + ", the network's " + std::to_string(values.second));
+    }
   }
-  if (a.object_frame() != b.object_frame()) return refuse("object_frame", a.object_frame(), b.object_frame());
   return OnnxBackbone::from_bytes(shipped_network_onnx(), model, "models/backbone.onnx");
 }
 

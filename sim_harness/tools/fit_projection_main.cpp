@@ -15,10 +15,10 @@
 #include <spdlog/spdlog.h>
 
 #include <fstream>
-#include <map>
 #include <optional>
 
 #include "common/config/name_check.h"
+#include "common/core/name_table.h"
 #include "common/config/vocabulary.h"
 #include "common/features/projection_fit.h"
 #include "common/vehicle/backbone_choice.h"
@@ -44,12 +44,9 @@ void accumulate(const vehicle::FrameFeatures& frame, int step, features::Project
   }
 }
 
-const std::map<std::string, features::ProjectionObjective> kObjectives = {
-    {"energy", features::ProjectionObjective::kEnergy}, {"decoded", features::ProjectionObjective::kDecoded}};
-
-const char* name_of(features::ProjectionObjective objective) {
-  return objective == features::ProjectionObjective::kEnergy ? "energy" : "decoded";
-}
+// --objective's one name table, for the command line and the log.
+const NameTable<features::ProjectionObjective, 2> kObjectives{
+    "objective", {{{features::ProjectionObjective::kEnergy, "energy"}, {features::ProjectionObjective::kDecoded, "decoded"}}}};
 
 int fail(const std::string& message) {
   spdlog::error("{}", message);
@@ -71,9 +68,9 @@ int main(int argc, char** argv) {
   app.add_option("--rank", rank, "k, channels kept")->check(CLI::Range(1, 4096));
   app.add_option("--frames", frames, "frames to fit on")->check(CLI::Range(1, 10000));
   app.add_option("--pixel-step", step, "use every n-th feature pixel")->check(CLI::Range(1, 1000));
-  std::optional<features::ProjectionObjective> objective;
-  app.add_option("--objective", objective, "energy (of the served vectors) or decoded (what the ego decodes); default: energy for a simulated model, decoded for a learned one")
-      ->transform(CLI::CheckedTransformer(kObjectives, CLI::ignore_case));
+  std::string objective_name;
+  app.add_option("--objective", objective_name, "energy (of the served vectors) or decoded (what the ego decodes); default: energy for a simulated model, decoded for a learned one")
+      ->check(config::name_check([](const std::string& name) { return kObjectives.parse(name); }));
   app.add_option("--out", out, "the feature model with the projection (Protobuf text)")->required();
   CLI11_PARSE(app, argc, argv);
 
@@ -93,6 +90,8 @@ int main(int argc, char** argv) {
     if (!sensors.is_ok()) return fail(sensors.status().message());
     vehicles.push_back(std::move(sensors).value());
   }
+  std::optional<features::ProjectionObjective> objective;
+  if (!objective_name.empty()) objective = *kObjectives.parse(objective_name);
   if (!objective) objective = model->learned() ? features::ProjectionObjective::kDecoded : features::ProjectionObjective::kEnergy;
   features::ProjectionFit fit = features::ProjectionFit::of(*objective, *model->basis);
   for (int f = 0; f < frames; ++f) {
@@ -115,7 +114,7 @@ int main(int argc, char** argv) {
   google::protobuf::TextFormat::PrintToString(out_model, &text);
   std::ofstream(out) << text;
   if (auto check = features::load_feature_model(out); !check.is_ok()) return fail(check.status().message());
-  spdlog::info("wrote {}: objective {}, rank {} of {} channels keeps {:.6f} of the fitted energy ({} vectors, {} frames)", out, name_of(*objective), rank,
+  spdlog::info("wrote {}: objective {}, rank {} of {} channels keeps {:.6f} of the fitted energy ({} vectors, {} frames)", out, kObjectives.name(*objective), rank,
                model->channels(), projection.energy_kept, fit.count(), frames);
   if (*objective == features::ProjectionObjective::kDecoded) {
     spdlog::info("the decoded semantic channels keep {:.6f} (weighted, scaled squared error {:.6f})", 1 - projection.decoded_error, projection.decoded_error);
