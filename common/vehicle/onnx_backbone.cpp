@@ -1,7 +1,5 @@
 #include "common/vehicle/onnx_backbone.h"
 
-#include "common/core/denormals_as_zero.h"
-
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -104,7 +102,6 @@ Result<CameraFeatures> OnnxBackbone::run_camera(const CameraImage& view) {
   const cv::Mat input = network_input(view.bgr, shape_.input_width);
   cv::Mat result;
   try {
-    const DenormalsAsZero fast_math;  // common/core/denormals_as_zero.h
     net_.setInput(input_blob(input, view));
     result = net_.forward();
   } catch (const cv::Exception& e) {
