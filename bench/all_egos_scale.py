@@ -12,8 +12,10 @@ one launcher sweep, then the table. Per run:
                       (N x frames), from the launcher's wait4
 Then, side by side in one invocation:
   - the vehicle process against two processes per vehicle (--separate-roles)
-    at N = --compare-cars in active mode with --compare-backbone, two runs
-    each, alternating: CPU per vehicle-frame;
+    at N = --compare-cars in active mode with --compare-backbone, at
+    --compare-frames and 3x as many, two runs each, alternating: CPU per
+    vehicle-frame over the whole run, and what one more frame costs (the
+    difference of the two lengths, without the processes' start);
   - the agents' serve p99 at the largest N in active mode with one ego
     (--egos 0) against every vehicle an ego (from the sweep): how serving
     grows with the egos asking.
@@ -45,9 +47,38 @@ def summaries(out):
     return top.get("runs", [top])
 
 
+def vehicles_cpu_s(run):
+    return sum(s for name, s in run.get("cpu_s", {}).items() if name != "world")
+
+
 def cpu_per_vehicle_frame(run):
-    cpu = sum(s for name, s in run.get("cpu_s", {}).items() if name != "world")
-    return cpu / (run["n_cars"] * run["frames"])
+    return vehicles_cpu_s(run) / (run["n_cars"] * run["frames"])
+
+
+def compare_vehicle_process(a, say):
+    """The vehicle process against two processes per vehicle: each arm at
+    --compare-frames and at 3x as many, twice, alternating. A process pays
+    its start (libraries, the network, its DDS participants) once, whatever
+    the run's length; the difference of the two lengths is what a frame costs."""
+    short, long_ = a.compare_frames, 3 * a.compare_frames
+    cpu = {}
+    for repeat in range(2):
+        for arm, extra in (("vehicle", []), ("separate", ["--separate-roles"])):
+            for frames in (short, long_):
+                out = os.path.join(a.out, f"compare_{arm}_{frames}f_{repeat}")
+                launch(a.build, out, ["--cars", str(a.compare_cars), "--modes", "active", "--frames", str(frames), "--image-size",
+                                      str(a.image_size), "--backbone", a.compare_backbone] + extra)
+                cpu.setdefault((arm, frames), []).append(vehicles_cpu_s(summaries(out)[0]))
+    mean = {k: sum(v) / len(v) for k, v in cpu.items()}
+    n = a.compare_cars
+    say(f"\nN = {n}, active, --backbone {a.compare_backbone}: CPU s per vehicle-frame, vehicle process against ego + agent processes "
+        f"(two runs each, alternating)")
+    say(f"{'':<28} {'vehicle':>8} {'separate':>9} {'ratio':>6}")
+    for frames in (short, long_):
+        v, s = mean[("vehicle", frames)] / (n * frames), mean[("separate", frames)] / (n * frames)
+        say(f"{f'whole run, {frames} frames':<28} {v:>8.3f} {s:>9.3f} {v / s:>6.2f}")
+    v, s = ((mean[(arm, long_)] - mean[(arm, short)]) / (n * (long_ - short)) for arm in ("vehicle", "separate"))
+    say(f"{f'a frame ({long_} - {short} frames)':<28} {v:>8.3f} {s:>9.3f} {v / s:>6.2f}")
 
 
 LINES = []
@@ -114,16 +145,7 @@ def main():
         write_report(a.out)
         return
 
-    arms = {}
-    compare = ["--cars", str(a.compare_cars), "--modes", "active", "--frames", str(a.compare_frames), "--image-size", str(a.image_size),
-               "--backbone", a.compare_backbone]
-    for name, extra in (("vehicle", []), ("separate", ["--separate-roles"]), ("vehicle2", []), ("separate2", ["--separate-roles"])):
-        out = os.path.join(a.out, "compare_" + name)
-        launch(a.build, out, compare + extra)
-        arms.setdefault(name.rstrip("2"), []).append(cpu_per_vehicle_frame(summaries(out)[0]))
-    v, s = (sum(arms[k]) / len(arms[k]) for k in ("vehicle", "separate"))
-    say(f"\nN = {a.compare_cars}, active, --backbone {a.compare_backbone}, {a.compare_frames} frames: CPU s per vehicle-frame, "
-          f"vehicle process {v:.3f}, ego + agent processes {s:.3f}, ratio {v / s:.2f} (two runs each, alternating)")
+    compare_vehicle_process(a, say)
 
     n = max(int(c) for c in a.cars.split(","))
     one = os.path.join(a.out, "one_ego")

@@ -40,6 +40,7 @@ actformer_test(actformer_common_tests
 # matters), and the transport fault injector.
 actformer_test(actformer_dds_tests
   SOURCES dds/dds_types_test.cc dds/peer_identity_test.cc dds/dds_exchange_test.cc dds/dds_bus_test.cc dds/dds_security_test.cc dds/faults_test.cc
+          dds/participant_memory_test.cc
   LIBS actformer_link_check_lib actformer_pubsub_dds
   DEFINES ACTFORMER_LINK_CHECK="$<TARGET_FILE:actformer_link_check>"
   DEPENDS actformer_link_check)

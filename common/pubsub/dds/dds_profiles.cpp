@@ -18,6 +18,7 @@ constexpr uint32_t kUdpMaxMessage = 65500;
 constexpr const char* kLinkPacer = "link_pacer";
 constexpr uint64_t kPacerPeriodMs = 10;
 constexpr int32_t kMaxInstances = 256;  // agents one reader can hear
+constexpr std::size_t kInitialSendBuffers = 2;  // participant_qos
 
 struct Profile {
   bool reliable;
@@ -147,6 +148,12 @@ dds::DomainParticipantQos participant_qos(const std::string& node_name, const Tr
     qos.flow_controllers().push_back(pacer);
   }
   qos.transport().use_builtin_transports = false;
+  // Fast DDS sizes each send buffer to the largest message a transport takes
+  // (16 MiB on shared memory) and by default preallocates, and zeroes, one
+  // per thread that might send: 160 MiB per participant before the first
+  // sample. Start with a few and let the pool grow when senders overlap.
+  qos.allocation().send_buffers.preallocated_number = kInitialSendBuffers;
+  qos.allocation().send_buffers.dynamic = true;
   if (config.kind == TransportConfig::Kind::kSharedMemory) {
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
     shm->segment_size(config.shm_segment_bytes);
