@@ -11,7 +11,9 @@ std::optional<config::OutcomeKind> AgeGate::check(uint32_t agent, uint64_t ego_s
   // The capture in ego time: the partner's stamp minus its clock's offset.
   const double capture_ms = static_cast<double>(capture_stamp_ns) * 1e-6 - (clock ? clock->offset_ms : 0.0);
   const double age_ms = static_cast<double>(ego_stamp_ns) * 1e-6 - capture_ms;
-  const double bound_ms = max_partner_age_ms_ + (clock ? 0.0 : max_clock_offset_ms_);
+  // The true offset lies within the estimate +- its uncertainty: refuse only
+  // a capture that no offset in that interval makes fresh.
+  const double bound_ms = max_partner_age_ms_ + (clock ? clock->uncertainty_ms : max_clock_offset_ms_);
   if (std::abs(age_ms) <= bound_ms) {
     refused_under_estimate_.erase(agent);
     return std::nullopt;

@@ -3,7 +3,10 @@
 // enough to ask it about the ego's frame. The pose's capture stamp (the
 // partner's clock) is converted into ego time with the partner's clock
 // estimate, then its age against the ego's own frame must be within
-// max_partner_age_ms; older is "stale_pose", newer "future_pose". Without
+// max_partner_age_ms plus the estimate's uncertainty (half the delay of the
+// exchange it rests on: a response that queued behind megabytes measures
+// an offset as wrong as half its delay, and the partner is not refused for
+// it); older is "stale_pose", newer "future_pose". Without
 // an estimate (a partner never answered yet) the raw stamps are compared
 // and the bound widened by max_clock_offset_ms, so the first exchange can
 // happen and measure the clock. An estimate under which the gate refused a

@@ -32,6 +32,24 @@ TEST(AgeGate, MeasuresAgesInEgoTimeThroughTheEstimate) {
   EXPECT_EQ(gate.check(2, kEgoStamp, two_s_ahead + 400 * kMs, clocks), config::OUTCOME_FUTURE_POSE);
 }
 
+TEST(AgeGate, AnEstimateCountsWithItsUncertainty) {
+  PartnerClocks clocks;
+  AgeGate gate(250, 5000);
+  // The request arrived at once, the response 3 s after it was sent (it
+  // queued behind other answers): the exchange measures -1.5 s +- 1.5 s for
+  // a clock that is in fact the ego's.
+  const int64_t t0 = 1'700'000'000'000 * kMs;
+  clocks.sent(4, 1, t0);
+  clocks.answered(4, 1, t0, t0, t0 + 5 * kMs, t0 + 3005 * kMs);
+  ASSERT_TRUE(clocks.estimate(4));
+  ASSERT_NEAR(clocks.estimate(4)->offset_ms, -1500, 1e-6);
+  ASSERT_NEAR(clocks.estimate(4)->uncertainty_ms, 1500, 1e-6);
+  EXPECT_FALSE(gate.check(4, kEgoStamp, kEgoStamp, clocks)) << "a capture of the ego's own instant is fresh for an offset of 0, which the exchange allows";
+  EXPECT_FALSE(gate.check(4, kEgoStamp, kEgoStamp - 1700 * kMs, clocks)) << "fresh for an offset of -1.5 s";
+  EXPECT_EQ(gate.check(4, kEgoStamp, kEgoStamp + 2000 * kMs, clocks), config::OUTCOME_FUTURE_POSE) << "2 s ahead: beyond 250 ms for every offset in [-3 s, 0]";
+  EXPECT_EQ(gate.check(4, kEgoStamp, kEgoStamp - 3500 * kMs, clocks), config::OUTCOME_STALE_POSE);
+}
+
 TEST(AgeGate, WithoutTheWideningTheRawStampsAreGated) {
   PartnerClocks clocks;
   AgeGate gate(250, 0);
