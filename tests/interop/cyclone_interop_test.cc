@@ -127,6 +127,11 @@ TEST(CycloneInterop, ForeignEgoReadsPosesAndDetectionsAndGetsFeatures) {
                                            "--domain", std::to_string(kDomain), "--out", dir},
                                           ::testing::TempDir() + "/interop_launch.log");
   unsetenv("ACTFORMER_INTERFACES");
+  ASSERT_TRUE(run.is_ok());
+  // Cyclone keeps the poses it hears before its answer, a few frames. Start it
+  // once Fast DDS hears agent 1 too, so both readers hear those frames: under
+  // load, UDP discovery of this reader can otherwise end after them.
+  ASSERT_TRUE(poses.wait_any(std::chrono::seconds(60))) << "Fast DDS heard no pose of agent 1; see " << ::testing::TempDir() << "/interop_launch.log";
   setenv("CYCLONEDDS_URI", (std::string("file://") + ACTFORMER_SOURCE_DIR + "/interop/cyclonedds.xml").c_str(), 1);
   const std::string report_path = ::testing::TempDir() + "/cyclone_peer.txt";
   std::remove(report_path.c_str());
