@@ -73,12 +73,14 @@ def compare_vehicle_process(a, say):
     n = a.compare_cars
     say(f"\nN = {n}, active, --backbone {a.compare_backbone}: CPU s per vehicle-frame, vehicle process against ego + agent processes "
         f"(two runs each, alternating)")
+    def row(label, v, s):
+        say(f"{label:<28} {v:>8.3f} {s:>9.3f} {v / s:>6.2f}")
+
     say(f"{'':<28} {'vehicle':>8} {'separate':>9} {'ratio':>6}")
     for frames in (short, long_):
-        v, s = mean[("vehicle", frames)] / (n * frames), mean[("separate", frames)] / (n * frames)
-        say(f"{f'whole run, {frames} frames':<28} {v:>8.3f} {s:>9.3f} {v / s:>6.2f}")
-    v, s = ((mean[(arm, long_)] - mean[(arm, short)]) / (n * (long_ - short)) for arm in ("vehicle", "separate"))
-    say(f"{f'a frame ({long_} - {short} frames)':<28} {v:>8.3f} {s:>9.3f} {v / s:>6.2f}")
+        row(f"whole run, {frames} frames", *(mean[(arm, frames)] / (n * frames) for arm in ("vehicle", "separate")))
+    row(f"a frame ({long_} - {short} frames)",
+        *((mean[(arm, long_)] - mean[(arm, short)]) / (n * (long_ - short)) for arm in ("vehicle", "separate")))
 
 
 LINES = []

@@ -8,7 +8,6 @@
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <fstream>
 
 #include "common/pubsub/dds/dds_bus.h"
@@ -36,7 +35,6 @@ TEST(ParticipantMemory, AParticipantTouchesItsSegmentAndFewSendBuffers) {
   // buffers); with the default pool of ten buffers it grew by 226 MiB.
   const double bound = config.shm_segment_bytes + 4.0 * config.shm_max_message_bytes + (32 << 20);
   EXPECT_LT(grown, bound) << "resident grew by " << grown / (1 << 20) << " MiB";
-  std::printf("resident grew by %.1f MiB (bound %.1f)\n", grown / (1 << 20), bound / (1 << 20));
 }
 
 }  // namespace

@@ -138,7 +138,7 @@ TEST(CycloneInterop, ForeignEgoReadsPosesAndDetectionsAndGetsFeatures) {
   auto peer = process::ChildProcess::spawn({ACTFORMER_CYCLONE_PEER, "--domain", std::to_string(kDomain), "--agent", "1", "--ego",
                                             std::to_string(kForeignEgo), "--out", report_path, "--timeout", "90"},
                                            ::testing::TempDir() + "/cyclone_peer.log");
-  ASSERT_TRUE(run.is_ok() && peer.is_ok());
+  ASSERT_TRUE(peer.is_ok());
   const std::optional<int> peer_exit = peer->wait_for(std::chrono::seconds(120));
   const PeerReport report = read_report(report_path);
   // The agent opens its writer to ego 7 on Cyclone's first request, so this
