@@ -70,7 +70,7 @@ void BM_SelectSplitFrustum(benchmark::State& state) {
     const MlpSelector selector(f.mlp, f.queries, 0.01);  // query terms: once per frame
     kept = pairs = 0;
     for (const PartnerCamera& cam : f.cameras) {
-      CameraSelection sel = score_camera(f.grid, cam, geometry::Mat4::Identity(), &selector);
+      CameraSelection sel = score_camera(f.grid, cam, geometry::Mat4::Identity(), &selector, VehicleFootprint{});
       apply_threshold(sel, 0.01);
       pairs += sel.hits.cells.size();
       kept += sel.kept_cells.size();
@@ -129,7 +129,7 @@ struct SimulatedFrame {
     }
     partners.erase(partners.begin(), partners.begin() + static_cast<std::ptrdiff_t>(own.cameras.size()));
     for (const vehicle::CameraFeatures& cam : own.cameras) {
-      const CameraSelection sel = score_camera(grid, {0, 0, cam.camera_id, cam.camera, own.world_T_vehicle}, own.world_T_vehicle, nullptr);
+      const CameraSelection sel = score_camera(grid, {0, 0, cam.camera_id, cam.camera, own.world_T_vehicle}, own.world_T_vehicle, nullptr, VehicleFootprint{});
       if (auto s = sample_camera(grid, cam, own.world_T_vehicle, own.world_T_vehicle, sel.hits.cells, sel.hits.ref_valid, model, 0)) own_samples.push_back(*s);
     }
   }
@@ -137,7 +137,7 @@ struct SimulatedFrame {
   // Scores every partner camera, then the per-cell limit and eps: the kept pairs.
   std::size_t select(const Selector& selector, double eps, int cameras_per_cell) const {
     std::vector<CameraSelection> selections;
-    for (const PartnerCamera& cam : partners) selections.push_back(score_camera(grid, cam, own.world_T_vehicle, &selector));
+    for (const PartnerCamera& cam : partners) selections.push_back(score_camera(grid, cam, own.world_T_vehicle, &selector, VehicleFootprint{}));
     keep_best_per_cell(selections, cameras_per_cell, grid.num_cells());
     std::size_t kept = 0;
     for (CameraSelection& sel : selections) {

@@ -2,7 +2,7 @@
 # pictures, on the neutral Bus (no simulator, no ground truth, no Fast DDS);
 # main() wires the simulator, the grader and DDS in.
 actformer_layer(actformer_ego OWNS ego
-  SOURCES bev_box.cpp selection.cpp byte_budget.cpp psa_fusion.cpp detection_head.cpp pictures.cpp pose_table.cpp clock_estimator.cpp
+  SOURCES bev_box.cpp selection.cpp byte_budget.cpp psa_fusion.cpp detection_head.cpp vehicle_footprint.cpp pictures.cpp pose_table.cpp clock_estimator.cpp
           first_result_per_frame.cpp age_gate.cpp advertised_model.cpp
           response_decoder.cpp partner_answer.cpp reask_policy.cpp camera_sampling.cpp frame_outputs.cpp frame_recorder.cpp ego_node.cpp ego_answers.cpp
           selector_choice.cpp ego_flags.cpp ego_run.cpp

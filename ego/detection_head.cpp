@@ -6,8 +6,11 @@
 namespace actformer::ego {
 
 bool within_own_footprint(const Eigen::Vector3f& center, const HeadOptions& options) {
-  if (options.own_length_m <= 0 || options.own_width_m <= 0) return false;
-  return std::abs(center.x()) <= 0.5f * options.own_length_m && std::abs(center.y()) <= 0.5f * options.own_width_m;
+  return options.own.contains(center.head<2>().cast<double>());
+}
+
+bool within_range(const geometry::BevGridSpec& grid, const Eigen::Vector3f& center) {
+  return center.x() >= grid.x_min && center.x() <= grid.x_max && center.y() >= grid.y_min && center.y() <= grid.y_max;
 }
 
 std::vector<BevBox> detect(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& fused, const HeadOptions& options) {
@@ -35,7 +38,7 @@ std::vector<BevBox> detect(const geometry::BevGridSpec& grid, const std::vector<
       box.size = cell.size;
       box.yaw = std::atan2(cell.heading.y(), cell.heading.x());
       box.score = 1.f - std::exp(-score);  // monotone in the summed evidence, in (0, 1)
-      if (!within_own_footprint(box.center, options)) candidates.push_back(box);
+      if (!within_own_footprint(box.center, options) && within_range(grid, box.center)) candidates.push_back(box);
     }
   }
   std::sort(candidates.begin(), candidates.end(), [](const BevBox& a, const BevBox& b) { return a.score > b.score; });

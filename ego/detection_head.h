@@ -6,23 +6,27 @@
 // class are suppressed by BEV rotated IoU (non-maximum suppression).
 // The ego is not an object of its own scene: a partner that sees the ego
 // car puts evidence on the ego's own cells, so candidates whose centre
-// lies within the ego's footprint (length x width, centred on the ego
-// frame's origin, which is under the vehicle centre) are dropped before the
-// suppression.
+// lies within the ego's footprint (vehicle_footprint.h) are dropped before
+// the suppression, and so are candidates centred outside the BEV range.
 
 #include <vector>
 
 #include "ego/psa_fusion.h"
 #include "ego/bev_box.h"
+#include "ego/vehicle_footprint.h"
 
 namespace actformer::ego {
 
 struct HeadOptions {
   float min_score = 0.2f;
   float nms_iou = 0.1f;
-  float own_length_m = 5.0f;  // the ego's footprint, with a margin round the simulator's cars (either <= 0: none)
-  float own_width_m = 2.2f;
+  VehicleFootprint own;  // the ego's (a side <= 0: none); the ego assumes every car's is the same
 };
+
+// Whether a box centred at `center` (ego frame) lies within the BEV range.
+// A cell at the range's edge can gather a partner's view of an object
+// beyond it; the ego reports only the range it covers.
+bool within_range(const geometry::BevGridSpec& grid, const Eigen::Vector3f& center);
 
 // Whether a box centred at `center` (ego frame) lies within the ego's own footprint.
 bool within_own_footprint(const Eigen::Vector3f& center, const HeadOptions& options);

@@ -82,10 +82,10 @@ void add_ego_flags(CLI::App& app, EgoFlags& flags) {
   app.add_option("--attention-sigma-m", o.fusion.attention_sigma_m, "how far (m) a sample's decoded object centre may lie from a cell and still count (Gaussian sigma)")->check(CLI::Range(0.1, 50.0));
   app.add_option("--min-score", o.detection.min_score, "the detection head keeps peaks of at least this fused objectness")
       ->check(CLI::Range(0.001, 10.0));
-  app.add_option("--own-length-m", o.detection.own_length_m,
+  app.add_option("--own-length-m", o.detection.own.length_m,
                  "the ego's footprint: detections centred within it are the ego itself, seen by a partner, and dropped (0: keep them)")
       ->check(CLI::Range(0.0, 50.0));
-  app.add_option("--own-width-m", o.detection.own_width_m, "the ego's footprint's width (see --own-length-m)")->check(CLI::Range(0.0, 20.0));
+  app.add_option("--own-width-m", o.detection.own.width_m, "the ego's footprint's width (see --own-length-m)")->check(CLI::Range(0.0, 20.0));
   app.add_option("--byte-budget", flags.byte_budget,
                  "active: bytes each partner's response may cost per frame, or 'auto' to derive it from the link and the frame deadline")
       ->check(config::name_check([](const std::string& v) { return v == "auto" ? Result<std::size_t>(0) : parse_byte_count(v); }));

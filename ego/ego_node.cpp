@@ -235,7 +235,7 @@ void EgoNode::select_and_request() {
   f.pose_wait_ms = ms_between(f.started_ns, t0) - f.own_sensing_ms;
   for (const vehicle::CameraFeatures& cam : f.own.cameras) {
     PartnerCamera pc{0, options_.ego_id, cam.camera_id, cam.camera, f.world_T_ego};
-    CameraSelection sel = score_camera(grid, pc, f.world_T_ego, nullptr);
+    CameraSelection sel = score_camera(grid, pc, f.world_T_ego, nullptr, options_.detection.own);
     apply_threshold(sel, 0);
     f.own_selections.push_back(std::move(sel));
   }
@@ -259,7 +259,7 @@ void EgoNode::select_and_request() {
     f.poses[agent] = *pose;
     for (const msg::CameraInfo& info : pose->cameras()) {
       PartnerCamera pc{car, agent, info.camera_id(), protocol::camera_of(info), protocol::from_msg(pose->world_T_vehicle())};
-      f.selections.push_back(score_camera(grid, pc, f.world_T_ego, selector.get()));
+      f.selections.push_back(score_camera(grid, pc, f.world_T_ego, selector.get(), options_.detection.own));
     }
     ++car;
   }

@@ -123,12 +123,13 @@ void MlpSelector::score(const geometry::CameraProjector& projector, CameraSelect
 }
 
 CameraSelection score_camera(const geometry::BevGridSpec& grid, const PartnerCamera& camera, const geometry::Mat4& world_T_ego,
-                             const Selector* selector) {
+                             const Selector* selector, const VehicleFootprint& rides_on) {
   CameraSelection sel;
   sel.camera = camera;
   auto projector = geometry::CameraProjector::create(camera.camera, camera.world_T_vehicle, world_T_ego);
   if (!projector.is_ok()) return sel;
   sel.hits = *geometry::compute_camera_hits(grid, *projector);
+  drop_cells_under(grid, geometry::inverse_rigid(world_T_ego) * camera.world_T_vehicle, rides_on, sel.hits);
   if (selector != nullptr) {
     selector->score(*projector, sel);
   } else {

@@ -19,6 +19,7 @@
 #include "common/geometry/hit_set.h"
 #include "common/selection/active_mlp.h"
 #include "ego/psa_fusion.h"
+#include "ego/vehicle_footprint.h"
 
 namespace actformer::ego {
 
@@ -129,9 +130,11 @@ class QueryTermCache {
 // The 4x4 ego-to-image matrix of a camera (intrinsics times camera_T_ego).
 Eigen::Matrix4d ego_to_image(const geometry::CameraProjector& projector);
 
-// Hits and scores of one camera (selector null: every hit scores 1).
-CameraSelection score_camera(const geometry::BevGridSpec& grid, const PartnerCamera& camera,
-                             const geometry::Mat4& world_T_ego, const Selector* selector);
+// Hits and scores of one camera (selector null: every hit scores 1). The
+// hits leave out the cells under the camera's own car (`rides_on` placed at
+// camera.world_T_vehicle; vehicle_footprint.h says why).
+CameraSelection score_camera(const geometry::BevGridSpec& grid, const PartnerCamera& camera, const geometry::Mat4& world_T_ego,
+                             const Selector* selector, const VehicleFootprint& rides_on);
 // Per cell, zeroes the scores of all but the `k` best-scoring cameras
 // (ties keep the earlier camera), so a cell is asked of at most k partners.
 void keep_best_per_cell(std::vector<CameraSelection>& selections, int k, int num_cells);

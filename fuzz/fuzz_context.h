@@ -53,7 +53,7 @@ struct Context {
     frame.poses[1] = pose;
     for (std::size_t i = 0; i < rig.size(); ++i) {
       ego::PartnerCamera pc{1, 1, static_cast<uint32_t>(i), rig[i], agent_pose()};
-      ego::CameraSelection sel = ego::score_camera(grid(), pc, ego_pose(), nullptr);
+      ego::CameraSelection sel = ego::score_camera(grid(), pc, ego_pose(), nullptr, ego::VehicleFootprint{});
       ego::apply_threshold(sel, 0);
       if (!sel.kept_cells.empty()) {
         sampled.selection_of_camera[static_cast<uint32_t>(i)] = frame.selections.size();

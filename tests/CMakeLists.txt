@@ -69,7 +69,7 @@ actformer_test(actformer_agent_process_tests
 # The ego: selection, fusion, and the protocol over the in-process bus with
 # fake sensors (no simulator, no Fast DDS linked).
 actformer_test(actformer_ego_tests
-  SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/detection_head_test.cc ego/projected_exchange_test.cc ego/frame_paths_test.cc ego/pose_table_test.cc ego/ego_flags_test.cc
+  SOURCES ego/selection_test.cc ego/fusion_test.cc ego/ego_protocol_test.cc ego/partner_identity_test.cc ego/stage_times_test.cc ego/byte_budget_test.cc ego/detection_head_test.cc ego/vehicle_footprint_test.cc ego/projected_exchange_test.cc ego/frame_paths_test.cc ego/pose_table_test.cc ego/ego_flags_test.cc
           ego/clock_estimator_test.cc ego/clock_gate_test.cc ego/first_result_per_frame_test.cc ego/age_gate_test.cc ego/reask_test.cc
   LIBS actformer_ego actformer_agent actformer_pubsub_inproc)
 

@@ -15,6 +15,11 @@
 namespace actformer::training {
 namespace {
 
+// The shipped selector was trained on hit sets that keep the cells under
+// each camera's own car (the ego leaves them out since); reproducing it
+// (ctest -L train) needs the same sets, so training keeps them.
+const ego::VehicleFootprint kHitsAsTrained{0, 0};
+
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
   std::stringstream in(text);
@@ -27,7 +32,7 @@ std::vector<ego::FusedCell> own_fused(const geometry::BevGridSpec& grid, const v
                                       const features::FeatureModel& model, ego::PsaFusion& fusion) {
   for (const vehicle::CameraFeatures& cam : own.cameras) {
     const ego::PartnerCamera pc{0, 0, cam.camera_id, cam.camera, own.world_T_vehicle};
-    const ego::CameraSelection sel = ego::score_camera(grid, pc, own.world_T_vehicle, nullptr);
+    const ego::CameraSelection sel = ego::score_camera(grid, pc, own.world_T_vehicle, nullptr, kHitsAsTrained);
     auto samples = ego::sample_camera(grid, cam, own.world_T_vehicle, own.world_T_vehicle, sel.hits.cells, sel.hits.ref_valid, model, 0);
     if (samples) fusion.add(std::move(*samples));
   }
@@ -48,7 +53,7 @@ TrainingFrame frame_for_ego(const geometry::BevGridSpec& grid, const std::vector
     if (v == ego_index) continue;
     for (const vehicle::CameraFeatures& cam : vehicles[v].cameras) {
       const ego::PartnerCamera pc{car, static_cast<uint32_t>(v), cam.camera_id, cam.camera, vehicles[v].world_T_vehicle};
-      const ego::CameraSelection sel = ego::score_camera(grid, pc, own.world_T_vehicle, &prior);  // R_hit, and the prior's I there
+      const ego::CameraSelection sel = ego::score_camera(grid, pc, own.world_T_vehicle, &prior, kHitsAsTrained);  // R_hit, and the prior's I there
       auto samples = ego::sample_camera(grid, cam, vehicles[v].world_T_vehicle, own.world_T_vehicle, sel.hits.cells, sel.hits.ref_valid, model, car);
       if (!samples) continue;
       const auto projector = geometry::CameraProjector::create(cam.camera, vehicles[v].world_T_vehicle, own.world_T_vehicle);

@@ -36,7 +36,7 @@ TEST(DetectionHead, TheEgoItselfIsNotDetected) {
   for (const BevBox& b : boxes) EXPECT_FALSE(within_own_footprint(b.center, {})) << b.center.transpose();
 
   HeadOptions keep_all;
-  keep_all.own_length_m = keep_all.own_width_m = 0;
+  keep_all.own.length_m = keep_all.own.width_m = 0;
   EXPECT_EQ(detect(grid, fused, keep_all).size(), 3u) << "without a footprint, the ego's own cell is a detection";
 }
 
@@ -47,7 +47,7 @@ TEST(DetectionHead, TheFootprintIsARectangleAtTheOrigin) {
   EXPECT_FALSE(within_own_footprint({2.6f, 0.f, 0.8f}, options)) << "a car just ahead";
   EXPECT_FALSE(within_own_footprint({0.f, 1.2f, 0.8f}, options)) << "beside, not on, the ego";
   HeadOptions none;
-  none.own_width_m = 0;
+  none.own.width_m = 0;
   EXPECT_FALSE(within_own_footprint({0.f, 0.f, 0.8f}, none)) << "no footprint: nothing is the ego";
 }
 

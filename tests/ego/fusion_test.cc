@@ -147,7 +147,7 @@ FrameState own_frame(const geometry::BevGridSpec& grid, const features::FeatureM
   FrameState frame;
   frame.own = *sensors.capture({0, 0, false});
   for (const vehicle::CameraFeatures& cam : frame.own.cameras) {
-    frame.own_selections.push_back(score_camera(grid, PartnerCamera{0, 0, cam.camera_id, cam.camera, world_T_ego}, world_T_ego, nullptr));
+    frame.own_selections.push_back(score_camera(grid, PartnerCamera{0, 0, cam.camera_id, cam.camera, world_T_ego}, world_T_ego, nullptr, VehicleFootprint{}));
   }
   return frame;
 }

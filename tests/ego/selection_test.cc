@@ -116,7 +116,7 @@ TEST(Selection, CountsEqualBruteForce) {
   for (int r = 0; r < 40; ++r) {
     const testing::RandomRig rig = testing::make_random_rig(rng);
     const PartnerCamera camera{1, 1, 0, rig.camera, rig.world_T_vehicle};
-    CameraSelection sel = score_camera(grid, camera, rig.world_T_ego, &selector);
+    CameraSelection sel = score_camera(grid, camera, rig.world_T_ego, &selector, VehicleFootprint{0, 0});  // R_hit itself
     apply_threshold(sel, eps);
     n_ori += sel.hits.cells.size();
     n_act += sel.kept_cells.size();
@@ -164,7 +164,7 @@ TEST(Selection, NActFallsStrictlyOverAnEpsSweepOfThePrior) {
   cam.cy = 225;
   cam.vehicle_T_camera = geometry::camera_mount({0, 0, 1.6}, 3.14159265358979);
   const PartnerCamera camera{1, 1, 0, cam, geometry::make_transform({60, 0, 0}, 0.0)};
-  CameraSelection sel = score_camera(grid, camera, geometry::Mat4::Identity(), &prior);
+  CameraSelection sel = score_camera(grid, camera, geometry::Mat4::Identity(), &prior, VehicleFootprint{});
   ASSERT_GT(sel.hits.cells.size(), 2000u);
   std::size_t previous = sel.hits.cells.size() + 1;
   for (double eps : {0.001, 0.02, 0.03, 0.04, 0.045, 0.1, 0.3, 0.5, 0.7}) {

@@ -1,0 +1,29 @@
+#include "ego/vehicle_footprint.h"
+
+#include <cmath>
+
+namespace actformer::ego {
+
+bool VehicleFootprint::contains(const Eigen::Vector2d& p) const {
+  if (length_m <= 0 || width_m <= 0) return false;
+  return std::abs(p.x()) <= 0.5 * length_m && std::abs(p.y()) <= 0.5 * width_m;
+}
+
+void drop_cells_under(const geometry::BevGridSpec& grid, const geometry::Mat4& ego_T_vehicle, const VehicleFootprint& footprint,
+                      geometry::CameraHits& hits) {
+  if (footprint.length_m <= 0 || footprint.width_m <= 0) return;
+  const geometry::Mat4 vehicle_T_ego = geometry::inverse_rigid(ego_T_vehicle);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < hits.cells.size(); ++i) {
+    const int cell = static_cast<int>(hits.cells[i]);
+    const Eigen::Vector4d centre(grid.cell_center_x(cell % grid.cols), grid.cell_center_y(cell / grid.cols), 0, 1);
+    if (footprint.contains((vehicle_T_ego * centre).head<2>())) continue;
+    hits.cells[kept] = hits.cells[i];
+    hits.ref_valid[kept] = hits.ref_valid[i];
+    ++kept;
+  }
+  hits.cells.resize(kept);
+  hits.ref_valid.resize(kept);
+}
+
+}  // namespace actformer::ego

@@ -1,0 +1,110 @@
+// A camera does not see the car it rides on: the hits of a camera leave out
+// the cells whose centre lies under its car, checked against the footprint
+// written out by hand (cos and sin of the car's yaw, no shared transform
+// code), and keep every other cell with its pillar validity. The detection
+// head keeps to the BEV range.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "ego/detection_head.h"
+#include "ego/selection.h"
+#include "ego/vehicle_footprint.h"
+#include "tests/support/wire_helpers.h"
+
+namespace actformer::ego {
+namespace {
+
+geometry::Mat4 pose_at(double x, double y, double yaw) {
+  geometry::Mat4 m = geometry::Mat4::Identity();
+  m(0, 0) = std::cos(yaw), m(0, 1) = -std::sin(yaw), m(1, 0) = std::sin(yaw), m(1, 1) = std::cos(yaw);
+  m(0, 3) = x, m(1, 3) = y;
+  return m;
+}
+
+// Every cell of the grid, each with a distinct validity.
+geometry::CameraHits every_cell(const geometry::BevGridSpec& grid) {
+  geometry::CameraHits hits;
+  for (int q = 0; q < grid.num_cells(); ++q) {
+    hits.cells.push_back(static_cast<uint32_t>(q));
+    hits.ref_valid.push_back(static_cast<uint8_t>(1 + q % 15));
+  }
+  return hits;
+}
+
+TEST(VehicleFootprint, TheCellsUnderACarAreLeftOutAndNoOthers) {
+  const geometry::BevGridSpec grid = testing::grid_50();
+  const double x = 10.3, y = -4.1, yaw = 0.6;
+  const VehicleFootprint footprint;  // 5.0 x 2.2 m
+  geometry::CameraHits hits = every_cell(grid);
+  drop_cells_under(grid, pose_at(x, y, yaw), footprint, hits);
+  std::size_t next = 0, under = 0;
+  for (int q = 0; q < grid.num_cells(); ++q) {
+    const double dx = grid.cell_center_x(q % grid.cols) - x, dy = grid.cell_center_y(q / grid.cols) - y;
+    const double along = std::cos(yaw) * dx + std::sin(yaw) * dy, across = -std::sin(yaw) * dx + std::cos(yaw) * dy;
+    const bool on_car = std::abs(along) <= 2.5 && std::abs(across) <= 1.1;
+    under += on_car;
+    const bool kept = next < hits.cells.size() && hits.cells[next] == static_cast<uint32_t>(q);
+    EXPECT_NE(kept, on_car) << "cell " << q << " along " << along << " across " << across;
+    if (kept) EXPECT_EQ(hits.ref_valid[next++], 1 + q % 15);
+  }
+  EXPECT_EQ(next, hits.cells.size());
+  EXPECT_GE(under, 1u) << "a 5 m car covers at least one 2 m cell centre";
+  EXPECT_LE(under, 4u);
+}
+
+TEST(VehicleFootprint, NoFootprintKeepsEveryHit) {
+  const geometry::BevGridSpec grid = testing::grid_50();
+  geometry::CameraHits hits = every_cell(grid);
+  drop_cells_under(grid, pose_at(0, 0, 0), VehicleFootprint{0, 0}, hits);
+  EXPECT_EQ(hits, every_cell(grid));
+}
+
+TEST(VehicleFootprint, AForwardCameraIsNotAskedAboutItsOwnCar) {
+  // A camera over the car's rear looking ahead, pitched down so that
+  // its frustum covers the ground under the car's front half.
+  const geometry::BevGridSpec grid = testing::grid_50();
+  geometry::PinholeCamera camera;
+  camera.width = 400, camera.height = 224;
+  camera.fx = camera.fy = 200, camera.cx = 200, camera.cy = 112;
+  // x right, y down, z forward in the camera; pitched 60 degrees down.
+  const double pitch = 60.0 * 3.14159265358979 / 180.0;
+  Eigen::Matrix3d r;
+  r << 0, -std::sin(pitch), std::cos(pitch), -1, 0, 0, 0, -std::cos(pitch), -std::sin(pitch);
+  camera.vehicle_T_camera.topLeftCorner<3, 3>() = r;
+  camera.vehicle_T_camera.topRightCorner<3, 1>() = Eigen::Vector3d(-1.0, 0, 3.0);
+  const geometry::Mat4 world_T_vehicle = pose_at(20.5, 7.0, 0.3);
+  const geometry::Mat4 world_T_ego = geometry::Mat4::Identity();
+  const PartnerCamera partner{1, 1, 0, camera, world_T_vehicle};
+  const CameraSelection kept = score_camera(grid, partner, world_T_ego, nullptr, VehicleFootprint{});
+  const CameraSelection all = score_camera(grid, partner, world_T_ego, nullptr, VehicleFootprint{0, 0});
+  ASSERT_LT(kept.hits.cells.size(), all.hits.cells.size()) << "the camera's frustum reaches under its car";
+  geometry::CameraHits expected = all.hits;
+  drop_cells_under(grid, world_T_vehicle, VehicleFootprint{}, expected);
+  EXPECT_EQ(kept.hits.cells, expected.cells);
+  EXPECT_EQ(kept.scores.size(), kept.hits.cells.size());
+}
+
+TEST(DetectionHead, KeepsToTheBevRange) {
+  const geometry::BevGridSpec grid = testing::grid_50();
+  std::vector<FusedCell> fused(grid.num_cells());
+  const auto car_on = [&](int h, int w, Eigen::Vector2f centre) {
+    FusedCell& cell = fused[h * grid.cols + w];
+    cell.objectness[0] = 1.0f;
+    cell.center = centre;
+    cell.heading = {1, 0};
+    cell.size = {4.5f, 1.9f, 1.6f};
+    cell.weight = 1;
+  };
+  car_on(0, 20, {-9.0f, -51.6f});   // a car beyond the range's edge, seen from its edge row
+  car_on(49, 30, {10.5f, 50.9f});   // a car just inside
+  const std::vector<BevBox> boxes = detect(grid, fused);
+  ASSERT_EQ(boxes.size(), 1u);
+  EXPECT_FLOAT_EQ(boxes[0].center.y(), 50.9f);
+  EXPECT_TRUE(within_range(grid, {51.1f, -51.1f, 0.f})) << "a corner";
+  EXPECT_FALSE(within_range(grid, {51.3f, 0.f, 0.f}));
+}
+
+}  // namespace
+}  // namespace actformer::ego
