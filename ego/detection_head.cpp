@@ -13,6 +13,30 @@ bool within_range(const geometry::BevGridSpec& grid, const Eigen::Vector3f& cent
   return center.x() >= grid.x_min && center.x() <= grid.x_max && center.y() >= grid.y_min && center.y() <= grid.y_max;
 }
 
+namespace {
+
+// The objectness-weighted mean of the decoded centres, over the 3 x 3
+// cells round (h, w), of the cells whose centre lies within same_object_m
+// of that cell's: one object's evidence spreads over neighbouring cells,
+// each with its own estimate, and which of them peaks is chance.
+Eigen::Vector2f box_centre(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& fused, int h, int w, float same_object_m) {
+  const Eigen::Vector2f peak = fused[h * grid.cols + w].center;
+  Eigen::Vector2f sum = Eigen::Vector2f::Zero();
+  float total = 0;
+  for (int hh = std::max(0, h - 1); hh <= std::min(grid.rows - 1, h + 1); ++hh) {
+    for (int ww = std::max(0, w - 1); ww <= std::min(grid.cols - 1, w + 1); ++ww) {
+      const FusedCell& cell = fused[hh * grid.cols + ww];
+      const float o = cell.total_objectness();
+      if (o <= 0 || (cell.center - peak).norm() > same_object_m) continue;
+      sum += o * cell.center;
+      total += o;
+    }
+  }
+  return total > 0 ? Eigen::Vector2f(sum / total) : peak;
+}
+
+}  // namespace
+
 std::vector<BevBox> detect(const geometry::BevGridSpec& grid, const std::vector<FusedCell>& fused, const HeadOptions& options) {
   std::vector<BevBox> candidates;
   for (int h = 0; h < grid.rows; ++h) {
@@ -34,7 +58,8 @@ std::vector<BevBox> detect(const geometry::BevGridSpec& grid, const std::vector<
       if (!peak || cell.size.minCoeff() <= 0.05f) continue;
       BevBox box;
       box.object_class = static_cast<int>(std::max_element(cell.objectness.begin(), cell.objectness.end()) - cell.objectness.begin());
-      box.center = {cell.center.x(), cell.center.y(), 0.5f * cell.size.z()};
+      const Eigen::Vector2f centre = box_centre(grid, fused, h, w, options.same_object_m);
+      box.center = {centre.x(), centre.y(), 0.5f * cell.size.z()};
       box.size = cell.size;
       box.yaw = std::atan2(cell.heading.y(), cell.heading.x());
       box.score = 1.f - std::exp(-score);  // monotone in the summed evidence, in (0, 1)

@@ -3,7 +3,10 @@
 // objectness), so evidence summed over cars ranks but stays in (0, 1)): cells whose total
 // objectness is a local maximum (3 x 3) above `min_score` become boxes with
 // the cell's fused class, centre, heading and size; overlapping boxes of one
-// class are suppressed by BEV rotated IoU (non-maximum suppression).
+// class are suppressed by BEV rotated IoU (non-maximum suppression). A
+// box's centre is the objectness-weighted mean of the decoded centres of the
+// peak's 3 x 3 cells that lie within same_object_m of the peak's own (the
+// cells that hold the same object); heading and size are the peak's.
 // The ego is not an object of its own scene: a partner that sees the ego
 // car puts evidence on the ego's own cells, so candidates whose centre
 // lies within the ego's footprint (vehicle_footprint.h) are dropped before
@@ -20,6 +23,7 @@ namespace actformer::ego {
 struct HeadOptions {
   float min_score = 0.2f;
   float nms_iou = 0.1f;
+  float same_object_m = 1.0f;  // 0: the peak cell's centre alone
   VehicleFootprint own;  // the ego's (a side <= 0: none); the ego assumes every car's is the same
 };
 

@@ -88,7 +88,7 @@ void EgoNode::accept_response(const msg::FeatureResponse& response, int64_t arri
       answer.take(*ask, camera.camera_id(), std::move(samples).value(), camera_feature_bytes(camera), received);
       counters_.recovery.parts_recovered += ask->attempt > 0 ? 1 : 0;
       if (answer.complete() && !f.outcome.count(agent)) {
-        f.outcome[agent] = {config::OUTCOME_OK};
+        f.outcome[agent] = {config::OUTCOME_OK, {}};
         f.latency_ms[agent] = ms_between(pending->second.sent_ns(), received);
         if (answer.reasks() == 0) {  // a clean answer measures the link; a recovered one would understate it
           reask_.answered(agent, f.latency_ms[agent]);
@@ -117,12 +117,12 @@ void EgoNode::settle_answers(FrameState& f) {
     auto outcome = f.outcome.find(agent);
     if (outcome == f.outcome.end()) {
       if (answer.held.empty()) {
-        f.outcome[agent] = {config::OUTCOME_TIMEOUT};
+        f.outcome[agent] = {config::OUTCOME_TIMEOUT, {}};
         budget_.on_timeout(agent);
         continue;
       }
       // Some cameras by the deadline: fused, each checked on its own; the partner is partial.
-      f.outcome[agent] = {config::OUTCOME_PARTIAL};
+      f.outcome[agent] = {config::OUTCOME_PARTIAL, {}};
       f.latency_ms[agent] = ms_between(pending.sent_ns(), answer.last_part_ns);
       ++counters_.recovery.partial_partners;
     } else if (outcome->second.kind != config::OUTCOME_OK) {

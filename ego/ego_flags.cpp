@@ -82,6 +82,9 @@ void add_ego_flags(CLI::App& app, EgoFlags& flags) {
   app.add_option("--attention-sigma-m", o.fusion.attention_sigma_m, "how far (m) a sample's decoded object centre may lie from a cell and still count (Gaussian sigma)")->check(CLI::Range(0.1, 50.0));
   app.add_option("--min-score", o.detection.min_score, "the detection head keeps peaks of at least this fused objectness")
       ->check(CLI::Range(0.001, 10.0));
+  app.add_option("--same-object-m", o.detection.same_object_m,
+                 "a box's centre averages the decoded centres of the peak's neighbouring cells within this many metres of the peak's (0: the peak's alone)")
+      ->check(CLI::Range(0.0, 10.0));
   app.add_option("--own-length-m", o.detection.own.length_m,
                  "the ego's footprint: detections centred within it are the ego itself, seen by a partner, and dropped (0: keep them)")
       ->check(CLI::Range(0.0, 50.0));

@@ -247,13 +247,13 @@ void EgoNode::select_and_request() {
     if (options_.mode == config::MODE_SINGLE) break;
     const msg::AgentPose* pose = poses_.find(agent, f.tick.frame_id);
     if (pose == nullptr) {
-      f.outcome[agent] = {config::OUTCOME_NO_POSE};
+      f.outcome[agent] = {config::OUTCOME_NO_POSE, {}};
       ++frames_without_pose_[agent];
       continue;
     }
     frames_without_pose_[agent] = 0;
     if (const auto refused = age_gate_.check(agent, f.tick.stamp_ns, pose->capture_stamp_ns(), clocks_)) {
-      f.outcome[agent] = {*refused};
+      f.outcome[agent] = {*refused, {}};
       continue;
     }
     f.poses[agent] = *pose;
@@ -299,7 +299,7 @@ void EgoNode::send_request(uint32_t agent, FrameState& f) {
     pending.selection_of_camera[sel.camera.camera_id] = i;
   }
   if (cells.empty()) {
-    f.outcome[agent] = {config::OUTCOME_NOT_ASKED};
+    f.outcome[agent] = {config::OUTCOME_NOT_ASKED, {}};
     return;
   }
   if (pending.whole_maps) {
@@ -343,7 +343,7 @@ void EgoNode::write_ask(uint32_t agent, FrameState& f, const std::map<uint32_t, 
   request.sent_stamp_ns(options_.clock_ns());  // t0: as late as the write allows
   clocks_.sent(agent, request.request_id(), request.sent_stamp_ns());
   if (Status s = request_writer(agent)->write(request); !s.is_ok()) {
-    if (attempt == 0) f.outcome[agent] = {config::OUTCOME_SEND_FAILED};
+    if (attempt == 0) f.outcome[agent] = {config::OUTCOME_SEND_FAILED, {}};
     else pending.answer.reasks_stopped = true;
     spdlog::warn("ego: request {} (attempt {}) to agent {}: {}", h.request_id, attempt, agent, s.message());
   }

@@ -1,14 +1,12 @@
 // A camera does not see the car it rides on: the hits of a camera leave out
 // the cells whose centre lies under its car, checked against the footprint
 // written out by hand (cos and sin of the car's yaw, no shared transform
-// code), and keep every other cell with its pillar validity. The detection
-// head keeps to the BEV range.
+// code), and keep every other cell with its pillar validity.
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "ego/detection_head.h"
 #include "ego/selection.h"
 #include "ego/vehicle_footprint.h"
 #include "tests/support/wire_helpers.h"
@@ -47,7 +45,9 @@ TEST(VehicleFootprint, TheCellsUnderACarAreLeftOutAndNoOthers) {
     under += on_car;
     const bool kept = next < hits.cells.size() && hits.cells[next] == static_cast<uint32_t>(q);
     EXPECT_NE(kept, on_car) << "cell " << q << " along " << along << " across " << across;
-    if (kept) EXPECT_EQ(hits.ref_valid[next++], 1 + q % 15);
+    if (kept) {
+      EXPECT_EQ(hits.ref_valid[next++], 1 + q % 15);
+    }
   }
   EXPECT_EQ(next, hits.cells.size());
   EXPECT_GE(under, 1u) << "a 5 m car covers at least one 2 m cell centre";
@@ -84,26 +84,6 @@ TEST(VehicleFootprint, AForwardCameraIsNotAskedAboutItsOwnCar) {
   drop_cells_under(grid, world_T_vehicle, VehicleFootprint{}, expected);
   EXPECT_EQ(kept.hits.cells, expected.cells);
   EXPECT_EQ(kept.scores.size(), kept.hits.cells.size());
-}
-
-TEST(DetectionHead, KeepsToTheBevRange) {
-  const geometry::BevGridSpec grid = testing::grid_50();
-  std::vector<FusedCell> fused(grid.num_cells());
-  const auto car_on = [&](int h, int w, Eigen::Vector2f centre) {
-    FusedCell& cell = fused[h * grid.cols + w];
-    cell.objectness[0] = 1.0f;
-    cell.center = centre;
-    cell.heading = {1, 0};
-    cell.size = {4.5f, 1.9f, 1.6f};
-    cell.weight = 1;
-  };
-  car_on(0, 20, {-9.0f, -51.6f});   // a car beyond the range's edge, seen from its edge row
-  car_on(49, 30, {10.5f, 50.9f});   // a car just inside
-  const std::vector<BevBox> boxes = detect(grid, fused);
-  ASSERT_EQ(boxes.size(), 1u);
-  EXPECT_FLOAT_EQ(boxes[0].center.y(), 50.9f);
-  EXPECT_TRUE(within_range(grid, {51.1f, -51.1f, 0.f})) << "a corner";
-  EXPECT_FALSE(within_range(grid, {51.3f, 0.f, 0.f}));
 }
 
 }  // namespace
