@@ -129,7 +129,7 @@ CameraSelection score_camera(const geometry::BevGridSpec& grid, const PartnerCam
   auto projector = geometry::CameraProjector::create(camera.camera, camera.world_T_vehicle, world_T_ego);
   if (!projector.is_ok()) return sel;
   sel.hits = *geometry::compute_camera_hits(grid, *projector);
-  drop_cells_under(grid, geometry::inverse_rigid(world_T_ego) * camera.world_T_vehicle, rides_on, sel.hits);
+  drop_cells_under(grid, geometry::inverse_rigid(camera.world_T_vehicle) * world_T_ego, rides_on, sel.hits);
   if (selector != nullptr) {
     selector->score(*projector, sel);
   } else {

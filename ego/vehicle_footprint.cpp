@@ -5,14 +5,12 @@
 namespace actformer::ego {
 
 bool VehicleFootprint::contains(const Eigen::Vector2d& p) const {
-  if (length_m <= 0 || width_m <= 0) return false;
-  return std::abs(p.x()) <= 0.5 * length_m && std::abs(p.y()) <= 0.5 * width_m;
+  return !empty() && std::abs(p.x()) <= 0.5 * length_m && std::abs(p.y()) <= 0.5 * width_m;
 }
 
-void drop_cells_under(const geometry::BevGridSpec& grid, const geometry::Mat4& ego_T_vehicle, const VehicleFootprint& footprint,
+void drop_cells_under(const geometry::BevGridSpec& grid, const geometry::Mat4& vehicle_T_ego, const VehicleFootprint& footprint,
                       geometry::CameraHits& hits) {
-  if (footprint.length_m <= 0 || footprint.width_m <= 0) return;
-  const geometry::Mat4 vehicle_T_ego = geometry::inverse_rigid(ego_T_vehicle);
+  if (footprint.empty()) return;
   std::size_t kept = 0;
   for (std::size_t i = 0; i < hits.cells.size(); ++i) {
     const int cell = static_cast<int>(hits.cells[i]);

@@ -21,14 +21,16 @@ struct VehicleFootprint {
   float length_m = 5.0f;  // the simulator's cars with a margin
   float width_m = 2.2f;
 
-  // Whether a point (vehicle frame, metres) lies on it, edges included.
   // A footprint with a side <= 0 holds nothing.
+  bool empty() const { return length_m <= 0 || width_m <= 0; }
+  // Whether a point (vehicle frame, metres) lies on it, edges included.
   bool contains(const Eigen::Vector2d& point_in_vehicle) const;
 };
 
 // Removes from `hits` the cells whose centre lies on the footprint of the
-// vehicle at `ego_T_vehicle`, keeping the others' order and validity.
-void drop_cells_under(const geometry::BevGridSpec& grid, const geometry::Mat4& ego_T_vehicle, const VehicleFootprint& footprint,
+// vehicle (`vehicle_T_ego` maps the ego frame into its frame), keeping the
+// others' order and validity.
+void drop_cells_under(const geometry::BevGridSpec& grid, const geometry::Mat4& vehicle_T_ego, const VehicleFootprint& footprint,
                       geometry::CameraHits& hits);
 
 }  // namespace actformer::ego

@@ -1,7 +1,8 @@
 // A camera does not see the car it rides on: the hits of a camera leave out
 // the cells whose centre lies under its car, checked against the footprint
-// written out by hand (cos and sin of the car's yaw, no shared transform
-// code), and keep every other cell with its pillar validity.
+// written out by hand (cos and sin of the car's yaw, not the inverse
+// transform the code uses), and keep every other cell with its pillar
+// validity.
 
 #include <cmath>
 
@@ -13,13 +14,6 @@
 
 namespace actformer::ego {
 namespace {
-
-geometry::Mat4 pose_at(double x, double y, double yaw) {
-  geometry::Mat4 m = geometry::Mat4::Identity();
-  m(0, 0) = std::cos(yaw), m(0, 1) = -std::sin(yaw), m(1, 0) = std::sin(yaw), m(1, 1) = std::cos(yaw);
-  m(0, 3) = x, m(1, 3) = y;
-  return m;
-}
 
 // Every cell of the grid, each with a distinct validity.
 geometry::CameraHits every_cell(const geometry::BevGridSpec& grid) {
@@ -36,7 +30,7 @@ TEST(VehicleFootprint, TheCellsUnderACarAreLeftOutAndNoOthers) {
   const double x = 10.3, y = -4.1, yaw = 0.6;
   const VehicleFootprint footprint;  // 5.0 x 2.2 m
   geometry::CameraHits hits = every_cell(grid);
-  drop_cells_under(grid, pose_at(x, y, yaw), footprint, hits);
+  drop_cells_under(grid, geometry::inverse_rigid(geometry::make_transform({x, y, 0}, yaw)), footprint, hits);
   std::size_t next = 0, under = 0;
   for (int q = 0; q < grid.num_cells(); ++q) {
     const double dx = grid.cell_center_x(q % grid.cols) - x, dy = grid.cell_center_y(q / grid.cols) - y;
@@ -57,7 +51,7 @@ TEST(VehicleFootprint, TheCellsUnderACarAreLeftOutAndNoOthers) {
 TEST(VehicleFootprint, NoFootprintKeepsEveryHit) {
   const geometry::BevGridSpec grid = testing::grid_50();
   geometry::CameraHits hits = every_cell(grid);
-  drop_cells_under(grid, pose_at(0, 0, 0), VehicleFootprint{0, 0}, hits);
+  drop_cells_under(grid, geometry::Mat4::Identity(), VehicleFootprint{0, 0}, hits);
   EXPECT_EQ(hits, every_cell(grid));
 }
 
@@ -68,20 +62,15 @@ TEST(VehicleFootprint, AForwardCameraIsNotAskedAboutItsOwnCar) {
   geometry::PinholeCamera camera;
   camera.width = 400, camera.height = 224;
   camera.fx = camera.fy = 200, camera.cx = 200, camera.cy = 112;
-  // x right, y down, z forward in the camera; pitched 60 degrees down.
-  const double pitch = 60.0 * 3.14159265358979 / 180.0;
-  Eigen::Matrix3d r;
-  r << 0, -std::sin(pitch), std::cos(pitch), -1, 0, 0, 0, -std::cos(pitch), -std::sin(pitch);
-  camera.vehicle_T_camera.topLeftCorner<3, 3>() = r;
-  camera.vehicle_T_camera.topRightCorner<3, 1>() = Eigen::Vector3d(-1.0, 0, 3.0);
-  const geometry::Mat4 world_T_vehicle = pose_at(20.5, 7.0, 0.3);
+  camera.vehicle_T_camera = geometry::camera_mount({-1.0, 0, 3.0}, 0.0, 60.0 * 3.14159265358979 / 180.0);
+  const geometry::Mat4 world_T_vehicle = geometry::make_transform({20.5, 7.0, 0}, 0.3);
   const geometry::Mat4 world_T_ego = geometry::Mat4::Identity();
   const PartnerCamera partner{1, 1, 0, camera, world_T_vehicle};
   const CameraSelection kept = score_camera(grid, partner, world_T_ego, nullptr, VehicleFootprint{});
   const CameraSelection all = score_camera(grid, partner, world_T_ego, nullptr, VehicleFootprint{0, 0});
   ASSERT_LT(kept.hits.cells.size(), all.hits.cells.size()) << "the camera's frustum reaches under its car";
   geometry::CameraHits expected = all.hits;
-  drop_cells_under(grid, world_T_vehicle, VehicleFootprint{}, expected);
+  drop_cells_under(grid, geometry::inverse_rigid(world_T_vehicle), VehicleFootprint{}, expected);
   EXPECT_EQ(kept.hits.cells, expected.cells);
   EXPECT_EQ(kept.scores.size(), kept.hits.cells.size());
 }
